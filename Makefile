@@ -1,0 +1,49 @@
+# meshgen: `make demo` sets up and runs the main job into out/; `make test` sets up and runs the tests.
+# Both bootstrap .venv, install missing Debian packages with apt, and npm tools locally.
+
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip
+APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb
+PYRENDER := pyrender==0.1.45
+
+.PHONY: setup system venv demo test lint bench clean
+
+setup: system venv
+
+# Debian packages the preview renderer needs (headless EGL/OSMesa); installed only when missing.
+system:
+	@missing=""; for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null; \
+	fi
+
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: pyproject.toml Makefile
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PIP) install -q --upgrade pip
+	$(PIP) install -q -e '.[test,bench]'
+	$(PIP) install -q --no-deps $(PYRENDER)
+	touch $@
+
+demo: setup
+	$(VENV)/bin/meshgen --version
+	bash scripts/demo.sh out
+
+lint: venv
+	$(VENV)/bin/ruff check .
+
+test: setup lint
+	$(PY) -m pytest -q
+
+bench: setup
+	$(PY) -m benchmarks
+
+clean:
+	rm -rf $(VENV) out build *.egg-info .pytest_cache .ruff_cache

@@ -1,0 +1,69 @@
+"""The `meshgen` command: one argparse front over generation, conversion, validation, rendering.
+
+Each sub-command lives in its own module of this package with `register(subparsers)`;
+add a module to COMMANDS to add a command. Only this package prints.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from meshgen import __version__
+from meshgen.errors import MeshgenError, ParameterError
+
+# the order is the order of `meshgen --help`
+COMMANDS = [
+    "meshgen.cli.generate",
+    "meshgen.cli.info",
+]
+
+
+class UsageError(Exception):
+    """Raised by the parser instead of exiting, so main() owns every exit code."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser with every registered command."""
+    parser = _Parser(
+        prog="meshgen",
+        description="Generate clean indexed meshes, check them, and hand them to any engine.",
+    )
+    parser.add_argument("--version", action="version", version=f"meshgen {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name in COMMANDS:
+        importlib.import_module(name).register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit code (0 ok, 1 failure, 2 usage error)."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        if not getattr(args, "func", None):
+            parser.print_help(sys.stderr)
+            return 2
+        return int(args.func(args) or 0)
+    except UsageError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    except ParameterError as exc:
+        print(f"meshgen: error: {exc}", file=sys.stderr)
+        return 2
+    except MeshgenError as exc:
+        print(f"meshgen: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("meshgen: interrupted", file=sys.stderr)
+        return 130
+    except OSError as exc:
+        print(f"meshgen: error: {exc}", file=sys.stderr)
+        return 1

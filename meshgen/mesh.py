@@ -1,0 +1,318 @@
+"""The indexed triangle `Mesh`: render topology, its welded topology, and geometric measures."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from meshgen.errors import MeshgenError
+
+FloatArray = np.ndarray
+IndexArray = np.ndarray
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    array.flags.writeable = False
+    return array
+
+
+def _as_float_array(value: Any, name: str, width: int) -> np.ndarray:
+    try:
+        array = np.array(value, dtype=np.float32, copy=True)
+    except (TypeError, ValueError) as exc:
+        raise MeshgenError(f"{name} must be numbers: {exc}") from None
+    if array.size == 0:
+        array = array.reshape(0, width)
+    if array.ndim != 2 or array.shape[1] != width:
+        raise MeshgenError(f"{name} must have shape (N, {width}), got {array.shape}")
+    return array
+
+
+def _first_nonfinite(array: np.ndarray) -> int | None:
+    bad = ~np.isfinite(array).all(axis=1)
+    if bad.any():
+        return int(np.flatnonzero(bad)[0])
+    return None
+
+
+@dataclass(frozen=True)
+class WeldedTopology:
+    """Vertices merged by position: what validation reads to judge connectivity.
+
+    positions: (K, 3) float32, one per distinct position.
+    triangles: (M, 3) uint32 into `positions`, in the same order as the mesh's triangles.
+    vertex_map: (N,) uint32, the welded index of each render vertex.
+    tolerance: the distance under which two positions were merged.
+    """
+
+    positions: FloatArray
+    triangles: IndexArray
+    vertex_map: IndexArray
+    tolerance: float
+
+
+class Mesh:
+    """An immutable indexed triangle mesh.
+
+    positions: (N, 3) float32; normals: (N, 3) float32 or None; uvs: (N, 2) float32 or None
+    (OpenGL convention, (0, 0) is the image's lower-left corner); triangles: (M, 3) uint32,
+    counter-clockwise seen from outside. Checked once here, read-only afterwards.
+
+    With ``finite=True`` (the default) non-finite values are refused; importers of foreign
+    files pass ``finite=False`` so that validation can report them instead.
+    """
+
+    __slots__ = ("_positions", "_normals", "_uvs", "_triangles", "name", "_welded_cache")
+
+    def __init__(
+        self,
+        positions: Any,
+        triangles: Any,
+        normals: Any | None = None,
+        uvs: Any | None = None,
+        *,
+        name: str | None = None,
+        finite: bool = True,
+    ) -> None:
+        pos = _as_float_array(positions, "positions", 3)
+        count = pos.shape[0]
+        nrm = None if normals is None else _as_float_array(normals, "normals", 3)
+        tex = None if uvs is None else _as_float_array(uvs, "uvs", 2)
+        for label, array in (("normals", nrm), ("uvs", tex)):
+            if array is not None and array.shape[0] != count:
+                raise MeshgenError(
+                    f"{label} has {array.shape[0]} rows but there are {count} positions"
+                )
+        tri = np.asarray(triangles)
+        if tri.size == 0:
+            tri = tri.reshape(0, 3)
+        if tri.ndim == 1 and tri.size % 3 == 0:
+            tri = tri.reshape(-1, 3)
+        if tri.ndim != 2 or tri.shape[1] != 3:
+            raise MeshgenError(f"triangles must have shape (M, 3), got {tri.shape}")
+        if tri.dtype.kind not in "iu":
+            if tri.dtype.kind == "f" and np.all(np.mod(tri, 1) == 0):
+                tri = tri.astype(np.int64)
+            else:
+                raise MeshgenError(f"triangle indices must be integers, got {tri.dtype}")
+        if tri.size:
+            low, high = int(tri.min()), int(tri.max())
+            if low < 0 or high >= count:
+                bad = low if low < 0 else high
+                raise MeshgenError(
+                    f"triangle index {bad} out of range for {count} vertices"
+                )
+        tri = np.array(tri, dtype=np.uint32, copy=True)
+        if finite:
+            for label, array in (("positions", pos), ("normals", nrm), ("uvs", tex)):
+                if array is None:
+                    continue
+                row = _first_nonfinite(array)
+                if row is not None:
+                    raise MeshgenError(f"{label}[{row}] is not finite: {array[row].tolist()}")
+        self._positions = _frozen(pos)
+        self._normals = None if nrm is None else _frozen(nrm)
+        self._uvs = None if tex is None else _frozen(tex)
+        self._triangles = _frozen(tri)
+        self.name = name
+        self._welded_cache: dict[float | None, WeldedTopology] = {}
+
+    # -- read-only data ------------------------------------------------------------------
+    @property
+    def positions(self) -> FloatArray:
+        """(N, 3) float32 vertex positions."""
+        return self._positions
+
+    @property
+    def normals(self) -> FloatArray | None:
+        """(N, 3) float32 per-vertex normals, or None."""
+        return self._normals
+
+    @property
+    def uvs(self) -> FloatArray | None:
+        """(N, 2) float32 texture coordinates, lower-left origin, or None."""
+        return self._uvs
+
+    @property
+    def triangles(self) -> IndexArray:
+        """(M, 3) uint32 vertex indices, counter-clockwise from outside."""
+        return self._triangles
+
+    @property
+    def vertex_count(self) -> int:
+        """Number of render vertices."""
+        return int(self._positions.shape[0])
+
+    @property
+    def triangle_count(self) -> int:
+        """Number of triangles."""
+        return int(self._triangles.shape[0])
+
+    def __repr__(self) -> str:
+        label = f" {self.name!r}" if self.name else ""
+        return f"<Mesh{label} {self.vertex_count} vertices, {self.triangle_count} triangles>"
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Mesh):
+            return NotImplemented
+        return all(
+            (a is None and b is None)
+            or (a is not None and b is not None and a.shape == b.shape and np.array_equal(a, b))
+            for a, b in (
+                (self._positions, other._positions),
+                (self._normals, other._normals),
+                (self._uvs, other._uvs),
+                (self._triangles, other._triangles),
+            )
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def replace(self, **changes: Any) -> Mesh:
+        """A new mesh with some of positions, triangles, normals, uvs, name replaced."""
+        fields = {
+            "positions": self._positions,
+            "triangles": self._triangles,
+            "normals": self._normals,
+            "uvs": self._uvs,
+            "name": self.name,
+        }
+        unknown = set(changes) - set(fields)
+        if unknown:
+            raise TypeError(f"unknown Mesh fields: {sorted(unknown)}")
+        fields.update(changes)
+        return Mesh(**fields)
+
+    # -- measures ------------------------------------------------------------------------
+    def bounds(self) -> FloatArray:
+        """(2, 3) float64: the minimum and maximum corner; zeros for an empty mesh."""
+        if self.vertex_count == 0:
+            return np.zeros((2, 3))
+        pos = self._positions.astype(np.float64)
+        return np.stack([pos.min(axis=0), pos.max(axis=0)])
+
+    def diagonal(self) -> float:
+        """Length of the bounding box diagonal."""
+        low, high = self.bounds()
+        return float(np.linalg.norm(high - low))
+
+    def _corners(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        pos = self._positions.astype(np.float64)
+        tri = self._triangles
+        return pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
+
+    def face_normals(self) -> FloatArray:
+        """(M, 3) float64 unnormalised face normals (length = twice the area)."""
+        a, b, c = self._corners()
+        return np.cross(b - a, c - a)
+
+    def triangle_areas(self) -> FloatArray:
+        """(M,) float64 area of each triangle."""
+        return 0.5 * np.linalg.norm(self.face_normals(), axis=1)
+
+    def area(self) -> float:
+        """Total surface area."""
+        return float(self.triangle_areas().sum())
+
+    def signed_volume(self) -> float:
+        """Signed enclosed volume (positive when a closed mesh faces out)."""
+        a, b, c = self._corners()
+        return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+    # -- derived meshes ------------------------------------------------------------------
+    def default_weld_tolerance(self) -> float:
+        """The weld tolerance used when none is given: 1e-6 of the bounding box diagonal."""
+        diag = self.diagonal()
+        return diag * 1e-6 if diag > 0 else 1e-12
+
+    def welded(self, tolerance: float | None = None) -> WeldedTopology:
+        """Merge vertices whose positions agree within `tolerance` (default relative to size).
+
+        Positions are snapped to a grid of cell `tolerance` and merged by cell, so two
+        points closer than the tolerance may in rare cases straddle a cell border; the
+        generators place shared points at identical or near-zero coordinates, which snap
+        to the same cell.
+        """
+        if tolerance in self._welded_cache:
+            return self._welded_cache[tolerance]
+        tol = self.default_weld_tolerance() if tolerance is None else float(tolerance)
+        if not tol > 0:
+            raise MeshgenError(f"weld tolerance must be > 0, got {tolerance}")
+        pos = self._positions.astype(np.float64)
+        if self.vertex_count == 0:
+            empty = np.zeros((0,), dtype=np.uint32)
+            result = WeldedTopology(pos.astype(np.float32), self._triangles, empty, tol)
+            self._welded_cache[tolerance] = result
+            return result
+        finite = np.isfinite(pos).all(axis=1)
+        low = np.where(finite[:, None], pos, np.inf).min(axis=0)
+        low = np.where(np.isfinite(low), low, 0.0)
+        cells = np.rint((np.where(finite[:, None], pos, 0.0) - low) / tol).astype(np.int64)
+        span = cells.max(axis=0) + 1
+        if np.prod(span.astype(np.float64)) < 2**62:
+            keys = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
+            # a non-finite position never merges: give it a key of its own
+            keys = np.where(finite, keys, -1 - np.arange(len(keys)))
+            _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        else:
+            cells[~finite] = -1 - np.arange(int((~finite).sum()))[:, None]
+            _, first, inverse = np.unique(
+                cells, axis=0, return_index=True, return_inverse=True
+            )
+        inverse = inverse.reshape(-1).astype(np.uint32)
+        welded_positions = _frozen(self._positions[first].copy())
+        welded_triangles = _frozen(inverse[self._triangles])
+        result = WeldedTopology(welded_positions, welded_triangles, _frozen(inverse), tol)
+        self._welded_cache[tolerance] = result
+        return result
+
+    def transformed(self, matrix: Any) -> Mesh:
+        """The mesh moved by a 4x4 affine matrix (column vectors, p' = M p).
+
+        Normals go through the inverse transpose and are renormalised; a mirroring
+        matrix (negative determinant) reverses the winding so faces still face out.
+        """
+        m = np.asarray(matrix, dtype=np.float64)
+        if m.shape != (4, 4) or not np.isfinite(m).all():
+            raise MeshgenError(f"a transform must be a finite 4x4 matrix, got shape {m.shape}")
+        if not np.allclose(m[3], [0.0, 0.0, 0.0, 1.0]):
+            raise MeshgenError("a transform must be affine (last row 0 0 0 1)")
+        linear = m[:3, :3]
+        det = float(np.linalg.det(linear))
+        if abs(det) < 1e-300:
+            raise MeshgenError("a transform must not be singular (determinant 0)")
+        pos = self._positions.astype(np.float64) @ linear.T + m[:3, 3]
+        normals = None
+        if self._normals is not None:
+            normal_matrix = np.linalg.inv(linear).T
+            n = self._normals.astype(np.float64) @ normal_matrix.T
+            length = np.linalg.norm(n, axis=1, keepdims=True)
+            normals = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+        tri = self._triangles
+        if det < 0:
+            tri = tri[:, [0, 2, 1]]
+        return Mesh(pos, tri, normals, self._uvs, name=self.name, finite=False)
+
+    def with_vertex_normals(self) -> Mesh:
+        """This mesh with area-weighted smooth vertex normals (replacing any it has)."""
+        return self.replace(normals=vertex_normals(self._positions, self._triangles))
+
+
+def vertex_normals(positions: Any, triangles: Any) -> FloatArray:
+    """(N, 3) float32 area-weighted vertex normals of an indexed mesh; +Y where undefined."""
+    pos = np.asarray(positions, dtype=np.float64)
+    tri = np.asarray(triangles, dtype=np.int64)
+    a, b, c = pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
+    face = np.cross(b - a, c - a)
+    count = len(pos)
+    flat = tri.reshape(-1)
+    weights = np.repeat(face, 3, axis=0)
+    acc = np.stack(
+        [np.bincount(flat, weights=weights[:, k], minlength=count) for k in range(3)], axis=1
+    )
+    length = np.linalg.norm(acc, axis=1, keepdims=True)
+    out = np.tile([0.0, 1.0, 0.0], (len(pos), 1))
+    np.divide(acc, length, out=out, where=length > 0)
+    return out.astype(np.float32)
