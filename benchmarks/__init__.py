@@ -1,0 +1,1 @@
+"""meshgen's benchmarks: `python -m benchmarks [NAME...]` runs every bench_*.py module."""
