@@ -1,4 +1,4 @@
-"""File formats: one module per format, each registered by extension for `read_mesh`/`write_mesh`."""
+"""File formats, one module each, registered by extension for `read_mesh` and `write_mesh`."""
 
 from exporters import threed  # noqa: F401  (registers itself)
 from exporters.registry import Format, format_for, formats, read_mesh, register, write_mesh

@@ -1,0 +1,242 @@
+"""The scene graph: Scene, Node, Model, Material, Light, Camera, evaluated at any time t."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from meshgen.errors import MeshgenError
+from meshgen.mesh import Mesh
+from scenes.transforms import CatmullRomPath, FrameState, Source, Spin, Transform
+
+Color = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Material:
+    """OpenGL fixed-function Phong material; colours 0..1, shininess 0..128.
+
+    Defaults are OpenGL's (diffuse 0.8, ambient 0.2, specular 0, emissive 0, shininess 0).
+    """
+
+    diffuse: Color = (0.8, 0.8, 0.8)
+    ambient: Color = (0.2, 0.2, 0.2)
+    specular: Color = (0.0, 0.0, 0.0)
+    emissive: Color = (0.0, 0.0, 0.0)
+    shininess: float = 0.0
+
+
+@dataclass
+class Model:
+    """One drawn mesh: the file it names, the mesh once loaded, its material and texture.
+
+    `file` is the path as the scene wrote it; `path` the resolved file; `texture` the
+    resolved texture image path (or None). Models naming the same file share one Mesh.
+    """
+
+    file: str
+    mesh: Mesh | None = None
+    path: Path | None = None
+    material: Material = field(default_factory=Material)
+    texture: Path | None = None
+    name: str | None = None
+    source: Source = field(default_factory=Source, compare=False)
+
+
+@dataclass
+class Light:
+    """A light in its node's frame, with the course's (OpenGL's) conventions.
+
+    kind: "point" (at `position`), "directional" (`direction` points from the scene
+    *towards* the light; light travels along -direction), "spot" (at `position`, shining
+    along `direction`, `cutoff` the cone's half-angle in degrees).
+    """
+
+    kind: str
+    position: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    direction: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    cutoff: float = 180.0
+    diffuse: Color = (1.0, 1.0, 1.0)
+    ambient: Color = (0.0, 0.0, 0.0)
+    specular: Color = (1.0, 1.0, 1.0)
+    source: Source = field(default_factory=Source, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("point", "directional", "spot"):
+            raise MeshgenError(f"unknown light type {self.kind!r} (point, directional, spot)")
+        if self.kind in ("directional", "spot") and not np.any(self.direction):
+            raise MeshgenError(f"a {self.kind} light needs a non-zero direction")
+
+
+@dataclass
+class Camera:
+    """A look-at perspective camera (the 2021/22 <camera>): vertical fov in degrees."""
+
+    position: tuple[float, float, float] = (0.0, 0.0, 5.0)
+    look_at: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    fov: float = 60.0
+    near: float = 1.0
+    far: float = 1000.0
+    source: Source = field(default_factory=Source, compare=False)
+
+    def matrix(self) -> np.ndarray:
+        """Camera-to-world 4x4 (the camera looks along its local -Z, +Y up, like OpenGL)."""
+        eye = np.asarray(self.position, dtype=np.float64)
+        forward = np.asarray(self.look_at, dtype=np.float64) - eye
+        if np.linalg.norm(forward) == 0:
+            raise MeshgenError("camera position and lookAt coincide")
+        forward /= np.linalg.norm(forward)
+        right = np.cross(forward, np.asarray(self.up, dtype=np.float64))
+        if np.linalg.norm(right) < 1e-12:
+            raise MeshgenError("camera up vector is parallel to the view direction")
+        right /= np.linalg.norm(right)
+        true_up = np.cross(right, forward)
+        m = np.eye(4)
+        m[:3, 0], m[:3, 1], m[:3, 2], m[:3, 3] = right, true_up, -forward, eye
+        return m
+
+
+@dataclass
+class Node:
+    """A group: a name, ordered transforms, models, lights and child nodes."""
+
+    name: str = "group"
+    transforms: list[Transform] = field(default_factory=list)
+    models: list[Model] = field(default_factory=list)
+    lights: list[Light] = field(default_factory=list)
+    children: list[Node] = field(default_factory=list)
+    source: Source = field(default_factory=Source, compare=False)
+
+    def local_matrix(self, t: float = 0.0, state: FrameState | None = None) -> np.ndarray:
+        """The product of this node's transforms in order (right-multiplied) at time t."""
+        m = np.eye(4)
+        for transform in self.transforms:
+            m = m @ transform.matrix_at(t, state)
+        return m
+
+    @property
+    def animated(self) -> bool:
+        """True when any of this node's own transforms moves."""
+        return any(tr.period is not None for tr in self.transforms)
+
+    def walk(self, parent: Node | None = None) -> Iterator[tuple[Node, Node | None]]:
+        """Depth-first (node, parent) pairs, this node first."""
+        yield self, parent
+        for child in self.children:
+            yield from child.walk(self)
+
+
+@dataclass
+class Scene:
+    """A whole scene: the root node (its children are the top-level groups), camera, origin.
+
+    `root` carries the top-level lights and bare models (phase 1 files); its own
+    transform list is normally empty. `dialect` is "scene" (2020/21) or "world" (2021/22).
+    """
+
+    root: Node = field(default_factory=lambda: Node(name="scene"))
+    camera: Camera | None = None
+    path: Path | None = None
+    dialect: str = "scene"
+    warnings: list[str] = field(default_factory=list)
+
+    def nodes(self) -> list[Node]:
+        """Every node depth-first, the root first (the order of world_matrices)."""
+        return [node for node, _ in self.root.walk()]
+
+    def parents(self) -> dict[int, Node | None]:
+        """id(node) -> its parent node (None for the root)."""
+        return {id(node): parent for node, parent in self.root.walk()}
+
+    def world_matrices(self, t: float = 0.0, state: FrameState | None = None) -> list[np.ndarray]:
+        """World 4x4 of every node at time t, in the order of nodes().
+
+        Pass one FrameState through calls in increasing t to follow the engine's
+        align rule exactly; without one each call starts aligned paths from +Y.
+        """
+        state = FrameState() if state is None else state
+        out: list[np.ndarray] = []
+
+        def visit(node: Node, parent_matrix: np.ndarray) -> None:
+            world = parent_matrix @ node.local_matrix(t, state)
+            out.append(world)
+            for child in node.children:
+                visit(child, world)
+
+        visit(self.root, np.eye(4))
+        return out
+
+    def world_matrix_of(self, node: Node, t: float = 0.0, state: FrameState | None = None) -> (
+        np.ndarray
+    ):
+        """World 4x4 of one node at time t."""
+        for candidate, matrix in zip(self.nodes(), self.world_matrices(t, state)):
+            if candidate is node:
+                return matrix
+        raise MeshgenError(f"node {node.name!r} is not in this scene")
+
+    def find(self, name: str) -> Node:
+        """The first node (depth-first) with this name."""
+        for node in self.nodes():
+            if node.name == name:
+                return node
+        raise MeshgenError(f"no node named {name!r}")
+
+    def models(self) -> list[tuple[Node, Model]]:
+        """Every (node, model) pair depth-first."""
+        return [(node, model) for node in self.nodes() for model in node.models]
+
+    def lights(self) -> list[tuple[Node, Light]]:
+        """Every (node, light) pair depth-first."""
+        return [(node, light) for node in self.nodes() for light in node.lights]
+
+    def meshes(self) -> list[Mesh]:
+        """The distinct loaded meshes (a mesh used by many models appears once)."""
+        seen: dict[int, Mesh] = {}
+        for _, model in self.models():
+            if model.mesh is not None:
+                seen.setdefault(id(model.mesh), model.mesh)
+        return list(seen.values())
+
+    def animations(self) -> list[tuple[Node, Spin | CatmullRomPath]]:
+        """Every animated transform with its node."""
+        return [
+            (node, tr)
+            for node in self.nodes()
+            for tr in node.transforms
+            if isinstance(tr, (Spin, CatmullRomPath))
+        ]
+
+    def periods(self) -> list[float]:
+        """The distinct periods of all animated transforms, ascending."""
+        return sorted({tr.period for _, tr in self.animations()})
+
+    def loop_duration(self) -> float:
+        """The length of one loop of the whole scene: the longest period (0 when static)."""
+        periods = self.periods()
+        return max(periods) if periods else 0.0
+
+    def bounds(self, t: float = 0.0, state: FrameState | None = None) -> np.ndarray:
+        """(2, 3) world-space bounding box of every loaded model's mesh at time t."""
+        low = np.full(3, np.inf)
+        high = np.full(3, -np.inf)
+        for node, matrix in zip(self.nodes(), self.world_matrices(t, state)):
+            for model in node.models:
+                if model.mesh is None or model.mesh.vertex_count == 0:
+                    continue
+                box = model.mesh.bounds()
+                corners = np.array(
+                    [[box[i, 0], box[j, 1], box[k, 2]] for i in (0, 1) for j in (0, 1)
+                     for k in (0, 1)]
+                )
+                world = corners @ matrix[:3, :3].T + matrix[:3, 3]
+                low = np.minimum(low, world.min(axis=0))
+                high = np.maximum(high, world.max(axis=0))
+        if not np.isfinite(low).all():
+            return np.zeros((2, 3))
+        return np.stack([low, high])
+
