@@ -91,3 +91,12 @@ def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:
     if fmt.write_mesh is None:
         raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=path)
     fmt.write_mesh(mesh, path)
+
+
+def write_scene(scene: Any, path: str | Path, format: str | None = None) -> None:
+    """Write a whole scene with the format chosen by extension (or by `format`)."""
+    path = Path(path)
+    fmt = format_for(path, format)
+    if fmt.write_scene is None:
+        raise MeshgenError(f"meshgen cannot write scenes as {fmt.name}", file=path)
+    fmt.write_scene(scene, path)
