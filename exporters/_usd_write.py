@@ -15,7 +15,6 @@ from scenes.model import Camera, Light, Material, Model, Node, Scene
 from scenes.transforms import (
     CATMULL_ROM,
     CatmullRomPath,
-    FrameState,
     Rotate,
     Scale,
     Spin,
@@ -199,18 +198,50 @@ def _repeat_loop(times: np.ndarray, period: float, loop: float) -> np.ndarray:
     return np.append(full, repeats * period)
 
 
-def _path_quaternions(path: CatmullRomPath, times: np.ndarray) -> np.ndarray:
-    """(K, 4) quaternions (w, x, y, z) of the align frame at increasing times, sign-continuous."""
+def align_frames(path: CatmullRomPath, times: np.ndarray) -> np.ndarray:
+    """(K, 3, 3) align-rule frames at increasing times, the up vector carried from one to the next.
+
+    The same rule, step for step, as CatmullRomPath.frame with one FrameState (FORMATS.md
+    3.1), with the tangents evaluated at once and the carried recurrence in plain floats.
+    """
+    tangents = path.tangent(times)
+    lengths = np.linalg.norm(tangents, axis=1)
+    xs = np.where(lengths[:, None] < 1e-12, [1.0, 0.0, 0.0],
+                  tangents / np.where(lengths < 1e-12, 1.0, lengths)[:, None])
+    frames = np.empty((len(times), 3, 3))
+    ux, uy, uz = 0.0, 1.0, 0.0
+    for k, (x0, x1, x2) in enumerate(xs.tolist()):
+        z0, z1, z2 = x1 * uz - x2 * uy, x2 * ux - x0 * uz, x0 * uy - x1 * ux
+        zl = math.sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+        if zl < 1e-12:  # tangent along the carried up vector: any perpendicular Z
+            h0, h1, h2 = (0.0, 0.0, 1.0) if abs(x2) < 0.9 else (1.0, 0.0, 0.0)
+            z0, z1, z2 = x1 * h2 - x2 * h1, x2 * h0 - x0 * h2, x0 * h1 - x1 * h0
+            zl = math.sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+        z0, z1, z2 = z0 / zl, z1 / zl, z2 / zl
+        y0, y1, y2 = z1 * x2 - z2 * x1, z2 * x0 - z0 * x2, z0 * x1 - z1 * x0
+        yl = math.sqrt(y0 * y0 + y1 * y1 + y2 * y2)
+        ux, uy, uz = y0 / yl, y1 / yl, y2 / yl
+        frames[k] = ((x0, ux, z0), (x1, uy, z1), (x2, uz, z2))
+    return frames
+
+
+def _quaternions(frames: np.ndarray) -> np.ndarray:
+    """(K, 4) sign-continuous quaternions (w, x, y, z) of (K, 3, 3) rotation matrices."""
     from scipy.spatial.transform import Rotation
 
-    state = FrameState()
-    frames = np.stack([path.frame(float(t), state) for t in times])
-    xyzw = Rotation.from_matrix(frames).as_quat()
-    quats = xyzw[:, [3, 0, 1, 2]]
+    quats = Rotation.from_matrix(frames).as_quat()[:, [3, 0, 1, 2]]
     dots = np.einsum("ij,ij->i", quats[1:], quats[:-1])
-    signs = np.cumprod(np.where(dots < 0, -1.0, 1.0))
-    quats[1:] *= signs[:, None]
+    quats[1:] *= np.cumprod(np.where(dots < 0, -1.0, 1.0))[:, None]
     return quats
+
+
+def _set_samples(attr: Usd.Attribute, codes: np.ndarray, values: object) -> None:
+    """Author many time samples on the stage's root layer at once."""
+    layer = attr.GetStage().GetRootLayer()
+    path = attr.GetPath()
+    with Sdf.ChangeBlock():
+        for code, value in zip(codes.tolist(), values):
+            layer.SetTimeSample(path, code, value)
 
 
 def author_transforms(
@@ -242,24 +273,22 @@ def author_transforms(
             principal = _principal_axis(tr.axis)
             if principal is None:
                 op = ops.add(UsdGeom.XformOp.TypeOrient, "spin")
-                for t, angle in zip(times, angles):
-                    op.Set(_quat(tr.axis, float(angle)), Usd.TimeCode(float(t) * tcps))
+                values = [_quat(tr.axis, angle) for angle in angles.tolist()]
             else:
                 k, sign = principal
                 op = ops.add(_ROTATE_OPS[k], "spin")
-                for t, angle in zip(times, angles):
-                    op.Set(sign * float(angle), Usd.TimeCode(float(t) * tcps))
+                values = (sign * angles).tolist()
+            _set_samples(op.GetAttr(), times * tcps, values)
         elif isinstance(tr, CatmullRomPath):
             times = _repeat_loop(path_sample_times(tr, relative_tolerance), tr.time, loop)
-            positions = tr.position(times)
             op = ops.add(UsdGeom.XformOp.TypeTranslate, "path")
-            for t, p in zip(times, positions):
-                op.Set(Gf.Vec3d(*p), Usd.TimeCode(float(t) * tcps))
+            _set_samples(op.GetAttr(), times * tcps, Vt.Vec3dArray.FromNumpy(tr.position(times)))
             if tr.align:
-                quats = _path_quaternions(tr, times)
+                quats = _quaternions(align_frames(tr, times))
                 rot = ops.add(UsdGeom.XformOp.TypeOrient, "align")
-                for t, q in zip(times, quats):
-                    rot.Set(Gf.Quatd(q[0], Gf.Vec3d(*q[1:])), Usd.TimeCode(float(t) * tcps))
+                # Gf quaternions are (real, imaginary); Vt.QuatdArray.FromNumpy takes (i, j, k, w)
+                _set_samples(rot.GetAttr(), times * tcps,
+                             Vt.QuatdArray.FromNumpy(np.ascontiguousarray(quats[:, [1, 2, 3, 0]])))
         else:
             raise MeshgenError(f"cannot export transform {type(tr).__name__} to USD")
 
