@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -67,4 +68,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except OSError as exc:
         print(f"meshgen: error: {exc}", file=sys.stderr)
+        return 1
+    except Exception as exc:  # a bug of ours: still one line, the traceback on request
+        if os.environ.get("MESHGEN_DEBUG"):
+            raise
+        print(
+            f"meshgen: internal error: {type(exc).__name__}: {exc} "
+            "(set MESHGEN_DEBUG=1 for the traceback, and please report it)",
+            file=sys.stderr,
+        )
         return 1

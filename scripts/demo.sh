@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The main job: generate every primitive, validate, export and render into the folder given (out/).
+set -euo pipefail
+OUT=${1:-out}
+MESHGEN=${MESHGEN:-.venv/bin/meshgen}
+mkdir -p "$OUT/meshes"
+
+echo "== generating every primitive into $OUT/meshes"
+"$MESHGEN" plane 2 4 "$OUT/meshes/plane.3d"
+"$MESHGEN" box 1 2 3 4 "$OUT/meshes/box.3d"
+"$MESHGEN" sphere 1 32 16 "$OUT/meshes/sphere.3d"
+"$MESHGEN" cone 1 2 32 8 "$OUT/meshes/cone.3d"
+"$MESHGEN" cylinder 1 2 32 4 "$OUT/meshes/cylinder.3d"
+"$MESHGEN" torus 1 0.3 48 24 "$OUT/meshes/torus.3d"
+
+echo "== meshgen info"
+"$MESHGEN" info "$OUT"/meshes/*.3d
