@@ -1,0 +1,146 @@
+"""OBJ, STL, PLY and OFF meshes, read and written through trimesh's exchange modules.
+
+trimesh already reads and writes these formats well, so meshgen only maps them onto
+its Mesh: OBJ keeps positions, normals and texture coordinates (as decimal text, 9
+digits after the point); binary PLY keeps all three as float32 exactly; STL keeps
+positions only (one copy per triangle corner); OFF keeps positions and triangles.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from exporters.registry import Format, register
+from meshgen.errors import MeshgenError
+from meshgen.fileio import atomic_output
+from meshgen.mesh import Mesh
+
+#: decimal digits after the point in OBJ and OFF text (trimesh's default is 8)
+TEXT_DIGITS = 9
+
+
+def _trimesh() -> Any:
+    import trimesh
+
+    return trimesh
+
+
+def _geometries(loaded: dict) -> list[dict]:
+    """The per-object keyword dicts of a trimesh loader result (OBJ nests them)."""
+    if "geometry" in loaded:
+        return [g for g in loaded["geometry"].values() if isinstance(g, dict)]
+    return [loaded]
+
+
+def _piece(kw: dict) -> tuple[np.ndarray, np.ndarray, Any, Any]:
+    trimesh = _trimesh()
+    vertices = np.asarray(kw.get("vertices", np.zeros((0, 3))), dtype=np.float64)
+    faces = kw.get("faces")
+    if faces is None or len(faces) == 0:
+        return vertices.reshape(-1, 3), np.zeros((0, 3), np.int64), None, None
+    faces = np.asarray(faces)
+    if faces.ndim != 2 or faces.shape[1] != 3:
+        # polygons: let trimesh triangulate them (vertex order is kept without processing)
+        tm = trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
+        faces = np.asarray(tm.faces)
+    normals = kw.get("vertex_normals")
+    if normals is not None:
+        normals = np.asarray(normals, dtype=np.float64)
+        if normals.shape != vertices.shape:
+            normals = None
+    uvs = None
+    visual = kw.get("visual")
+    uv = getattr(visual, "uv", None)
+    if uv is not None and len(uv) == len(vertices):
+        uvs = np.asarray(uv, dtype=np.float64)[:, :2]
+    return vertices, faces.astype(np.int64), normals, uvs
+
+
+def read_trimesh_file(path: Path) -> Mesh:
+    """Read an OBJ, STL, PLY or OFF file into one Mesh (all objects merged)."""
+    _trimesh()
+    from trimesh.exchange.load import mesh_loaders
+
+    file_type = path.suffix.lower().lstrip(".")
+    loader = mesh_loaders[file_type]
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read()
+        if not data.strip():
+            raise MeshgenError("the file is empty", file=path)
+        stream = io.BytesIO(data)
+        if file_type in ("obj", "off"):
+            stream = io.StringIO(data.decode("utf-8", errors="strict"))
+        loaded = loader(stream, file_type=file_type)
+    except MeshgenError:
+        raise
+    except Exception as exc:  # trimesh raises many kinds on garbage
+        raise MeshgenError(f"not a readable {file_type.upper()} file ({exc})", file=path) from None
+    pieces = [_piece(kw) for kw in _geometries(loaded)]
+    pieces = [p for p in pieces if len(p[0])]
+    if not pieces:
+        raise MeshgenError(f"no mesh data in this {file_type.upper()} file", file=path)
+    offsets = np.cumsum([0] + [len(p[0]) for p in pieces[:-1]])
+    positions = np.concatenate([p[0] for p in pieces])
+    triangles = np.concatenate([p[1] + off for p, off in zip(pieces, offsets)])
+    normals = None
+    if all(p[2] is not None for p in pieces):
+        normals = np.concatenate([p[2] for p in pieces])
+    uvs = None
+    if all(p[3] is not None for p in pieces):
+        uvs = np.concatenate([p[3] for p in pieces])
+    try:
+        return Mesh(positions, triangles, normals, uvs, name=path.stem, finite=False)
+    except MeshgenError as exc:
+        raise MeshgenError(exc.message, file=path) from None
+
+
+def write_trimesh_file(mesh: Mesh, path: Path) -> None:
+    """Write a Mesh as OBJ, STL, PLY or OFF (by extension), atomically."""
+    trimesh = _trimesh()
+    file_type = path.suffix.lower().lstrip(".")
+    visual = None
+    if mesh.uvs is not None and file_type in ("obj", "ply"):
+        visual = trimesh.visual.TextureVisuals(uv=mesh.uvs)
+    tm = trimesh.Trimesh(
+        vertices=mesh.positions,
+        faces=mesh.triangles,
+        vertex_normals=mesh.normals,
+        visual=visual,
+        process=False,
+    )
+    if file_type == "obj":
+        payload: bytes | str = trimesh.exchange.obj.export_obj(
+            tm, include_normals=mesh.normals is not None, include_texture=visual is not None,
+            write_texture=False, digits=TEXT_DIGITS, header=None,
+        )
+    elif file_type == "ply":
+        payload = trimesh.exchange.ply.export_ply(tm, vertex_normal=mesh.normals is not None)
+    elif file_type == "off":
+        payload = trimesh.exchange.off.export_off(tm, digits=TEXT_DIGITS)
+    else:
+        payload = trimesh.exchange.stl.export_stl(tm)
+    data = payload.encode() if isinstance(payload, str) else payload
+    with atomic_output(path, "wb") as handle:
+        handle.write(data)
+
+
+for _name, _ext, _text in (
+    ("obj", ".obj", "Wavefront OBJ: positions, normals, texture coordinates"),
+    ("stl", ".stl", "STL: positions only (binary)"),
+    ("ply", ".ply", "PLY (binary): positions, normals, texture coordinates as float32"),
+    ("off", ".off", "OFF: positions and triangles"),
+):
+    register(
+        Format(
+            name=_name,
+            extensions=(_ext,),
+            read_mesh=read_trimesh_file,
+            write_mesh=write_trimesh_file,
+            description=_text,
+        )
+    )
