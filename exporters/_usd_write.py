@@ -295,8 +295,8 @@ def author_transforms(
 
 # -- materials, lights, camera -----------------------------------------------------------
 def roughness(shininess: float) -> float:
-    """UsdPreviewSurface roughness from Phong shininess: sqrt(2 / (shininess + 2)), in [0, 1]."""
-    return float(min(1.0, max(0.0, math.sqrt(2.0 / (max(0.0, shininess) + 2.0)))))
+    """UsdPreviewSurface roughness sqrt(2 / (shininess + 2)), shininess clamped to 0..128."""
+    return math.sqrt(2.0 / (min(max(float(shininess), 0.0), 128.0) + 2.0))
 
 
 def _texture_shader(
@@ -409,6 +409,8 @@ def author_camera(
     """A perspective Camera placed by the look-at matrix (relative to its parent prim)."""
     if not 0.0 < camera.fov < 180.0:
         raise MeshgenError(f"camera fov must be in (0, 180) degrees, got {camera.fov}")
+    if not 0.0 < camera.near < camera.far:
+        raise MeshgenError(f"camera needs 0 < near < far, got near={camera.near} far={camera.far}")
     cam = UsdGeom.Camera.Define(stage, path)
     cam.CreateProjectionAttr(UsdGeom.Tokens.perspective)
     cam.CreateVerticalApertureAttr(CAMERA_APERTURE)

@@ -24,8 +24,9 @@ How a scene is written (the contract is shared/spec/EXPORT.md):
   (texCoord2f, vertex interpolation, lower-left origin as in .3d), extent,
   ``subdivisionScheme = "none"`` and ``orientation = "rightHanded"`` (CCW from outside).
 - Materials: ``UsdPreviewSurface`` with ``useSpecularWorkflow = 1``, diffuseColor,
-  specularColor, emissiveColor, ``roughness = sqrt(2 / (shininess + 2))``; ambient has
-  no counterpart and is kept in the Material's customData. A texture is a
+  specularColor, emissiveColor, ``roughness = sqrt(2 / (shininess + 2))`` (shininess
+  clamped to OpenGL's 0..128, as the glTF writer does); ambient has no counterpart and
+  is kept in the Material's customData. A texture is a
   ``UsdUVTexture`` (wrap repeat) reading ``st`` through ``UsdPrimvarReader_float2``,
   multiplied by the diffuse colour through its ``scale`` (GL_MODULATE); a glowing
   textured material also feeds the texture x emissive into emissiveColor.

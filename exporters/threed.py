@@ -1,0 +1,1 @@
+"""DEV STUB (not committed): placeholder until branch foundation is merged."""
