@@ -35,6 +35,9 @@ class Model:
 
     `file` is the path as the scene wrote it; `path` the resolved file; `texture` the
     resolved texture image path (or None). Models naming the same file share one Mesh.
+    `generator` is the course generator call that makes the file, from the scene's
+    `<!-- generator sphere 1 10 10 sphere.3d -->` comment: the primitive and its
+    parameters, the output file left out (None when the scene gives none).
     """
 
     file: str
@@ -44,6 +47,7 @@ class Model:
     texture: Path | None = None
     name: str | None = None
     source: Source = field(default_factory=Source, compare=False)
+    generator: tuple[str, ...] | None = None
 
 
 @dataclass
