@@ -1,6 +1,7 @@
 """The scene graph (nodes, transforms, animations, lights, materials, camera) and its XML."""
 
 from scenes.model import Camera, Light, Material, Model, Node, Scene
+from scenes.reader import read_scene
 from scenes.transforms import (
     CatmullRomPath,
     FrameState,
@@ -10,6 +11,7 @@ from scenes.transforms import (
     Spin,
     Translate,
 )
+from scenes.writer import write_scene_xml
 
 __all__ = [
     "Camera",
@@ -25,4 +27,6 @@ __all__ = [
     "Source",
     "Spin",
     "Translate",
+    "read_scene",
+    "write_scene_xml",
 ]
