@@ -31,6 +31,9 @@ CAMERA_APERTURE = 20.955
 #: Spins are keyed every quarter turn: slerp between keys 90 degrees apart about one axis
 #: is exactly the uniform rotation, and rotateX/Y/Z interpolate the angle linearly.
 SPIN_KEYS_PER_TURN = 4
+#: Most time samples one animated transform may get (its period repeated over the loop):
+#: beyond this the times are almost surely milliseconds, and the file would be huge.
+MAX_TIME_SAMPLES = 1_000_000
 
 TextureResolver = Callable[[Path], str]
 
@@ -190,9 +193,21 @@ def path_sample_times(path: CatmullRomPath, relative: float = PATH_TOLERANCE) ->
     return np.append(times, path.time)
 
 
-def _repeat_loop(times: np.ndarray, period: float, loop: float) -> np.ndarray:
+def _too_many(count: int, tr: Spin | CatmullRomPath, loop: float) -> None:
+    if count > MAX_TIME_SAMPLES:
+        raise MeshgenError(
+            f"{count} time samples needed: a {tr.time:g} s period repeated over the "
+            f"{loop:g} s loop (the longest period); more than {MAX_TIME_SAMPLES}. Are some "
+            "times in milliseconds?",
+            file=tr.source.file, line=tr.source.line, element=tr.source.element,
+        )
+
+
+def _repeat_loop(tr: CatmullRomPath, times: np.ndarray, loop: float) -> np.ndarray:
     """One period's sample times [0, T] repeated to cover [0, loop] (at least once)."""
+    period = tr.time
     repeats = max(1, math.ceil(loop / period - 1e-9))
+    _too_many(repeats * (len(times) - 1) + 1, tr, loop)
     inner = times[:-1]
     full = (inner[None, :] + period * np.arange(repeats)[:, None]).reshape(-1)
     return np.append(full, repeats * period)
@@ -267,6 +282,7 @@ def author_transforms(
                 ops.add(_ROTATE_OPS[k], None).Set(sign * tr.angle)
         elif isinstance(tr, Spin):
             keys = max(1, math.ceil(SPIN_KEYS_PER_TURN * loop / tr.time - 1e-9))
+            _too_many(keys + 1, tr, loop)
             steps = np.arange(keys + 1)
             times = steps * (tr.time / SPIN_KEYS_PER_TURN)
             angles = steps * (360.0 / SPIN_KEYS_PER_TURN)
@@ -280,7 +296,7 @@ def author_transforms(
                 values = (sign * angles).tolist()
             _set_samples(op.GetAttr(), times * tcps, values)
         elif isinstance(tr, CatmullRomPath):
-            times = _repeat_loop(path_sample_times(tr, relative_tolerance), tr.time, loop)
+            times = _repeat_loop(tr, path_sample_times(tr, relative_tolerance), loop)
             op = ops.add(UsdGeom.XformOp.TypeTranslate, "path")
             _set_samples(op.GetAttr(), times * tcps, Vt.Vec3dArray.FromNumpy(tr.position(times)))
             if tr.align:
@@ -509,11 +525,11 @@ class SceneWriter:
         key = (model.material, None if model.texture is None else str(model.texture))
         if key not in self.materials:
             asset = None
-            if model.texture is not None:
+            wanted = "material"
+            # a missing texture was already a warning of the scene reader: plain colours then
+            if model.texture is not None and Path(model.texture).is_file():
                 asset = self.texture_asset(Path(model.texture))
                 wanted = Path(model.texture).stem
-            else:
-                wanted = "material"
             path = self.names.child(self.material_scope, wanted, "material")
             author_material(self.stage, path, model.material, asset)
             self.materials[key] = path

@@ -16,7 +16,9 @@ How a scene is written (the contract is shared/spec/EXPORT.md):
   enough that the linear interpolation stays within ``tolerance`` x the diagonal of the
   path's control-point bounding box (default 0.1 %, from the h^2/8 max|p''| bound; the
   tests measure it). ``align`` adds ``xformOp:orient:align`` sampled at the same times
-  with the course's frame rule carried forward in time.
+  with the course's frame rule carried forward in time. An animation needing more than
+  a million samples (a short period repeated over a very long loop: usually times meant
+  as milliseconds) is refused with the element's file and line.
 - Meshes: each distinct mesh is authored once under ``<root>/Prototypes`` (a ``class``
   prim, so not drawn itself) as ``Xform/mesh``; every model is an instanceable ``Xform``
   referencing it, with its material bound on that prim. A Mesh carries points,
@@ -29,7 +31,8 @@ How a scene is written (the contract is shared/spec/EXPORT.md):
   is kept in the Material's customData. A texture is a
   ``UsdUVTexture`` (wrap repeat) reading ``st`` through ``UsdPrimvarReader_float2``,
   multiplied by the diffuse colour through its ``scale`` (GL_MODULATE); a glowing
-  textured material also feeds the texture x emissive into emissiveColor.
+  textured material also feeds the texture x emissive into emissiveColor. A texture file
+  that does not exist (the scene reader has warned about it) leaves the material plain.
 - Lights (UsdLux): POINT -> ``SphereLight`` with ``treatAsPoint``; DIRECTIONAL ->
   ``DistantLight`` turned so that its -Z (the way it shines) is minus the course's
   ``dir`` (which points towards the light); SPOT -> ``SphereLight`` with ``ShapingAPI``,

@@ -505,11 +505,27 @@ def test_a_failed_scene_write_leaves_nothing_behind(tmp_path):
     for suffix in SUFFIXES:
         with pytest.raises(MeshgenError, match="no mesh loaded"):
             usd.write_scene(scene, tmp_path / f"s{suffix}")
-    missing_texture = Scene(Node("scene", models=[
-        Model("b.3d", meshgen.box(1, 1, 1, 1), texture=tmp_path / "gone.png")]))
-    with pytest.raises(MeshgenError, match="texture file not found"):
-        usd.write_scene(missing_texture, tmp_path / "t.usdz")
+    too_long = Scene(Node("scene", children=[
+        Node("slow", [Spin(3.6e6, (0, 1, 0))]), Node("fast", [Spin(1.0, (0, 0, 1))])]))
+    with pytest.raises(MeshgenError, match="milliseconds"):
+        usd.write_scene(too_long, tmp_path / "long.usdc")
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("suffix", SUFFIXES)
+def test_a_missing_texture_gives_a_plain_material(tmp_path, suffix):
+    # the scene reader has already warned about it; the model keeps its colours
+    scene = Scene(Node("scene", models=[
+        Model("b.3d", meshgen.box(1, 1, 1, 1), texture=tmp_path / "gone.png",
+              material=Material(diffuse=(0.1, 0.2, 0.3)))]))
+    out = tmp_path / f"t{suffix}"
+    usd.write_scene(scene, out)
+    assert validation_issues(out) == []
+    stage = Usd.Stage.Open(str(out))
+    instance = next(p for p in stage.Traverse() if p.IsInstance())
+    surface = _surface(instance)
+    assert _upstream(surface, "diffuseColor") is None
+    assert surface.GetInput("diffuseColor").Get() == Gf.Vec3f(0.1, 0.2, 0.3)
 
 
 def test_static_scene_has_no_time_range(tmp_path):
