@@ -31,9 +31,9 @@ CAMERA_APERTURE = 20.955
 #: Spins are keyed every quarter turn: slerp between keys 90 degrees apart about one axis
 #: is exactly the uniform rotation, and rotateX/Y/Z interpolate the angle linearly.
 SPIN_KEYS_PER_TURN = 4
-#: Most time samples one animated transform may get (its period repeated over the loop):
-#: beyond this the times are almost surely milliseconds, and the file would be huge.
-MAX_TIME_SAMPLES = 1_000_000
+#: Most time samples a scene may need in all (short periods repeated over the longest):
+#: beyond this the file would run to many tens of megabytes.
+MAX_TIME_SAMPLES = 2_000_000
 
 TextureResolver = Callable[[Path], str]
 
@@ -193,21 +193,10 @@ def path_sample_times(path: CatmullRomPath, relative: float = PATH_TOLERANCE) ->
     return np.append(times, path.time)
 
 
-def _too_many(count: int, tr: Spin | CatmullRomPath, loop: float) -> None:
-    if count > MAX_TIME_SAMPLES:
-        raise MeshgenError(
-            f"{count} time samples needed: a {tr.time:g} s period repeated over the "
-            f"{loop:g} s loop (the longest period); more than {MAX_TIME_SAMPLES}. Are some "
-            "times in milliseconds?",
-            file=tr.source.file, line=tr.source.line, element=tr.source.element,
-        )
-
-
 def _repeat_loop(tr: CatmullRomPath, times: np.ndarray, loop: float) -> np.ndarray:
     """One period's sample times [0, T] repeated to cover [0, loop] (at least once)."""
     period = tr.time
     repeats = max(1, math.ceil(loop / period - 1e-9))
-    _too_many(repeats * (len(times) - 1) + 1, tr, loop)
     inner = times[:-1]
     full = (inner[None, :] + period * np.arange(repeats)[:, None]).reshape(-1)
     return np.append(full, repeats * period)
@@ -259,6 +248,34 @@ def _set_samples(attr: Usd.Attribute, codes: np.ndarray, values: object) -> None
             layer.SetTimeSample(path, code, value)
 
 
+def sample_count(tr: Spin | CatmullRomPath, loop: float, relative_tolerance: float) -> int:
+    """How many time samples an animated transform gets over a loop of `loop` seconds."""
+    if isinstance(tr, Spin):
+        return max(1, math.ceil(SPIN_KEYS_PER_TURN * loop / tr.time - 1e-9)) + 1
+    repeats = max(1, math.ceil(loop / tr.time - 1e-9))
+    per_loop = len(path_sample_times(tr, relative_tolerance)) - 1
+    return (repeats * per_loop + 1) * (2 if tr.align else 1)
+
+
+def check_sample_budget(
+    scene: Scene, relative_tolerance: float, budget: int = MAX_TIME_SAMPLES
+) -> None:
+    """Refuse a scene whose animations would need more than `budget` time samples in all."""
+    loop = scene.loop_duration()
+    counts = [(sample_count(tr, loop, relative_tolerance), tr) for _, tr in scene.animations()]
+    total = sum(c for c, _ in counts)
+    if total <= budget:
+        return
+    count, worst = max(counts, key=lambda item: item[0])
+    raise MeshgenError(
+        f"the animation needs {total} time samples, over the limit of {budget}: USD time "
+        f"samples do not loop, so this {worst.time:g} s period is repeated over the whole "
+        f"{loop:g} s loop (the longest period) with {count} samples; are some times in "
+        "milliseconds, or can the longest period be shorter?",
+        file=worst.source.file, line=worst.source.line, element=worst.source.element,
+    )
+
+
 def author_transforms(
     xformable: UsdGeom.Xformable,
     transforms: list,
@@ -282,7 +299,6 @@ def author_transforms(
                 ops.add(_ROTATE_OPS[k], None).Set(sign * tr.angle)
         elif isinstance(tr, Spin):
             keys = max(1, math.ceil(SPIN_KEYS_PER_TURN * loop / tr.time - 1e-9))
-            _too_many(keys + 1, tr, loop)
             steps = np.arange(keys + 1)
             times = steps * (tr.time / SPIN_KEYS_PER_TURN)
             angles = steps * (360.0 / SPIN_KEYS_PER_TURN)
@@ -449,7 +465,9 @@ class SceneWriter:
         texture_asset: TextureResolver,
         relative_tolerance: float = PATH_TOLERANCE,
         tcps: float = TIME_CODES_PER_SECOND,
+        max_samples: int = MAX_TIME_SAMPLES,
     ) -> None:
+        check_sample_budget(scene, relative_tolerance, max_samples)
         self.stage = stage
         self.scene = scene
         self.texture_asset = texture_asset

@@ -16,9 +16,10 @@ How a scene is written (the contract is shared/spec/EXPORT.md):
   enough that the linear interpolation stays within ``tolerance`` x the diagonal of the
   path's control-point bounding box (default 0.1 %, from the h^2/8 max|p''| bound; the
   tests measure it). ``align`` adds ``xformOp:orient:align`` sampled at the same times
-  with the course's frame rule carried forward in time. An animation needing more than
-  a million samples (a short period repeated over a very long loop: usually times meant
-  as milliseconds) is refused with the element's file and line.
+  with the course's frame rule carried forward in time. USD time samples do not loop, so
+  a short period is repeated over the whole loop; a scene needing more than
+  ``max_samples`` (default 2 million) samples in all is refused, naming the
+  heaviest animation's file and line, rather than written as a file of ~100 MB.
 - Meshes: each distinct mesh is authored once under ``<root>/Prototypes`` (a ``class``
   prim, so not drawn itself) as ``Xform/mesh``; every model is an instanceable ``Xform``
   referencing it, with its material bound on that prim. A Mesh carries points,
@@ -61,6 +62,7 @@ from pxr import Sdf, Usd, UsdUtils
 
 from exporters._usd_read import read_stage_mesh
 from exporters._usd_write import (
+    MAX_TIME_SAMPLES,
     PATH_TOLERANCE,
     TIME_CODES_PER_SECOND,
     SceneWriter,
@@ -173,11 +175,13 @@ def write_scene(
     *,
     tolerance: float = PATH_TOLERANCE,
     time_codes_per_second: float = TIME_CODES_PER_SECOND,
+    max_samples: int = MAX_TIME_SAMPLES,
 ) -> None:
     """Write a whole scene: nodes, instanced meshes, materials, lights, camera, animation.
 
     `tolerance` is the largest distance allowed between a sampled and the true
-    Catmull-Rom path, as a fraction of the diagonal of the path's control-point box.
+    Catmull-Rom path, as a fraction of the diagonal of the path's control-point box;
+    `max_samples` the most time samples the whole animation may take.
     """
     path = Path(path)
     suffix = _check_suffix(path)
@@ -189,7 +193,9 @@ def write_scene(
             inner = Path(folder) / f"{path.stem or 'scene'}.usdc"
 
             def author_packaged(stage: Usd.Stage) -> None:
-                SceneWriter(stage, scene, packager.asset, tolerance, time_codes_per_second).write()
+                SceneWriter(
+                    stage, scene, packager.asset, tolerance, time_codes_per_second, max_samples
+                ).write()
 
             _save_new_stage(inner, author_packaged)
             _package(inner, path)
@@ -199,7 +205,7 @@ def write_scene(
     def author(stage: Usd.Stage) -> None:
         SceneWriter(
             stage, scene, lambda tex: _relative_asset(tex, folder), tolerance,
-            time_codes_per_second,
+            time_codes_per_second, max_samples,
         ).write()
 
     with atomic_path(path) as tmp:

@@ -507,8 +507,15 @@ def test_a_failed_scene_write_leaves_nothing_behind(tmp_path):
             usd.write_scene(scene, tmp_path / f"s{suffix}")
     too_long = Scene(Node("scene", children=[
         Node("slow", [Spin(3.6e6, (0, 1, 0))]), Node("fast", [Spin(1.0, (0, 0, 1))])]))
-    with pytest.raises(MeshgenError, match="milliseconds"):
+    with pytest.raises(MeshgenError, match="14400006 time samples.*1 s period"):
         usd.write_scene(too_long, tmp_path / "long.usdc")
+    # by hand: 4 keys per turn plus the last; 100 s slow spin 4+1, 1 s spin 400+1 keys
+    fits = Scene(Node("scene", children=[
+        Node("slow", [Spin(100.0, (0, 1, 0))]), Node("fast", [Spin(1.0, (0, 0, 1))])]))
+    with pytest.raises(MeshgenError, match="406 time samples"):
+        usd.write_scene(fits, tmp_path / "fits.usdc", max_samples=405)
+    usd.write_scene(fits, tmp_path / "fits.usdc", max_samples=406)
+    (tmp_path / "fits.usdc").unlink()
     assert list(tmp_path.iterdir()) == []
 
 
@@ -536,3 +543,37 @@ def test_static_scene_has_no_time_range(tmp_path):
     layer = stage.GetRootLayer()
     assert not layer.HasTimeCodesPerSecond() and not layer.HasEndTimeCode()
     assert validation_issues(out) == []
+
+
+COURSE = Path(__file__).resolve().parents[1] / "data" / "course-scenes"
+
+
+@pytest.mark.parametrize("xml", sorted(COURSE.glob("*.xml")), ids=lambda p: p.stem)
+def test_every_course_scene_exports_cleanly(xml, tmp_path):
+    import re
+
+    from scenes import read_scene
+
+    # the course's model files are not shipped: stand them in (any mesh will do here)
+    copy = tmp_path / "course" / xml.name
+    copy.parent.mkdir()
+    shutil.copyfile(xml, copy)
+    text = xml.read_text(errors="replace")
+    for name in set(re.findall(r"file=[\"']([^\"']*\.3d)[\"']", text)):
+        stand_in = copy.parent / name
+        stand_in.parent.mkdir(parents=True, exist_ok=True)
+        stand_in.touch()
+    ball = meshgen.sphere(1.0, 8, 6)
+    scene = read_scene(copy, mesh_loader=lambda path: ball, allow_outside=True)
+    out = tmp_path / f"{xml.stem}.usdc"
+    if xml.stem == "phase4_pereiramarco_solar_system":
+        # periods from 0.07 s to 9900 s: 7.5 million samples; refused, naming the worst
+        with pytest.raises(MeshgenError, match=r"phase4_pereiramarco_solar_system.xml:148"):
+            usd.write_scene(scene, out)
+        assert not out.exists()
+        return
+    usd.write_scene(scene, out)
+    assert validation_issues(out) == []
+    stage = Usd.Stage.Open(str(out))
+    instances = [p for p in stage.Traverse() if p.IsInstance()]
+    assert len(instances) == len(scene.models())
