@@ -20,7 +20,7 @@ def _fmt(value: float, unit: str) -> str:
 def main(argv: list[str]) -> int:
     """Run the named benchmark modules (all when none are named); exit 1 if a target is missed."""
     names = sorted(
-        m.name for m in pkgutil.iter_modules([str(Path(benchmarks.__file__).parent))
+        m.name for m in pkgutil.iter_modules([str(Path(benchmarks.__file__).parent)])
         if m.name.startswith("bench_")
     )
     wanted = [a if a.startswith("bench_") else f"bench_{a}" for a in argv]
