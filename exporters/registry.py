@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from meshgen.errors import MeshgenError
+from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh
 
 MeshReader = Callable[[Path], Mesh]
@@ -60,13 +60,13 @@ def format_for(path: str | Path, name: str | None = None) -> Format:
         key = name.lower().lstrip(".")
         fmt = _BY_NAME.get(key) or _BY_EXTENSION.get("." + key)
         if fmt is None:
-            raise MeshgenError(f"unknown format {name!r}; known: {', '.join(_BY_NAME)}")
+            raise ParameterError(f"unknown format {name!r}; known: {', '.join(_BY_NAME)}")
         return fmt
     ext = _suffix(Path(path))
     fmt = _BY_EXTENSION.get(ext)
     if fmt is None:
         known = ", ".join(sorted(_BY_EXTENSION))
-        raise MeshgenError(
+        raise ParameterError(
             f"no format for extension {ext or '(none)'!r}; known extensions: {known}",
             file=path,
         )

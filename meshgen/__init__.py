@@ -2,7 +2,7 @@
 
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh, WeldedTopology, vertex_normals
-from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
+from meshgen.shapes import box, cone, cube, cylinder, plane, sphere, torus
 
 __version__ = "0.1.0"
 
@@ -13,6 +13,7 @@ __all__ = [
     "WeldedTopology",
     "box",
     "cone",
+    "cube",
     "cylinder",
     "plane",
     "sphere",

@@ -49,7 +49,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 ok, 1 failure, 2 usage error)."""
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:
+            # commands with a list of positional values (the course's `sphere 1 10 10 OUT`)
+            # take positionals that came after an option too
+            if getattr(args, "values", None) is not None and not any(
+                e.startswith("-") for e in extra
+            ):
+                args.values = [*args.values, *extra]
+            else:
+                parser.error(f"unrecognized arguments: {' '.join(extra)}")
         if not getattr(args, "func", None):
             parser.print_help(sys.stderr)
             return 2

@@ -66,9 +66,8 @@ def mesh_from_course_args(
     if primitive == "box":
         _arity(primitive, args, (1, 2, 3, 4))
         if len(args) <= 2:  # 2021/22: size [divisions]
-            size = _number("size", args[0])
             divisions = _whole("divisions", args[1]) if len(args) > 1 else 1
-            return shapes.box(size, size, size, divisions, **cap)
+            return shapes.cube(_number("size", args[0]), divisions, **cap)
         x, y, z = (_number(n, v) for n, v in zip("xyz", args[:3]))
         divisions = _whole("divisions", args[3]) if len(args) > 3 else 1
         return shapes.box(x, y, z, divisions, **cap)

@@ -65,3 +65,9 @@ def box(
             sheet(centre, right, up, divisions, (col / 3, row / 2), (1 / 3, 1 / 2))
         )
     return _join(parts, name="box")
+
+
+def cube(size: float, divisions: int = 1, *, max_vertices: int | None = None) -> Mesh:
+    """A cube of side `size` (the 2021/22 course form `box size divisions`)."""
+    size = _grid.positive("size", size)
+    return box(size, size, size, divisions, max_vertices=max_vertices)
