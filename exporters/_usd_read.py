@@ -164,11 +164,19 @@ def _mesh_part(
     if world is not None:
         linear, offset = world[:3, :3], world[3, :3]  # USD matrices act on row vectors
         positions = (positions.astype(np.float64) @ linear + offset).astype(np.float32)
+        det = np.linalg.det(linear)
         if vertex_normal is not None:
-            n = vertex_normal.astype(np.float64) @ np.linalg.inv(linear).T
+            # normals transform by the inverse transpose; the cofactor matrix is that times
+            # det, and stays defined for a flattening (singular) scale
+            a = linear.T  # the column-vector form
+            cofactor = np.stack(
+                [np.cross(a[:, 1], a[:, 2]), np.cross(a[:, 2], a[:, 0]),
+                 np.cross(a[:, 0], a[:, 1])], axis=1,
+            )
+            n = vertex_normal.astype(np.float64) @ (cofactor.T * (-1.0 if det < 0 else 1.0))
             length = np.linalg.norm(n, axis=1, keepdims=True)
             vertex_normal = np.divide(n, length, out=n, where=length > 0).astype(np.float32)
-        if np.linalg.det(linear) < 0:
+        if det < 0:
             triangles = triangles[:, [0, 2, 1]]
     return positions, triangles, vertex_normal, vertex_uv
 

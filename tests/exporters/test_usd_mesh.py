@@ -285,3 +285,29 @@ def test_usdz_mesh_opens_from_another_folder(tmp_path):
     assert validation_issues(elsewhere / "c.usdz") == []
     assert usd.read_mesh(elsewhere / "c.usdz") == mesh
     assert math.isfinite(mesh.area())
+
+
+def test_normals_follow_the_inverse_transpose_even_under_a_flattening_scale(tmp_path):
+    stage, path = _stage(tmp_path)
+    skew = UsdGeom.Xform.Define(stage, "/skew")
+    skew.AddRotateZOp().Set(30.0)
+    skew.AddScaleOp().Set(Gf.Vec3f(2, 1, 3))
+    flat = UsdGeom.Xform.Define(stage, "/flat")
+    flat.AddScaleOp().Set(Gf.Vec3f(1, 0, 1))  # an orbit squashed into its plane
+    for parent in ("/skew", "/flat"):
+        m = UsdGeom.Mesh.Define(stage, f"{parent}/m")
+        m.CreatePointsAttr([(0, 0, 0), (1, 0, 1), (1, 0, 0)])
+        m.CreateFaceVertexCountsAttr([3])
+        m.CreateFaceVertexIndicesAttr([0, 1, 2])
+        n = UsdGeom.PrimvarsAPI(m).CreatePrimvar(
+            "normals", Sdf.ValueTypeNames.Normal3fArray, UsdGeom.Tokens.vertex)
+        n.Set([(0.6, 0.8, 0), (0.6, 0.8, 0), (0.6, 0.8, 0)])
+    stage.Save()
+    got = usd.read_mesh(path)
+    # by hand: column-vector A = Rz(30) S(2,1,3); normals map by inv(A).T
+    c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    a = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.diag([2, 1, 3])
+    want = np.linalg.inv(a).T @ [0.6, 0.8, 0]
+    assert np.allclose(got.normals[:3], want / np.linalg.norm(want), atol=1e-6)
+    # flattened: the normal of a surface squashed onto y = 0 is +-Y, and finite
+    assert np.allclose(np.abs(got.normals[3:]), [0, 1, 0], atol=1e-6)

@@ -577,3 +577,18 @@ def test_every_course_scene_exports_cleanly(xml, tmp_path):
     stage = Usd.Stage.Open(str(out))
     instances = [p for p in stage.Traverse() if p.IsInstance()]
     assert len(instances) == len(scene.models())
+
+
+def test_reading_a_scene_stage_gives_every_model_in_world_space_at_time_zero(written):
+    scene, files = written
+    got = usd.read_mesh(files[".usdc"])
+    parts, normals = [], []
+    for node, matrix in zip(scene.nodes(), scene.world_matrices(0.0)):
+        for model in node.models:
+            mesh = model.mesh
+            parts.append(mesh.positions.astype(np.float64) @ matrix[:3, :3].T + matrix[:3, 3])
+            n = mesh.normals.astype(np.float64) @ np.linalg.inv(matrix[:3, :3])
+            normals.append(n / np.linalg.norm(n, axis=1, keepdims=True))
+    assert got.vertex_count == sum(len(p) for p in parts)
+    assert np.allclose(got.positions, np.concatenate(parts), atol=1e-4)
+    assert np.allclose(got.normals, np.concatenate(normals), atol=1e-5)
