@@ -592,3 +592,21 @@ def test_reading_a_scene_stage_gives_every_model_in_world_space_at_time_zero(wri
     assert got.vertex_count == sum(len(p) for p in parts)
     assert np.allclose(got.positions, np.concatenate(parts), atol=1e-4)
     assert np.allclose(got.normals, np.concatenate(normals), atol=1e-5)
+
+
+@pytest.mark.parametrize("suffix", SUFFIXES)
+def test_every_model_shows_its_source_arrays_exactly(written, suffix):
+    scene, files = written
+    stage = Usd.Stage.Open(str(files[suffix]))
+    for node, model in scene.models():
+        instance = next(c for c in prim_of(stage, node.name).GetChildren() if c.IsInstance())
+        proxy = next(p for p in Usd.PrimRange(instance, Usd.TraverseInstanceProxies())
+                     if p.IsA(UsdGeom.Mesh))
+        geom = UsdGeom.Mesh(proxy)
+        primvars = UsdGeom.PrimvarsAPI(geom)
+        mesh = model.mesh
+        assert np.array_equal(np.asarray(geom.GetPointsAttr().Get()), mesh.positions)
+        assert np.array_equal(np.asarray(geom.GetFaceVertexIndicesAttr().Get()),
+                              mesh.triangles.reshape(-1))
+        assert np.array_equal(np.asarray(primvars.GetPrimvar("normals").Get()), mesh.normals)
+        assert np.array_equal(np.asarray(primvars.GetPrimvar("st").Get()), mesh.uvs)
