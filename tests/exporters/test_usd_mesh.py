@@ -34,13 +34,12 @@ def validation_issues(path: Path) -> list[str]:
 
 
 def teapot() -> Mesh:
-    """The course teapot when meshgen.bezier exists, else a stand-in with its features."""
+    """The course teapot (meshgen.bezier, branch `bezier`) or, until it is merged, a stand-in."""
     try:
-        from meshgen import bezier  # noqa: F401  (branch `bezier`, not merged yet)
-    except ImportError:
-        # stand-in: a lathe-like closed surface with poles where many vertices coincide
+        from meshgen.bezier import teapot as course_teapot
+    except ImportError:  # stand-in: a closed surface with poles where vertices coincide
         return sphere(1.5, 24, 12).replace(name="teapot")
-    return bezier.teapot(tessellation=10)  # pragma: no cover - once bezier is on main
+    return course_teapot(10)
 
 
 PRIMITIVES = {
