@@ -1,4 +1,4 @@
-"""`.3d` write and read of the 1000 x 1000 sphere against np.savetxt / np.loadtxt of the same numbers."""
+"""`.3d` write and read of the 1000 x 1000 sphere against np.savetxt / np.loadtxt of its numbers."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Vectorized decimal text <-> NumPy numbers for the text formats: float32 written shortest, read exact.
+"""Vectorized decimal text <-> NumPy numbers: float32 written in the fewest digits, read exactly.
 
 Writing: each float32 gets the fewest significant digits (1 to 9) that read back, through a
 correctly rounded decimal -> float64 -> float32 conversion, to the identical float32. The
@@ -125,7 +125,7 @@ def _digits_one_by_one(value: np.float32) -> tuple[int, int]:
     """(m, k) for one value outside the fast range (tiny or huge), via Dragon4 or 9 digits."""
     text = np.format_float_scientific(value, unique=True, trim="-")
     if np.float32(float(text)) != value:  # double rounding through float64: keep 9 digits
-        text = "%.8e" % float(value)
+        text = f"{float(value):.8e}"
     mantissa, exponent = text.split("e")
     digits = mantissa.replace(".", "")
     return int(digits), (len(digits) - 1) - int(exponent)

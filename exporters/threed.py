@@ -35,17 +35,18 @@ _SECTIONS = (("positions", 3, "x y z"), ("normals", 3, "x y z"), ("texture coord
 
 def mesh_to_bytes(mesh: Mesh) -> bytes:
     """The `.3d` text of a mesh (normals computed and uvs zero-filled when it has none)."""
-    if mesh.normals is None:
-        mesh = mesh.with_vertex_normals()
-    uvs = mesh.uvs if mesh.uvs is not None else np.zeros((mesh.vertex_count, 2), np.float32)
-    for label, array in (("positions", mesh.positions), ("normals", mesh.normals), ("uvs", uvs)):
-        finite = np.isfinite(array).all(axis=1)
+    for label in ("positions", "normals", "uvs"):
+        array = getattr(mesh, label)
+        finite = np.isfinite(array).all(axis=1) if array is not None else np.ones(1, bool)
         if not finite.all():
             row = int(np.flatnonzero(~finite)[0])
             raise MeshgenError(
                 f"{label}[{row}] is {array[row].tolist()}: a .3d file cannot hold NaN or "
                 "infinity"
             )
+    if mesh.normals is None:
+        mesh = mesh.with_vertex_normals()
+    uvs = mesh.uvs if mesh.uvs is not None else np.zeros((mesh.vertex_count, 2), np.float32)
     count = b"%d\n" % mesh.vertex_count
     return b"".join(
         [
@@ -89,24 +90,24 @@ def parse_threed(data: bytes, file: str | Path | None = None) -> Mesh:
     name = Path(file).stem if file is not None else None
     try:
         arrays = _parse_fast(data)
-    except _NotPlain:
+    except _NotPlainError:
         arrays = _parse_careful(data, file)
     return Mesh(*arrays, name=name)
 
 
-class _NotPlain(Exception):
+class _NotPlainError(Exception):
     """The fast path met something it does not handle; the careful path decides."""
 
 
 def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
     """Files exactly as meshgen writes them (single spaces, LF, no blank lines), in bulk.
 
-    Anything unexpected, including every kind of error, raises _NotPlain, so that the
+    Anything unexpected, including every kind of error, raises _NotPlainError, so that the
     careful path finds and names the line.
     """
     end = data.find(b"\n")
     if end < 0 or not data.isascii():
-        raise _NotPlain
+        raise _NotPlainError
     raw = np.frombuffer(data, dtype=np.uint8)
     # line 1: indices, each followed by a comma (the last comma may be missing)
     line = raw[:end]
@@ -114,46 +115,47 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
     stops = np.append(commas, end) if end and line[-1] != ord(",") else commas
     index, bad, whole = parse_numbers(raw, 0, stops)
     if index.size % 3 or not whole.all():
-        raise _NotPlain
+        raise _NotPlainError
     # the rest: tokens separated by exactly one space or newline
     tail = raw[end + 1 :]
     seps = np.flatnonzero(tail <= ord(" "))  # every whitespace or control byte
     if tail.size and tail[-1] != ord("\n"):
         seps = np.append(seps, tail.size)
     if seps.size == 0 or seps[0] == 0 or (np.diff(seps) == 1).any():
-        raise _NotPlain
+        raise _NotPlainError
     kinds = tail[seps[:-1]]
     newline = np.append(kinds == ord("\n"), True)
     if not ((kinds == ord(" ")) | newline[:-1]).all():
-        raise _NotPlain
+        raise _NotPlainError
     line_ends = np.flatnonzero(newline)  # token index of the last token of each line
     per_line = np.diff(np.concatenate([[-1], line_ends]))
     values, bad, whole = parse_numbers(raw, end + 1, seps + (end + 1))
     if bad.any() or not np.isfinite(values).all():
-        raise _NotPlain
+        raise _NotPlainError
     blocks = []
     line_no, token = 0, 0
     count = None
     for _, width, _ in _SECTIONS:
         if line_no >= per_line.size or per_line[line_no] != 1 or not whole[token]:
-            raise _NotPlain
+            raise _NotPlainError
         n = int(values[token])
         if count is not None and n != count:
-            raise _NotPlain
+            raise _NotPlainError
         count = n
-        if line_no + 1 + n > per_line.size or (per_line[line_no + 1 : line_no + 1 + n] != width).any():
-            raise _NotPlain
+        rows = per_line[line_no + 1 : line_no + 1 + n]
+        if rows.size != n or (rows != width).any():
+            raise _NotPlainError
         blocks.append(values[token + 1 : token + 1 + n * width].reshape(n, width))
         line_no += 1 + n
         token += 1 + n * width
     if line_no != per_line.size:
-        raise _NotPlain
+        raise _NotPlainError
     if index.size and index.max() >= count:
-        raise _NotPlain
+        raise _NotPlainError
     with np.errstate(over="ignore"):
         positions, normals, uvs = (block.astype(np.float32) for block in blocks)
     if not all(np.isfinite(a).all() for a in (positions, normals, uvs)):
-        raise _NotPlain  # a number beyond the float32 range
+        raise _NotPlainError  # a number beyond the float32 range
     return positions, index.astype(np.uint32).reshape(-1, 3), normals, uvs
 
 
@@ -191,9 +193,8 @@ def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ..
     for label, width, shape in _SECTIONS:
         if cursor >= len(numbered):
             last = numbered[-1][0] if numbered else index_no
-            raise _fail(
-                f"file ends before the {label} count (truncated?)", file, last + 1
-            )
+            what = "the vertex count" if count is None else f"the {label} count"
+            raise _fail(f"file ends before {what} (truncated?)", file, last + 1)
         no, text = numbered[cursor]
         tokens = text.split()
         if len(tokens) != 1 or not re.fullmatch(rb"\+?[0-9]+", tokens[0]):

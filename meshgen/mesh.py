@@ -14,8 +14,13 @@ IndexArray = np.ndarray
 
 
 def _frozen(array: np.ndarray) -> np.ndarray:
+    """A read-only view of `array` that cannot be made writeable again.
+
+    numpy lets the owner of the memory turn `writeable` back on; a view of a read-only
+    owner cannot, so the mesh hands out views.
+    """
     array.flags.writeable = False
-    return array
+    return array.view()
 
 
 def _as_float_array(value: Any, name: str, width: int) -> np.ndarray:

@@ -1,0 +1,323 @@
+"""The legacy .3d format: exact layout, bit-identical round trips, one clear error per bad file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import exporters
+from exporters.threed import mesh_to_bytes, parse_threed, read_threed, write_threed
+from meshgen import Mesh, MeshgenError, box, cone, cylinder, plane, sphere, torus
+
+# The seed report's own example file (../shared/seed/phase4-report.pt.md, section
+# "Geração do Ficheiro do tipo 3D", Figura 1): a 2x2 plane seen from both sides.
+# Copied number for number from the report, without its line-number column.
+SEED_TEXT = (
+    b"0,1,2,2,3,0,4,5,6,6,7,4,\n"
+    b"8\n"
+    b"1 0 1\n1 0 -1\n-1 0 -1\n-1 0 1\n-1 0 -1\n1 0 -1\n1 0 1\n-1 0 1\n"
+    b"8\n"
+    b"0 1 0\n0 1 0\n0 1 0\n0 1 0\n0 -1 0\n0 -1 0\n0 -1 0\n0 -1 0\n"
+    b"8\n"
+    b"1 0\n1 1\n0 1\n0 0\n1 1\n0 1\n0 0\n1 0\n"
+)
+SEED_POSITIONS = [[1, 0, 1], [1, 0, -1], [-1, 0, -1], [-1, 0, 1],
+                  [-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1]]
+SEED_NORMALS = [[0, 1, 0]] * 4 + [[0, -1, 0]] * 4
+SEED_UVS = [[1, 0], [1, 1], [0, 1], [0, 0], [1, 1], [0, 1], [0, 0], [1, 0]]
+SEED_TRIANGLES = [[0, 1, 2], [2, 3, 0], [4, 5, 6], [6, 7, 4]]
+
+
+def bits(array: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(array).view(np.uint32)
+
+
+def assert_identical(a: Mesh, b: Mesh) -> None:
+    for name in ("positions", "normals", "uvs"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert x.shape == y.shape, name
+        assert np.array_equal(bits(x), bits(y)), name
+    assert a.triangles.dtype == b.triangles.dtype == np.uint32
+    assert np.array_equal(a.triangles, b.triangles)
+
+
+def error_of(data: bytes) -> MeshgenError:
+    with pytest.raises(MeshgenError) as info:
+        parse_threed(data, file="bad.3d")
+    assert info.value.file == "bad.3d"
+    return info.value
+
+
+def lines(text: bytes) -> list[bytes]:
+    return text.split(b"\n")
+
+
+def join(rows: list[bytes]) -> bytes:
+    return b"\n".join(rows)
+
+
+# -- the seed's example ------------------------------------------------------------------
+
+
+def test_seed_example_reads_to_the_numbers_in_the_report():
+    mesh = parse_threed(SEED_TEXT)
+    assert np.array_equal(mesh.positions, np.array(SEED_POSITIONS, np.float32))
+    assert np.array_equal(mesh.normals, np.array(SEED_NORMALS, np.float32))
+    assert np.array_equal(mesh.uvs, np.array(SEED_UVS, np.float32))
+    assert np.array_equal(mesh.triangles, np.array(SEED_TRIANGLES, np.uint32))
+
+
+def test_seed_example_writes_back_to_the_same_text(tmp_path):
+    source = tmp_path / "plane.3d"
+    source.write_bytes(SEED_TEXT)
+    mesh = read_threed(source)
+    assert mesh_to_bytes(mesh) == SEED_TEXT
+    out = tmp_path / "again.3d"
+    exporters.write_mesh(mesh, out)  # through the registry, by extension
+    assert out.read_bytes() == SEED_TEXT
+
+
+def test_layout_is_the_seeds():
+    mesh = Mesh([[0, 0, 0], [1, 0, 0], [0, 0, -1]], [[0, 1, 2]],
+                normals=[[0, 1, 0]] * 3, uvs=[[0, 0], [1, 0], [0, 1]])
+    text = mesh_to_bytes(mesh)
+    assert text == b"0,1,2,\n3\n0 0 0\n1 0 0\n0 0 -1\n3\n0 1 0\n0 1 0\n0 1 0\n3\n0 0\n1 0\n0 1\n"
+
+
+@pytest.mark.parametrize(
+    "variant",
+    [
+        pytest.param(SEED_TEXT.replace(b"\n", b"\r\n"), id="crlf"),
+        pytest.param(SEED_TEXT.replace(b",\n8", b"\n8", 1), id="no-final-comma"),
+        pytest.param(SEED_TEXT[:-1], id="no-final-newline"),
+        pytest.param(SEED_TEXT.replace(b"\n8\n", b"\n\n8\n\n") + b"\n\n", id="blank-lines"),
+        pytest.param(SEED_TEXT.replace(b" ", b" \t ").replace(b"\n", b"  \n"), id="spaces"),
+        pytest.param(SEED_TEXT.replace(b",", b", "), id="spaces-in-indices"),
+        pytest.param(b"\n\n" + SEED_TEXT, id="leading-blank-lines"),
+    ],
+)
+def test_harmless_variations_are_read(variant):
+    assert_identical(parse_threed(variant), parse_threed(SEED_TEXT))
+
+
+# -- round trips -------------------------------------------------------------------------
+
+PRIMITIVES = {
+    "plane": lambda: plane(2.0, 3, two_sided=True),
+    "box": lambda: box(1.0, 2.0, 3.0, 4),
+    "sphere": lambda: sphere(1.5, 17, 9),
+    "cone": lambda: cone(1.0, 2.0, 11, 4),
+    "cylinder": lambda: cylinder(0.5, 3.0, 13, 3),
+    "cylinder-open": lambda: cylinder(0.5, 3.0, 13, 3, open_ended=True),
+    "torus": lambda: torus(2.0, 0.5, 15, 7),
+}
+
+
+@pytest.mark.parametrize("name", sorted(PRIMITIVES))
+def test_every_primitive_round_trips_bit_identical(tmp_path, name):
+    mesh = PRIMITIVES[name]()
+    path = tmp_path / f"{name}.3d"
+    write_threed(mesh, path)
+    assert_identical(read_threed(path), mesh)
+
+
+finite32 = st.floats(width=32, allow_nan=False, allow_infinity=False, allow_subnormal=True)
+special32 = st.sampled_from(
+    [0.0, -0.0, 1.0, -1.0, 1e-45, -1e-45, 1.1754942e-38, 1.1754944e-38, 3.4028235e38,
+     -3.4028235e38, 1e-4, 9.999999e-5, 1e9, 999999940.0, 0.1, 1 / 3, 16777216.0, 1e16]
+)
+
+
+@st.composite
+def meshes(draw):
+    n = draw(st.integers(1, 40))
+    values = st.one_of(finite32, special32)
+    positions = draw(hnp.arrays(np.float32, (n, 3), elements=values))
+    normals = draw(hnp.arrays(np.float32, (n, 3), elements=values))
+    uvs = draw(hnp.arrays(np.float32, (n, 2), elements=values))
+    m = draw(st.integers(0, 20))
+    triangles = draw(hnp.arrays(np.uint32, (m, 3), elements=st.integers(0, n - 1)))
+    return Mesh(positions, triangles, normals, uvs)
+
+
+@settings(max_examples=40, deadline=None)
+@given(meshes())
+def test_any_float32_values_round_trip_bit_identical(mesh):
+    assert_identical(parse_threed(mesh_to_bytes(mesh)), mesh)
+
+
+@settings(max_examples=30, deadline=None)
+@given(hnp.arrays(np.float32, st.integers(1, 60), elements=st.one_of(finite32, special32)))
+def test_numbers_are_written_no_longer_than_the_shortest_repr(values):
+    mesh = Mesh(np.repeat(values[:, None], 3, axis=1), np.zeros((0, 3), np.uint32))
+    block = mesh_to_bytes(mesh).split(b"\n")[2 : 2 + len(values)]
+    for value, row in zip(values, block):
+        token = row.split()[0].decode()
+        assert np.float32(float(token)) == value or (value == 0 and float(token) == 0)
+        # numpy's Dragon4 gives the shortest digits that identify the float32
+        reference = np.format_float_scientific(value, unique=True, trim="-")
+        if np.float32(float(reference)) == value:  # (it could in theory need a 2nd rounding)
+            assert significant_digits(token) <= significant_digits(reference), (token, reference)
+
+
+def significant_digits(text: str) -> int:
+    mantissa = text.lower().split("e")[0].lstrip("+-").replace(".", "")
+    return max(len(mantissa.strip("0")), 1)
+
+
+def test_large_round_trip_through_the_bulk_path():
+    mesh = sphere(1.0, 300, 200)
+    text = mesh_to_bytes(mesh)
+    assert_identical(parse_threed(text), mesh)
+    # the careful path (taken for any non-canonical file) gives the same arrays
+    assert_identical(parse_threed(text.replace(b"\n", b"\r\n")), mesh)
+
+
+def test_mesh_without_normals_gets_vertex_normals_and_zero_uvs():
+    flat = Mesh([[0, 0, 0], [1, 0, 0], [1, 0, -1], [0, 0, -1]], [[0, 1, 2], [0, 2, 3]])
+    back = parse_threed(mesh_to_bytes(flat))
+    assert np.array_equal(back.normals, np.tile(np.float32([0, 1, 0]), (4, 1)))
+    assert np.array_equal(back.uvs, np.zeros((4, 2), np.float32))
+
+
+# -- malformed files: each refused with the line ------------------------------------------
+
+SEED = lines(SEED_TEXT)  # SEED[i] is line i+1; line 2 = position count, 11 normals, 20 uvs
+
+
+def without(line_no: int) -> bytes:
+    return join(SEED[: line_no - 1] + SEED[line_no:])
+
+
+def replaced(line_no: int, text: bytes) -> bytes:
+    rows = list(SEED)
+    rows[line_no - 1] = text
+    return join(rows)
+
+
+@pytest.mark.parametrize(
+    "data, line, words",
+    [
+        # a position missing: the normal count on line 10 lands where a position belongs
+        pytest.param(without(10), 10, ["expected 3 numbers", "line 2"], id="count-too-big"),
+        # a count smaller than the lines that follow
+        pytest.param(replaced(2, b"7"), 10, ["expected the normals count", "line 2"],
+                     id="count-too-small"),
+        pytest.param(replaced(11, b"7"), 11, ["normals count 7", "8"], id="counts-differ"),
+        pytest.param(replaced(1, b"0,1,2,2,3,0,4,5,6,6,7,8,"), 1, ["index 8", "8 vertices"],
+                     id="index-out-of-range"),
+        pytest.param(replaced(1, b"0,1,2,2,3,-1,"), 1, ["'-1'"], id="negative-index"),
+        pytest.param(replaced(1, b"0,1,2,2,3,"), 1, ["multiple of 3"], id="index-count"),
+        pytest.param(replaced(1, b"0,1,2,2,x,0,"), 1, ["'x'"], id="index-not-a-number"),
+        pytest.param(replaced(1, b"0,1,2,,3,0,1,"), 1, ["empty"], id="index-empty"),
+        pytest.param(replaced(5, b"-1 0 zero"), 5, ["not a number", "'zero'"],
+                     id="not-a-number"),
+        pytest.param(replaced(5, b"-1 0 1.0.0"), 5, ["not a number"], id="two-points"),
+        pytest.param(replaced(13, b"0 nan 0"), 13, ["NaN"], id="nan"),
+        pytest.param(replaced(23, b"-inf 1"), 23, ["infinity"], id="infinity"),
+        pytest.param(replaced(4, b"1 0 1e39"), 4, ["float32"], id="float32-overflow"),
+        pytest.param(replaced(22, b"1"), 22, ["expected 2 numbers", "found 1"],
+                     id="short-line"),
+        pytest.param(replaced(7, b"1 0 -1 0"), 7, ["expected 3 numbers", "found 4"],
+                     id="long-line"),
+        pytest.param(replaced(2, b"eight"), 2, ["expected the vertex count"], id="bad-count"),
+        pytest.param(SEED_TEXT + b"1 0\n", 29, ["unexpected data"], id="trailing-data"),
+    ],
+)
+def test_malformed_file_names_the_line(data, line, words):
+    error = error_of(data)
+    assert error.line == line, str(error)
+    for word in words:
+        assert word in str(error), str(error)
+    assert f"bad.3d:{line}" in str(error)
+
+
+@pytest.mark.parametrize("data", [b"", b"\n", b"  \r\n\t\n"])
+def test_empty_file_is_refused_on_line_1(data):
+    error = error_of(data)
+    assert error.line == 1 and "empty" in str(error)
+
+
+@pytest.mark.parametrize(
+    "cut, line, words",
+    [
+        (14, 15, ["truncated", "3 of the 8 normals", "line 11"]),  # ends after 3 normals
+        (1, 2, ["truncated", "vertex count"]),  # only the indices
+        (10, 11, ["truncated", "normals count"]),  # ends after the positions
+        (19, 20, ["truncated", "texture coordinates count"]),
+    ],
+)
+def test_truncated_file_names_where_it_ends(cut, line, words):
+    error = error_of(join(SEED[:cut]) + b"\n")
+    assert error.line == line, str(error)
+    for word in words:
+        assert word in str(error), str(error)
+
+
+def test_truncated_in_the_middle_of_a_line():
+    data = join(SEED[:16]) + b"\n0 -"  # line 17, the sixth normal, cut after "0 -"
+    error = error_of(data)
+    assert error.line == 17 and "found 2" in str(error)
+
+
+@pytest.mark.parametrize(
+    "data, line",
+    [
+        (bytes(range(256)) * 4, 1),
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 1),
+        (join(SEED[:4] + [b"1 0 \x00\x01"] + SEED[5:]), 5),
+        (join(SEED[:8] + ["1 0 1é".encode()] + SEED[9:]), 9),
+    ],
+)
+def test_binary_garbage_is_refused_with_its_line(data, line):
+    error = error_of(data)
+    assert error.line == line and "binary" in str(error)
+
+
+# -- safe writes ---------------------------------------------------------------------------
+
+
+def leftovers(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir() if p.name.endswith(".tmp"))
+
+
+def test_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    target = tmp_path / "mesh.3d"
+    target.write_bytes(SEED_TEXT)
+
+    def broken_fsync(fd):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("meshgen.fileio.os.fsync", broken_fsync)  # after the data is written
+    with pytest.raises(OSError):
+        write_threed(sphere(1.0, 16, 8), target)
+    assert target.read_bytes() == SEED_TEXT
+    assert leftovers(tmp_path) == []
+
+
+def test_non_finite_values_are_refused_and_leave_the_old_file(tmp_path):
+    target = tmp_path / "mesh.3d"
+    target.write_bytes(SEED_TEXT)
+    positions = np.zeros((3, 3), np.float32)
+    positions[1, 2] = np.nan
+    mesh = Mesh(positions, [[0, 1, 2]], finite=False)
+    with pytest.raises(MeshgenError) as info:
+        write_threed(mesh, target)
+    assert "NaN" in str(info.value) and "positions[1]" in str(info.value)
+    assert str(target) in str(info.value)
+    assert target.read_bytes() == SEED_TEXT
+    assert leftovers(tmp_path) == []
+
+
+def test_written_file_replaces_the_old_one(tmp_path):
+    target = tmp_path / "mesh.3d"
+    target.write_bytes(b"old")
+    mesh = cone(1.0, 1.0, 5, 1)
+    write_threed(mesh, target)
+    assert_identical(read_threed(target), mesh)
+    assert leftovers(tmp_path) == []
