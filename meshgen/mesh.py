@@ -23,9 +23,11 @@ def _frozen(array: np.ndarray) -> np.ndarray:
     return array.view()
 
 
-def _as_float_array(value: Any, name: str, width: int) -> np.ndarray:
+def _as_float_array(value: Any, name: str, width: int, owned: bool = False) -> np.ndarray:
+    # `owned`: the caller made the array for this mesh and hands it over, so an array that
+    # already has the right dtype is kept instead of copied (the generators' fast path)
     try:
-        array = np.array(value, dtype=np.float32, copy=True)
+        array = np.array(value, dtype=np.float32, copy=None if owned else True)
     except (TypeError, ValueError) as exc:
         raise MeshgenError(f"{name} must be numbers: {exc}") from None
     if array.size == 0:
@@ -36,6 +38,11 @@ def _as_float_array(value: Any, name: str, width: int) -> np.ndarray:
 
 
 def _first_nonfinite(array: np.ndarray) -> int | None:
+    with np.errstate(over="ignore", invalid="ignore"):
+        if np.isfinite(np.add.reduce(array, axis=None)):  # all finite: one pass, no temp
+            return None
+    if np.isfinite(array).all():  # the sum overflowed, the values are fine
+        return None
     bad = ~np.isfinite(array).all(axis=1)
     if bad.any():
         return int(np.flatnonzero(bad)[0])
@@ -66,7 +73,9 @@ class Mesh:
     counter-clockwise seen from outside. Checked once here, read-only afterwards.
 
     With ``finite=True`` (the default) non-finite values are refused; importers of foreign
-    files pass ``finite=False`` so that validation can report them instead.
+    files pass ``finite=False`` so that validation can report them instead. Arrays are
+    copied, except that code which builds fresh arrays for a mesh (the generators, the
+    readers) may pass ``_owned=True`` to hand them over without a second copy.
     """
 
     __slots__ = ("_positions", "_normals", "_uvs", "_triangles", "name", "_welded_cache")
@@ -80,11 +89,13 @@ class Mesh:
         *,
         name: str | None = None,
         finite: bool = True,
+        _owned: bool = False,
     ) -> None:
-        pos = _as_float_array(positions, "positions", 3)
+        owned = _owned is True
+        pos = _as_float_array(positions, "positions", 3, owned)
         count = pos.shape[0]
-        nrm = None if normals is None else _as_float_array(normals, "normals", 3)
-        tex = None if uvs is None else _as_float_array(uvs, "uvs", 2)
+        nrm = None if normals is None else _as_float_array(normals, "normals", 3, owned)
+        tex = None if uvs is None else _as_float_array(uvs, "uvs", 2, owned)
         for label, array in (("normals", nrm), ("uvs", tex)):
             if array is not None and array.shape[0] != count:
                 raise MeshgenError(
@@ -103,13 +114,14 @@ class Mesh:
             else:
                 raise MeshgenError(f"triangle indices must be integers, got {tri.dtype}")
         if tri.size:
-            low, high = int(tri.min()), int(tri.max())
+            low = 0 if tri.dtype.kind == "u" else int(tri.min())
+            high = int(tri.max())
             if low < 0 or high >= count:
                 bad = low if low < 0 else high
                 raise MeshgenError(
                     f"triangle index {bad} out of range for {count} vertices"
                 )
-        tri = np.array(tri, dtype=np.uint32, copy=True)
+        tri = np.array(tri, dtype=np.uint32, copy=None if owned else True)
         if finite:
             for label, array in (("positions", pos), ("normals", nrm), ("uvs", tex)):
                 if array is None:

@@ -45,23 +45,26 @@ def budget(vertices: int, max_vertices: int | None) -> None:
         )
 
 
-def grid_triangles(rows: int, cols: int, offset: int = 0) -> np.ndarray:
+def grid_triangles(
+    rows: int, cols: int, offset: int = 0, out: np.ndarray | None = None
+) -> np.ndarray:
     """Triangles of a (rows+1) x (cols+1) vertex grid stored row by row.
 
     Column index grows to the surface's right, row index grows up (both seen from
     the front), so each quad (r, c) .. (r+1, c+1) gives two counter-clockwise triangles.
-    Returns (2*rows*cols, 3) int64.
+    Returns (2*rows*cols, 3) uint32 (int64 if the indices would not fit), written into
+    `out` when given.
     """
     stride = cols + 1
-    r, c = np.meshgrid(np.arange(rows), np.arange(cols), indexing="ij")
-    a = (r * stride + c).reshape(-1) + offset
-    b = a + 1
-    d = a + stride
-    e = d + 1
-    tri = np.empty((a.size, 2, 3), dtype=np.int64)
-    tri[:, 0] = np.stack([a, b, e], axis=1)
-    tri[:, 1] = np.stack([a, e, d], axis=1)
-    return tri.reshape(-1, 3)
+    dtype = np.uint32 if offset + (rows + 1) * stride <= 2**32 else np.int64
+    corner = np.arange(rows, dtype=dtype)[:, None] * dtype(stride) + np.arange(cols, dtype=dtype)
+    corner += dtype(offset)
+    tri = np.empty((2 * rows * cols, 3), dtype=dtype) if out is None else out
+    quads = tri.reshape(rows, cols, 6)
+    # quad (a, a+1, a+stride+1, a+stride) -> triangles (a, a+1, e) and (a, e, a+stride)
+    for k, step in enumerate((0, 1, stride + 1, 0, stride + 1, stride)):
+        np.add(corner, dtype(step), out=quads[:, :, k])
+    return tri
 
 
 def slice_angles(slices: int) -> np.ndarray:

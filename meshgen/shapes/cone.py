@@ -89,10 +89,12 @@ def cone(
     band = _grid.grid_triangles(stacks - 1, slices, offset=side_start)
     tip = np.stack([last_ring + j, last_ring + j + 1, apex_start + j], axis=1)
 
+    f32, u32 = np.float32, np.uint32
     return Mesh(
-        np.concatenate([base[0], side.reshape(-1, 3), apex]),
-        np.concatenate([base[3], band, tip]),
-        np.concatenate([base[1], ring_normals.reshape(-1, 3), apex_normals]),
-        np.concatenate([base[2], ring_uv.reshape(-1, 2), apex_uv]),
+        np.concatenate([base[0], side.reshape(-1, 3), apex], dtype=f32),
+        np.concatenate([base[3], band, tip], dtype=u32, casting="unsafe"),
+        np.concatenate([base[1], ring_normals.reshape(-1, 3), apex_normals], dtype=f32),
+        np.concatenate([base[2], ring_uv.reshape(-1, 2), apex_uv], dtype=f32),
         name="cone",
+        _owned=True,
     )

@@ -56,10 +56,13 @@ def cylinder(
         parts.append(disc(height / 2, radius, slices, facing_up=True))
         parts.append(disc(-height / 2, radius, slices, facing_up=False))
     offsets = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
+    f32 = np.float32
     return Mesh(
-        np.concatenate([p[0] for p in parts]),
-        np.concatenate([p[3] + off for p, off in zip(parts, offsets)]),
-        np.concatenate([p[1] for p in parts]),
-        np.concatenate([p[2] for p in parts]),
+        np.concatenate([p[0] for p in parts], dtype=f32),
+        np.concatenate([p[3] + off for p, off in zip(parts, offsets)], dtype=np.uint32,
+                       casting="unsafe"),
+        np.concatenate([p[1] for p in parts], dtype=f32),
+        np.concatenate([p[2] for p in parts], dtype=f32),
         name="cylinder",
+        _owned=True,
     )

@@ -68,10 +68,13 @@ def _join(
 ) -> Mesh:
     """One mesh from several (positions, normals, uvs, triangles) pieces."""
     offsets = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
+    f32 = np.float32
     return Mesh(
-        np.concatenate([p[0] for p in parts]),
-        np.concatenate([p[3] + off for p, off in zip(parts, offsets)]),
-        np.concatenate([p[1] for p in parts]),
-        np.concatenate([p[2] for p in parts]),
+        np.concatenate([p[0] for p in parts], dtype=f32),
+        np.concatenate([p[3] + off for p, off in zip(parts, offsets)], dtype=np.uint32,
+                       casting="unsafe"),
+        np.concatenate([p[1] for p in parts], dtype=f32),
+        np.concatenate([p[2] for p in parts], dtype=f32),
         name=name,
+        _owned=True,
     )

@@ -23,35 +23,42 @@ def sphere(
     slices = _grid.count("slices", slices, 3)
     stacks = _grid.count("stacks", stacks, 2)
     rings = stacks - 1
-    _grid.budget(2 * slices + rings * (slices + 1), max_vertices)
+    cols = slices + 1
+    count = 2 * slices + rings * cols
+    _grid.budget(count, max_vertices)
 
+    # the trigonometry is done once per column and once per ring, in float64; the grids
+    # are outer products written straight into the float32 arrays of the mesh
     theta = _grid.slice_angles(slices)
+    sin_t, cos_t = np.sin(theta), np.cos(theta)
+    sin_t[slices], cos_t[slices] = sin_t[0], cos_t[0]  # the seam: identical points
     phi = -np.pi / 2 + np.pi * np.arange(1, stacks) / stacks  # latitudes of inner rings
-    cos_phi, sin_phi = np.cos(phi)[:, None], np.sin(phi)[:, None]
-    unit = np.empty((rings, slices + 1, 3))
-    unit[..., 0] = cos_phi * np.sin(theta)
-    unit[..., 1] = sin_phi
-    unit[..., 2] = cos_phi * np.cos(theta)
-    _grid.close_seam(unit, slices)
-    ring_uv = np.empty((rings, slices + 1, 2))
-    ring_uv[..., 0] = theta / (2 * np.pi)
-    ring_uv[..., 1] = (np.arange(1, stacks) / stacks)[:, None]
+    cos_p, sin_p = np.cos(phi)[:, None], np.sin(phi)[:, None]
 
+    positions = np.empty((count, 3), dtype=np.float32)
+    normals = np.empty((count, 3), dtype=np.float32)
+    uvs = np.empty((count, 2), dtype=np.float32)
+    ring = slice(slices, slices + rings * cols)
+    for out, scale in ((normals, 1.0), (positions, radius)):
+        grid = out[ring].reshape(rings, cols, 3)
+        np.multiply(cos_p * scale, sin_t, out=grid[..., 0], casting="same_kind")
+        grid[..., 1] = sin_p * scale
+        np.multiply(cos_p * scale, cos_t, out=grid[..., 2], casting="same_kind")
+        out[:slices] = (0.0, -scale, 0.0)
+        out[ring.stop :] = (0.0, scale, 0.0)
+    grid_uv = uvs[ring].reshape(rings, cols, 2)
+    grid_uv[..., 0] = theta / (2 * np.pi)
+    grid_uv[..., 1] = (np.arange(1, stacks) / stacks)[:, None]
     centres = (np.arange(slices) + 0.5) / slices
-    bottom_uv = np.stack([centres, np.zeros(slices)], axis=1)
-    top_uv = np.stack([centres, np.ones(slices)], axis=1)
-    bottom = np.tile([0.0, -1.0, 0.0], (slices, 1))
-    top = np.tile([0.0, 1.0, 0.0], (slices, 1))
-
-    normals = np.concatenate([bottom, unit.reshape(-1, 3), top])
-    uvs = np.concatenate([bottom_uv, ring_uv.reshape(-1, 2), top_uv])
+    uvs[:slices, 0], uvs[:slices, 1] = centres, 0.0
+    uvs[ring.stop :, 0], uvs[ring.stop :, 1] = centres, 1.0
 
     first_ring = slices
-    last_ring = slices + (rings - 1) * (slices + 1)
-    top_start = slices + rings * (slices + 1)
-    j = np.arange(slices)
-    bottom_tris = np.stack([j, first_ring + j + 1, first_ring + j], axis=1)
-    top_tris = np.stack([last_ring + j, last_ring + j + 1, top_start + j], axis=1)
-    band_tris = _grid.grid_triangles(rings - 1, slices, offset=first_ring)
-    triangles = np.concatenate([bottom_tris, band_tris, top_tris])
-    return Mesh(radius * normals, triangles, normals, uvs, name="sphere")
+    last_ring = slices + (rings - 1) * cols
+    top_start = ring.stop
+    j = np.arange(slices, dtype=np.uint32)
+    triangles = np.empty((2 * slices * rings, 3), dtype=np.uint32)
+    triangles[:slices] = np.stack([j, first_ring + j + 1, first_ring + j], axis=1)
+    _grid.grid_triangles(rings - 1, slices, offset=first_ring, out=triangles[slices:-slices])
+    triangles[-slices:] = np.stack([last_ring + j, last_ring + j + 1, top_start + j], axis=1)
+    return Mesh(positions, triangles, normals, uvs, name="sphere", _owned=True)

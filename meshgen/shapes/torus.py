@@ -35,27 +35,31 @@ def torus(
     stacks = _grid.count("stacks", stacks, 3)
     _grid.budget((slices + 1) * (stacks + 1), max_vertices)
 
-    theta = _grid.slice_angles(slices)[None, :]  # columns: around Y
-    phi = _grid.slice_angles(stacks)[:, None]  # rows: around the tube
-    normals = np.empty((stacks + 1, slices + 1, 3))
-    normals[..., 0] = np.cos(phi) * np.sin(theta)
-    normals[..., 1] = np.sin(phi)
-    normals[..., 2] = np.cos(phi) * np.cos(theta)
-    normals[:, slices] = normals[:, 0]
-    normals[stacks] = normals[0]
-    ring = np.empty_like(normals)
-    ring[..., 0] = np.sin(theta)
-    ring[..., 1] = 0.0
-    ring[..., 2] = np.cos(theta)
-    ring[:, slices] = ring[:, 0]
-    positions = major * ring + minor * normals
-    uvs = np.empty((stacks + 1, slices + 1, 2))
-    uvs[..., 0] = theta / (2 * np.pi)
-    uvs[..., 1] = phi / (2 * np.pi)
+    # trigonometry once per column and per row (float64), seams copied so they are
+    # identical; the grids are outer products written straight into float32
+    theta = _grid.slice_angles(slices)
+    phi = _grid.slice_angles(stacks)
+    sin_t, cos_t = np.sin(theta), np.cos(theta)
+    sin_t[slices], cos_t[slices] = sin_t[0], cos_t[0]
+    sin_p, cos_p = np.sin(phi)[:, None], np.cos(phi)[:, None]
+    sin_p[stacks], cos_p[stacks] = sin_p[0], cos_p[0]
+    shape = (stacks + 1, slices + 1)
+    count = shape[0] * shape[1]
+    normals = np.empty((count, 3), dtype=np.float32)
+    positions = np.empty((count, 3), dtype=np.float32)
+    uvs = np.empty((count, 2), dtype=np.float32)
+    n = normals.reshape(*shape, 3)
+    p = positions.reshape(*shape, 3)
+    np.multiply(cos_p, sin_t, out=n[..., 0], casting="same_kind")
+    n[..., 1] = sin_p
+    np.multiply(cos_p, cos_t, out=n[..., 2], casting="same_kind")
+    tube = major + minor * cos_p  # distance from the Y axis, per row
+    np.multiply(tube, sin_t, out=p[..., 0], casting="same_kind")
+    p[..., 1] = minor * sin_p
+    np.multiply(tube, cos_t, out=p[..., 2], casting="same_kind")
+    t = uvs.reshape(*shape, 2)
+    t[..., 0] = theta / (2 * np.pi)
+    t[..., 1] = phi[:, None] / (2 * np.pi)
     return Mesh(
-        positions.reshape(-1, 3),
-        _grid.grid_triangles(stacks, slices),
-        normals.reshape(-1, 3),
-        uvs.reshape(-1, 2),
-        name="torus",
+        positions, _grid.grid_triangles(stacks, slices), normals, uvs, name="torus", _owned=True
     )
