@@ -1,4 +1,4 @@
-"""The primitive generators at about a million vertices against trimesh.creation and the memory floor.
+"""The primitive generators at about a million vertices vs trimesh.creation and the memory floor.
 
 Baselines, timed in the same run: trimesh.creation's equivalent plus the vertex normals it
 does not make (trimesh has no stacks for cones and cylinders and no subdivided box, so
