@@ -1,5 +1,6 @@
 """meshgen: the indexed `Mesh` type and the generators that make one."""
 
+from meshgen.bezier import bezier_patch_mesh, read_patch, teapot, tessellate
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh, WeldedTopology, vertex_normals
 from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
@@ -11,11 +12,15 @@ __all__ = [
     "MeshgenError",
     "ParameterError",
     "WeldedTopology",
+    "bezier_patch_mesh",
     "box",
     "cone",
     "cylinder",
     "plane",
+    "read_patch",
     "sphere",
+    "teapot",
+    "tessellate",
     "torus",
     "vertex_normals",
 ]
