@@ -18,6 +18,7 @@ from meshgen.errors import MeshgenError, ParameterError
 COMMANDS = [
     "meshgen.cli.generate",
     "meshgen.cli.info",
+    "meshgen.cli.patch",
 ]
 
 
