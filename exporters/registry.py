@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from meshgen.errors import MeshgenError
+from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh
 
 MeshReader = Callable[[Path], Mesh]
@@ -60,13 +60,13 @@ def format_for(path: str | Path, name: str | None = None) -> Format:
         key = name.lower().lstrip(".")
         fmt = _BY_NAME.get(key) or _BY_EXTENSION.get("." + key)
         if fmt is None:
-            raise MeshgenError(f"unknown format {name!r}; known: {', '.join(_BY_NAME)}")
+            raise ParameterError(f"unknown format {name!r}; known: {', '.join(_BY_NAME)}")
         return fmt
     ext = _suffix(Path(path))
     fmt = _BY_EXTENSION.get(ext)
     if fmt is None:
         known = ", ".join(sorted(_BY_EXTENSION))
-        raise MeshgenError(
+        raise ParameterError(
             f"no format for extension {ext or '(none)'!r}; known extensions: {known}",
             file=path,
         )
@@ -91,3 +91,12 @@ def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:
     if fmt.write_mesh is None:
         raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=path)
     fmt.write_mesh(mesh, path)
+
+
+def write_scene(scene: Any, path: str | Path, format: str | None = None) -> None:
+    """Write a whole scene with the format chosen by extension (or by `format`)."""
+    path = Path(path)
+    fmt = format_for(path, format)
+    if fmt.write_scene is None:
+        raise MeshgenError(f"meshgen cannot write scenes as {fmt.name}", file=path)
+    fmt.write_scene(scene, path)

@@ -3,7 +3,7 @@
 from meshgen.bezier import bezier_patch_mesh, read_patch, teapot, tessellate
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh, WeldedTopology, vertex_normals
-from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
+from meshgen.shapes import box, cone, cube, cylinder, plane, sphere, torus
 
 __version__ = "0.1.0"
 
@@ -15,6 +15,7 @@ __all__ = [
     "bezier_patch_mesh",
     "box",
     "cone",
+    "cube",
     "cylinder",
     "plane",
     "read_patch",

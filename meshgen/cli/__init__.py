@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -18,6 +19,7 @@ from meshgen.errors import MeshgenError, ParameterError
 COMMANDS = [
     "meshgen.cli.generate",
     "meshgen.cli.info",
+    "meshgen.cli.convert",
     "meshgen.cli.patch",
 ]
 
@@ -48,7 +50,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 ok, 1 failure, 2 usage error)."""
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:
+            # commands with a list of positional values (the course's `sphere 1 10 10 OUT`)
+            # take positionals that came after an option too
+            if getattr(args, "values", None) is not None and not any(
+                e.startswith("-") for e in extra
+            ):
+                args.values = [*args.values, *extra]
+            else:
+                parser.error(f"unrecognized arguments: {' '.join(extra)}")
         if not getattr(args, "func", None):
             parser.print_help(sys.stderr)
             return 2
@@ -67,4 +78,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except OSError as exc:
         print(f"meshgen: error: {exc}", file=sys.stderr)
+        return 1
+    except Exception as exc:  # a bug of ours: still one line, the traceback on request
+        if os.environ.get("MESHGEN_DEBUG"):
+            raise
+        print(
+            f"meshgen: internal error: {type(exc).__name__}: {exc} "
+            "(set MESHGEN_DEBUG=1 for the traceback, and please report it)",
+            file=sys.stderr,
+        )
         return 1
