@@ -20,7 +20,6 @@ COMMANDS = [
     "meshgen.cli.generate",
     "meshgen.cli.info",
     "meshgen.cli.convert",
-    "meshgen.cli.patch",
 ]
 
 
