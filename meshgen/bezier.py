@@ -104,8 +104,9 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
         )
     patch_count = _count(fields, "patch count", name, count_line)
 
-    patches = np.empty((patch_count, 16), dtype=np.int64)
-    patch_lines = np.empty(patch_count, dtype=np.int64)
+    # rows are collected as lines arrive: a huge count in a short file must not allocate
+    patch_rows: list[list[int]] = []
+    patch_lines: list[int] = []
     for k in range(patch_count):
         number, fields = next_line(f"patch {k + 1} of {patch_count} (line {count_line} says "
                                    f"{patch_count})")
@@ -124,8 +125,8 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
                 raise MeshgenError(
                     f"patch {k + 1}: index {field!r} is not a whole number", file=name, line=number
                 )
-        patches[k] = [int(f) for f in fields]
-        patch_lines[k] = number
+        patch_rows.append([int(f) for f in fields])
+        patch_lines.append(number)
 
     point_count_line, fields = next_line(f"the control point count after the {patch_count} patches")
     if len(fields) == 16:
@@ -137,7 +138,7 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
         )
     point_count = _count(fields, "control point count", name, point_count_line)
 
-    points = np.empty((point_count, 3), dtype=np.float64)
+    point_rows: list[list[float]] = []
     for k in range(point_count):
         number, fields = next_line(
             f"control point {k + 1} of {point_count} (line {point_count_line} says {point_count})"
@@ -151,17 +152,18 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
         for axis, field in enumerate(fields):
             if not _FLOAT.fullmatch(field):
                 try:
-                    value = float(field)
+                    finite = np.isfinite(float(field))
                 except ValueError:
-                    value = None
-                problem = "is not a number" if value is None else "is not finite"
+                    finite = True
+                problem = "is not a number" if finite else "is not finite"
                 raise MeshgenError(
                     f"control point {k + 1}: {'xyz'[axis]} = {field!r} {problem}",
                     file=name,
                     line=number,
                 )
-            points[k, axis] = float(field)
-        if not np.isfinite(points[k]).all():
+        row = [float(f) for f in fields]
+        point_rows.append(row)
+        if not np.isfinite(row).all():
             raise MeshgenError(
                 f"control point {k + 1}: {', '.join(fields)} is not finite (out of range)",
                 file=name,
@@ -176,6 +178,8 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
             line=number,
         )
 
+    patches = np.array(patch_rows, dtype=np.int64).reshape(-1, 16)
+    points = np.array(point_rows, dtype=np.float64).reshape(-1, 3)
     bad = (patches < 0) | (patches >= point_count)
     if bad.any():
         k, j = np.argwhere(bad)[0]
@@ -183,7 +187,7 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
             f"patch {k + 1}: index {patches[k, j]} is out of range for {point_count} control "
             f"points (0..{point_count - 1})",
             file=name,
-            line=int(patch_lines[k]),
+            line=patch_lines[k],
         )
     return PatchSet(patches, points)
 

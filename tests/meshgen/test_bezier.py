@@ -167,6 +167,10 @@ def edited(line: int, text: str | None) -> str:
         (edited(8, "0, inf, 0"), 8, "'inf' is not finite"),
         (edited(9, "0, 0, 1e999"), 9, "not finite"),
         (edited(10, "0, zero, 0"), 10, "'zero' is not a number"),
+        (edited(10, "0, 1_0, 0"), 10, "'1_0' is not a number"),
+        (edited(10, "0, -Infinity, 0"), 10, "'-Infinity' is not finite"),
+        (edited(1, "999999999999"), 3, "count 999999999999 on line 1 may be too large"),
+        (edited(3, "999999999999"), 19, "control point 17 of 999999999999"),  # no allocation
         (edited(1, "0"), 1, "at least 1"),
         (edited(1, "many"), 1, "patch count"),
         (edited(3, "x"), 3, "control point count"),
