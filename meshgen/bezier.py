@@ -217,6 +217,10 @@ def _checked(patches: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
     if not np.isfinite(pts).all():
         row = int(np.flatnonzero(~np.isfinite(pts).all(axis=1))[0])
         raise MeshgenError(f"control point {row} is not finite: {pts[row].tolist()}")
+    too_big = np.abs(pts) > np.finfo(np.float32).max
+    if too_big.any():
+        row = int(np.flatnonzero(too_big.any(axis=1))[0])
+        raise MeshgenError(f"control point {row} does not fit in float32: {pts[row].tolist()}")
     idx = np.asarray(patches)
     if idx.ndim == 1 and idx.size == 16:
         idx = idx.reshape(1, 16)
@@ -493,7 +497,8 @@ def tessellate(
     if len(triangles) == 0:
         raise MeshgenError("every patch collapses to a point: the surface has no triangles")
 
-    # stitch: only border samples can share position and texture coordinates
+    # stitch: patches meet along their borders, and inside a patch no two samples share
+    # texture coordinates, so only border samples are candidates
     ring = np.zeros((side, side), dtype=bool)
     ring[[0, -1], :] = ring[:, [0, -1]] = True
     candidates = (np.arange(len(idx))[:, None] * per_patch + np.flatnonzero(ring)).reshape(-1)

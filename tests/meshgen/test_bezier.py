@@ -539,6 +539,9 @@ def test_bad_arrays_are_refused():
     bad[7, 1] = np.nan
     with pytest.raises(MeshgenError, match="control point 7"):
         tessellate(patches, bad, 2)
+    bad[7, 1] = 1e39  # finite in float64, but not in the mesh's float32
+    with pytest.raises(MeshgenError, match="control point 7 does not fit in float32"):
+        tessellate(patches, bad, 2)
 
 
 def test_patch_mesh_from_args_reads_the_course_argument_list(tmp_path):
