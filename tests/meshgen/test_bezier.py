@@ -295,7 +295,7 @@ def test_bounds_match_the_control_hull():
     corner_box = np.stack([corners.min(axis=0), corners.max(axis=0)])
     t = np.linspace(0.0, 1.0, 401)  # includes every k/10
     basis = bernstein(t)
-    dense = np.einsum("ai,pijd,bj->pabd", basis, grids, basis).reshape(-1, 3)
+    dense = np.einsum("ai,pijd,bj->pabd", basis, grids, basis, optimize=True).reshape(-1, 3)
     surface = np.stack([dense.min(axis=0), dense.max(axis=0)])
     eps = 1e-6
     for level in (1, 10):
