@@ -15,7 +15,7 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdValidation, Vt
 
 import exporters
 from exporters import usd
-from meshgen import Mesh, MeshgenError, box, cone, cylinder, plane, sphere, torus
+from meshgen import Mesh, MeshgenError, box, cone, cylinder, plane, sphere, teapot, torus
 
 SUFFIXES = (".usda", ".usdc", ".usdz")
 
@@ -33,15 +33,6 @@ def validation_issues(path: Path) -> list[str]:
     ]
 
 
-def teapot() -> Mesh:
-    """The course teapot (meshgen.bezier, branch `bezier`) or, until it is merged, a stand-in."""
-    try:
-        from meshgen.bezier import teapot as course_teapot
-    except ImportError:  # stand-in: a closed surface with poles where vertices coincide
-        return sphere(1.5, 24, 12).replace(name="teapot")
-    return course_teapot(10)
-
-
 PRIMITIVES = {
     "plane": lambda: plane(2.0, 3),
     "box": lambda: box(1.0, 2.0, 3.0, 2),
@@ -49,7 +40,7 @@ PRIMITIVES = {
     "cone": lambda: cone(1.0, 2.0, 10, 3),
     "cylinder": lambda: cylinder(1.0, 2.0, 10, 2),
     "torus": lambda: torus(2.0, 0.5, 12, 8),
-    "teapot": teapot,
+    "teapot": lambda: teapot(10),
 }
 
 
