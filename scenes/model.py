@@ -177,11 +177,26 @@ class Scene:
     def world_matrix_of(self, node: Node, t: float = 0.0, state: FrameState | None = None) -> (
         np.ndarray
     ):
-        """World 4x4 of one node at time t."""
-        for candidate, matrix in zip(self.nodes(), self.world_matrices(t, state)):
-            if candidate is node:
-                return matrix
-        raise MeshgenError(f"node {node.name!r} is not in this scene")
+        """World 4x4 of one node at time t (only its chain from the root is evaluated)."""
+        chain = self._chain(self.root, node)
+        if chain is None:
+            raise MeshgenError(f"node {node.name!r} is not in this scene")
+        state = FrameState() if state is None else state
+        m = np.eye(4)
+        for item in chain:
+            m = m @ item.local_matrix(t, state)
+        return m
+
+    @staticmethod
+    def _chain(start: Node, node: Node) -> list[Node] | None:
+        """The nodes from `start` down to `node`, or None if `node` is not below it."""
+        if start is node:
+            return [start]
+        for child in start.children:
+            rest = Scene._chain(child, node)
+            if rest is not None:
+                return [start, *rest]
+        return None
 
     def find(self, name: str) -> Node:
         """The first node (depth-first) with this name."""
