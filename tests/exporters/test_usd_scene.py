@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import io
 import math
 import shutil
@@ -61,7 +62,7 @@ def solar_system(folder: Path) -> Scene:
         lights=[Light("point", (0, 0, 0), diffuse=(1, 0.9, 0.8))],
     )
     moon = Node(
-        "moon", [Spin(2.5, (0, 1, 0)), Translate((2, 0, 0)), Scale((0.3, 0.3, 0.3))],
+        "moon", [Spin(2.5, (0, -2, 0)), Translate((2, 0, 0)), Scale((0.3, 0.3, 0.3))],
         models=[Model("sphere.3d", ball)],
     )
     earth = Node(
@@ -86,7 +87,7 @@ def solar_system(folder: Path) -> Scene:
             Light("spot", (0, 0, 4), (0, -1, -1), cutoff=25),
         ],
     )
-    system = Node("system", [Rotate(10, (1, 0, 0)), Scale((2, 2, 2))],
+    system = Node("system", [Rotate(10, (-1, 0, 0)), Scale((2, 2, 2))],
                   children=[sun, earth, comet, lamps])
     root = Node("scene", children=[system])
     return Scene(root, camera=Camera((0, 30, 50), (0, 0, 0), (0, 1, 0), 60, 1, 1000))
@@ -104,6 +105,20 @@ def written(tmp_path_factory):
     return scene, files
 
 
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory):
+    """The demo dynamic solar system and its three USD files."""
+    from scenes import demos
+
+    folder = tmp_path_factory.mktemp("demo")
+    scene = demos.load("solar_system")
+    files = {}
+    for suffix in SUFFIXES:
+        files[suffix] = folder / f"solar_system{suffix}"
+        usd.write_scene(scene, files[suffix])
+    return scene, files
+
+
 def prim_of(stage: Usd.Stage, name: str) -> Usd.Prim:
     found = [p for p in stage.Traverse() if p.GetDisplayName() == name and p.IsA(UsdGeom.Xform)]
     assert len(found) == 1, name
@@ -117,7 +132,7 @@ def world(prim: Usd.Prim, t: float) -> np.ndarray:
     return np.array(m).T
 
 
-_ENGINE: dict[tuple[int, float], list[np.ndarray]] = {}
+_ENGINE: dict[tuple[int, float], FrameState] = {}
 
 
 def engine_world(scene: Scene, node: Node, t: float) -> np.ndarray:
@@ -125,10 +140,13 @@ def engine_world(scene: Scene, node: Node, t: float) -> np.ndarray:
     key = (id(scene), t)
     if key not in _ENGINE:
         state = FrameState()
-        for tt in np.arange(0.0, t, ENGINE_STEP):
-            scene.world_matrices(float(tt), state)
-        _ENGINE[key] = scene.world_matrices(t, state)
-    return _ENGINE[key][[id(n) for n in scene.nodes()].index(id(node))]
+        aligned = [tr for _, tr in scene.animations()
+                   if isinstance(tr, CatmullRomPath) and tr.align]
+        for tt in np.arange(0.0, t, ENGINE_STEP):  # only aligned paths carry state
+            for path in aligned:
+                path.frame(float(tt), state)
+        _ENGINE[key] = state
+    return scene.world_matrix_of(node, t, copy.deepcopy(_ENGINE[key]))
 
 
 def corners(mesh: meshgen.Mesh) -> np.ndarray:
@@ -149,6 +167,18 @@ def test_scene_passes_every_usd_validator(written, suffix):
 
 
 @pytest.mark.parametrize("suffix", SUFFIXES)
+@pytest.mark.parametrize("name", ["plane", "sphere", "torus", "cone", "box", "teapot",
+                                  "solar_system"])
+def test_every_demo_scene_passes_every_usd_validator(tmp_path, name, suffix):
+    from scenes import demos
+
+    assert name in demos.names()
+    out = tmp_path / f"{name}{suffix}"
+    usd.write_scene(demos.load(name), out)
+    assert validation_issues(out) == []
+
+
+@pytest.mark.parametrize("suffix", SUFFIXES)
 def test_stage_metadata(written, suffix):
     scene, files = written
     stage = Usd.Stage.Open(str(files[suffix]))
@@ -163,8 +193,9 @@ def test_stage_metadata(written, suffix):
 
 
 # -- hierarchy ---------------------------------------------------------------------------
-def test_prim_hierarchy_matches_the_scene(written):
-    scene, files = written
+@pytest.mark.parametrize("which", ["written", "demo"])
+def test_prim_hierarchy_matches_the_scene(request, which):
+    scene, files = request.getfixturevalue(which)
     stage = Usd.Stage.Open(str(files[".usdc"]))
 
     def check(node: Node, prim: Usd.Prim) -> None:
@@ -213,25 +244,42 @@ def test_node_transforms_become_xform_ops_in_scene_order(written):
 
 
 # -- animation accuracy ------------------------------------------------------------------
+def path_tolerance_at(scene: Scene, node: Node, t: float) -> float:
+    """The summed path tolerances of the node and its ancestors, as seen in world space."""
+    parents = scene.parents()
+    chain = [node]
+    while parents[id(chain[-1])] is not None:
+        chain.append(parents[id(chain[-1])])
+    tol, matrix = 0.0, np.eye(4)
+    for step in reversed(chain):
+        for tr in step.transforms:
+            if isinstance(tr, CatmullRomPath):
+                diagonal = np.linalg.norm(tr.points.max(0) - tr.points.min(0))
+                tol += 1e-3 * diagonal * linear_norm(matrix)
+            matrix = matrix @ tr.matrix_at(t)
+    return tol
+
+
+PLACED = [("written", "earth"), ("written", "moon"), ("written", "comet"), ("written", "sun"),
+          ("demo", "Earth_body"), ("demo", "Moon"), ("demo", "Comet_teapot"),
+          ("demo", "Saturn_ring")]
+
+
 @pytest.mark.parametrize("suffix", SUFFIXES)
 @pytest.mark.parametrize("t", [1.234, 7.5])
-@pytest.mark.parametrize("name", ["earth", "moon", "comet", "sun"])
-def test_world_transforms_match_meshgen_within_the_path_tolerance(written, suffix, t, name):
-    scene, files = written
+@pytest.mark.parametrize("which, name", PLACED)
+def test_world_transforms_match_meshgen_within_the_path_tolerance(request, which, name, t,
+                                                                  suffix):
+    scene, files = request.getfixturevalue(which)
     stage = Usd.Stage.Open(str(files[suffix]))
     node = scene.find(name)
     got = world(prim_of(stage, name), t)
     want = engine_world(scene, node, t)
-    paths = [(i, tr) for i, tr in enumerate(node.transforms) if isinstance(tr, CatmullRomPath)]
-    if not paths:
+    tol = path_tolerance_at(scene, node, t)
+    if tol == 0:  # no path on the way: spins and static transforms are exact
         assert np.allclose(got, want, rtol=0, atol=1e-9)
         return
-    (index, path), = paths
-    # the path's tolerance, measured where it applies: through everything before it
-    parent = scene.world_matrix_of(scene.find("system"), t)
-    before = parent @ Node("", node.transforms[:index]).local_matrix(t)
-    pts = path.points
-    tol = 1e-3 * np.linalg.norm(pts.max(0) - pts.min(0)) * linear_norm(before)
+    # where the model's box corners land, meshgen's engine against usd-core's reading
     mesh = node.models[0].mesh
     placed_got = corners(mesh) @ got.T
     placed_want = corners(mesh) @ want.T
@@ -251,16 +299,21 @@ def _measured_path_error(stage: Usd.Stage, prim: Usd.Prim, op_name: str,
     return float(np.linalg.norm(sampled - true, axis=1).max())
 
 
-def test_comet_path_stays_within_a_tenth_of_a_percent_of_its_box_diagonal(written):
-    scene, files = written
+@pytest.mark.parametrize("which, name", [("written", "comet"), ("demo", "Comet"),
+                                         ("demo", "Earth"), ("demo", "Neptune")])
+def test_paths_stay_within_a_tenth_of_a_percent_of_their_box_diagonal(request, which, name):
+    scene, files = request.getfixturevalue(which)
     stage = Usd.Stage.Open(str(files[".usdc"]))
-    path = scene.find("comet").transforms[1]
+    node = scene.find(name)
+    path = next(tr for tr in node.transforms if isinstance(tr, CatmullRomPath))
     diagonal = np.linalg.norm(path.points.max(0) - path.points.min(0))
-    prim = prim_of(stage, "comet")
+    prim = prim_of(stage, name)
     err = _measured_path_error(stage, prim, "xformOp:translate:path", path)
     assert err < 1e-3 * diagonal
-    samples = UsdGeom.Xformable(prim).GetOrderedXformOps()[1].GetNumTimeSamples()
-    assert samples > 10 * len(path.points)  # a curve this bent needs many samples per segment
+    op = UsdGeom.Xformable(prim).GetTranslateOp("path")
+    repeats = math.ceil(scene.loop_duration() / path.time - 1e-9)
+    # more samples than the points themselves (the polyline through them errs by more)
+    assert op.GetNumTimeSamples() > repeats * len(path.points) + 1
 
 
 @settings(max_examples=12, deadline=None)
@@ -321,7 +374,12 @@ def test_spins_are_exact_at_their_keys(written):
 
 
 # -- meshes, instancing ------------------------------------------------------------------
-def test_each_mesh_is_authored_once_and_instanced_from_every_use(written):
+def test_each_mesh_is_authored_once_and_instanced_from_every_use(written, demo):
+    demo_scene, demo_files = demo
+    demo_stage = Usd.Stage.Open(str(demo_files[".usdc"]))
+    count = sum(1 for prim in demo_stage.TraverseAll() if prim.IsA(UsdGeom.Mesh))
+    assert count == len(demo_scene.meshes()) < len(demo_scene.models())
+    assert len([p for p in demo_stage.Traverse() if p.IsInstance()]) == len(demo_scene.models())
     scene, files = written
     layer = Sdf.Layer.FindOrOpen(str(files[".usda"]))
     mesh_specs = []
