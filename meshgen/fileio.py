@@ -12,6 +12,17 @@ from typing import IO
 from meshgen.errors import MeshgenError
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _usual_mode(path: Path) -> None:
+    """Give a temporary file the mode a plain open() would have (mkstemp makes it 0600)."""
+    os.chmod(path, 0o666 & ~_umask())
+
+
 @contextlib.contextmanager
 def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterator[IO]:
     """Open a temporary file next to `path`; on success it replaces `path`, on error it is removed.
@@ -25,6 +36,7 @@ def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterat
     fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
     tmp = Path(tmp_name)
     try:
+        _usual_mode(tmp)
         with os.fdopen(fd, mode, **kwargs) as handle:  # type: ignore[call-overload]
             yield handle
             handle.flush()
@@ -53,6 +65,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     os.close(fd)
     tmp = Path(tmp_name)
     try:
+        _usual_mode(tmp)
         yield tmp
         os.replace(tmp, target)
     except BaseException:
