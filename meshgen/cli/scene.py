@@ -1,0 +1,314 @@
+"""`meshgen scene info|demos` (a scene's tree, the demo scenes) and `meshgen build` (its models)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+from meshgen.errors import MeshgenError
+from meshgen.fileio import atomic_output
+from meshgen.mesh import Mesh
+from scenes import (
+    CatmullRomPath,
+    Light,
+    Material,
+    Model,
+    Node,
+    Rotate,
+    Scale,
+    Scene,
+    Spin,
+    Translate,
+    read_scene,
+    write_scene_xml,
+)
+from scenes.transforms import Transform
+
+#: children shown per group before "... N more" (unless --all)
+SHOWN_CHILDREN = 12
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `scene` and `build` commands."""
+    p = sub.add_parser("scene", help="look at scene XML files and the demo scenes",
+                       description="Inspect course scene XML files (either dialect).")
+    actions = p.add_subparsers(dest="scene_command", metavar="ACTION",
+                               parser_class=type(p))
+    info = actions.add_parser(
+        "info", help="print a scene's tree: nodes, transforms, animations, models, lights",
+        description="Print the scene's tree: every group with its transforms (animations "
+        "with their periods), models (file, texture, material) and lights. Model files are "
+        "not opened unless --load is given.")
+    info.add_argument("scene", metavar="SCENE.xml")
+    info.add_argument("--all", action="store_true",
+                      help=f"show every child group (default: the first {SHOWN_CHILDREN})")
+    info.add_argument("--load", action="store_true",
+                      help="load the model files and show their vertex and triangle counts")
+    info.add_argument("--generate-missing", action="store_true",
+                      help="with --load, make missing model files from generator comments")
+    info.add_argument("--allow-outside", action="store_true",
+                      help="let the scene reference files outside its folder")
+    info.set_defaults(func=run_info)
+    demos = actions.add_parser("demos", help="list the demo scenes and where their XML is",
+                               description="List meshgen's demo scenes.")
+    demos.set_defaults(func=run_demos)
+    p.set_defaults(func=lambda args: _usage(p))
+
+    b = sub.add_parser(
+        "build", help="write every model a scene needs as mesh files",
+        description="Write every model the scene needs into DIR (as .3d, or the format of "
+        "the model's extension), keeping their paths relative to the scene, and copy the "
+        "scene file and its textures there, so DIR holds a complete scene.")
+    b.add_argument("scene", metavar="SCENE.xml")
+    b.add_argument("-o", "--output", metavar="DIR", required=True, help="output folder")
+    b.add_argument("--generate-missing", action="store_true",
+                   help="make missing model files from the scene's generator comments")
+    b.add_argument("--allow-outside", action="store_true",
+                   help="let the scene reference files outside its folder")
+    b.set_defaults(func=run_build)
+
+
+def _usage(parser: argparse.ArgumentParser) -> int:
+    parser.print_help(sys.stderr)
+    return 2
+
+
+def course_generator(args: list[str], target: Path) -> Mesh:
+    """A mesh from a scene's generator call, with meshgen's generators.
+
+    A `.patch` file is looked up beside the model file; a missing `teapot.patch` means the
+    shipped course teapot.
+    """
+    from meshgen.cli.generate import mesh_from_course_args
+
+    primitive, params = args[0].lower(), list(args[1:])
+    if primitive in ("patch", "bezier") and len(params) == 2:
+        patch = Path(params[0])
+        if not patch.is_absolute():
+            patch = target.parent / patch
+        if not patch.is_file() and patch.name == "teapot.patch":
+            params = [params[1]]
+        else:
+            params = [str(patch), params[1]]
+    return mesh_from_course_args(primitive, params)
+
+
+def _read(args: argparse.Namespace, load: bool) -> Scene:
+    loader = None
+    if load:
+        import exporters
+
+        loader = exporters.read_mesh
+    scene = read_scene(
+        Path(args.scene),
+        mesh_loader=loader,
+        allow_outside=args.allow_outside,
+        generate_missing=load and args.generate_missing,
+        generator=course_generator,
+    )
+    for warning in scene.warnings:
+        print(f"meshgen: warning: {warning}", file=sys.stderr)
+    return scene
+
+
+# -- info ------------------------------------------------------------------------------
+def _v(values: tuple[float, ...] | list[float]) -> str:
+    return "(" + ", ".join(f"{float(v):g}" for v in values) + ")"
+
+
+def _transform(tr: Transform) -> str:
+    if isinstance(tr, Translate):
+        return f"translate {_v(tr.offset)}"
+    if isinstance(tr, Rotate):
+        return f"rotate {tr.angle:g} deg about {_v(tr.axis)}"
+    if isinstance(tr, Scale):
+        return f"scale {_v(tr.factors)}"
+    if isinstance(tr, Spin):
+        return f"spin: a full turn every {tr.time:g} s about {_v(tr.axis)}"
+    if isinstance(tr, CatmullRomPath):
+        aligned = ", aligned to the path" if tr.align else ""
+        return (f"path: Catmull-Rom loop through {len(tr.points)} points every {tr.time:g} s"
+                f"{aligned}")
+    return type(tr).__name__
+
+
+def _light(light: Light) -> str:
+    if light.kind == "point":
+        return f"light point at {_v(light.position)}"
+    if light.kind == "directional":
+        return f"light directional towards {_v(light.direction)}"
+    return (f"light spot at {_v(light.position)} along {_v(light.direction)}, "
+            f"cutoff {light.cutoff:g} deg")
+
+
+def _model(model: Model, folder: Path) -> str:
+    parts = [f"model {model.file}"]
+    if model.mesh is not None:
+        mesh = model.mesh
+        parts.append(f"({mesh.vertex_count:,} vertices, {mesh.triangle_count:,} triangles)")
+    elif model.path is not None and not model.path.is_file():
+        parts.append("(missing)")
+    if model.generator:
+        parts.append(f"[generator {' '.join(model.generator)}]")
+    if model.texture is not None:
+        shown = (model.texture.relative_to(folder) if model.texture.is_relative_to(folder)
+                 else model.texture)
+        parts.append(f"texture {shown}")
+    default = Material()
+    for key in ("diffuse", "ambient", "specular", "emissive"):
+        value = getattr(model.material, key)
+        if value != getattr(default, key):
+            parts.append(f"{key} {_v(value)}")
+    if model.material.shininess != default.shininess:
+        parts.append(f"shininess {model.material.shininess:g}")
+    return " ".join(parts)
+
+
+def tree_lines(scene: Scene, show_all: bool = False) -> list[str]:
+    """The scene's tree as text lines, root first."""
+    folder = scene.path.parent.resolve() if scene.path else Path.cwd()
+    lines: list[str] = [scene.root.name]
+
+    def visit(node: Node, prefix: str) -> None:
+        items = ([_light(light) for light in node.lights]
+                 + [_transform(tr) for tr in node.transforms]
+                 + [_model(m, folder) for m in node.models])
+        children = list(node.children)
+        hidden = 0
+        if not show_all and len(children) > SHOWN_CHILDREN:
+            hidden = len(children) - SHOWN_CHILDREN
+            children = children[:SHOWN_CHILDREN]
+        entries = len(items) + len(children) + (1 if hidden else 0)
+        for index, text in enumerate(items, start=1):
+            lines.append(prefix + ("└─ " if index == entries else "├─ ") + text)
+        for index, child in enumerate(children, start=len(items) + 1):
+            last = index == entries
+            lines.append(prefix + ("└─ " if last else "├─ ") + child.name)
+            visit(child, prefix + ("   " if last else "│  "))
+        if hidden:
+            lines.append(prefix + f"└─ ... {hidden} more groups (--all shows them)")
+
+    visit(scene.root, "")
+    return lines
+
+
+def loop_summary(periods: list[float]) -> str:
+    """How the scene's animations loop, from their periods."""
+    if not periods:
+        return "static (no animations)"
+    longest = max(periods)
+    shown = ", ".join(f"{p:g}" for p in periods)
+    if all(math.isclose(longest / p, round(longest / p), rel_tol=1e-9) for p in periods):
+        return f"periods {shown} s: every period divides {longest:g} s, the scene loops exactly"
+    return (f"periods {shown} s: not all divide the longest ({longest:g} s), so the whole "
+            "scene never repeats exactly")
+
+
+def run_info(args: argparse.Namespace) -> int:
+    """Print a scene's tree."""
+    scene = _read(args, load=args.load)
+    dialect = {"scene": "2020/21 <scene>", "world": "2021/22 <world>"}[scene.dialect]
+    models = scene.models()
+    files = {m.path for _, m in models}
+    print(f"{args.scene}: {dialect}")
+    if scene.camera is not None:
+        c = scene.camera
+        print(f"  camera     at {_v(c.position)} looking at {_v(c.look_at)}, up {_v(c.up)}, "
+              f"fov {c.fov:g}, near {c.near:g}, far {c.far:g}")
+    print(f"  groups     {len(scene.nodes()) - 1}")
+    print(f"  models     {len(models)} using {len(files)} file(s)")
+    print(f"  lights     {len(scene.lights())}")
+    print(f"  animations {len(scene.animations())}: {loop_summary(scene.periods())}")
+    print()
+    for line in tree_lines(scene, args.all):
+        print(line)
+    return 0
+
+
+def run_demos(args: argparse.Namespace) -> int:
+    """List the demo scenes."""
+    from scenes import demos
+
+    for name in demos.names():
+        print(f"{name:<14} {demos.path(name)}")
+        print(f"{'':<14} {demos.DEMOS[name]}")
+    return 0
+
+
+# -- build -----------------------------------------------------------------------------
+def _place(path: Path, folder: Path, out: Path, used: dict[Path, Path]) -> Path:
+    """Where a file of the scene goes in the output folder (its place relative to the
+    scene when inside the scene's folder, else its bare name, made unique)."""
+    if path in used:
+        return used[path]
+    try:
+        target = out / path.relative_to(folder)
+    except ValueError:
+        target = out / path.name
+        k = 1
+        while target in used.values():
+            k += 1
+            target = out / f"{path.stem}_{k}{path.suffix}"
+    used[path] = target
+    return target
+
+
+def run_build(args: argparse.Namespace) -> int:
+    """Write the scene's models (and copy the scene and its textures) into DIR."""
+    import exporters
+
+    source = Path(args.scene)
+    scene = _read(args, load=True)
+    folder = source.parent.resolve()
+    out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise MeshgenError("the output must be a folder", file=out)
+    out.mkdir(parents=True, exist_ok=True)
+    out = out.resolve()
+    used: dict[Path, Path] = {}
+    written = generated = kept = textures = 0
+    for _, model in scene.models():
+        path = model.path
+        if path is None or path in used or model.mesh is None:
+            continue
+        target = _place(path, folder, out, used)
+        if target == path and path.is_file():
+            kept += 1
+            continue
+        generated += 0 if path.is_file() else 1
+        target.parent.mkdir(parents=True, exist_ok=True)
+        exporters.write_mesh(model.mesh, target)
+        written += 1
+        print(f"wrote {target}")
+    for _, model in scene.models():
+        texture = model.texture
+        if texture is None or texture in used:
+            continue
+        target = _place(texture, folder, out, used)
+        if texture.is_file() and target != texture:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            with atomic_output(target, "wb") as handle:
+                handle.write(texture.read_bytes())
+            textures += 1
+    scene_target = out / source.name
+    if any(not p.is_relative_to(folder) for p in used):
+        # files from outside the scene's folder now sit in DIR: write the scene with their
+        # new paths (this command's scene object is not used afterwards)
+        for _, model in scene.models():
+            if model.path is not None:
+                model.file = used[model.path].relative_to(out).as_posix()
+                model.path = used[model.path]
+            if model.texture is not None:
+                model.texture = used[model.texture]
+        scene.path = scene_target
+        write_scene_xml(scene, scene_target)
+    elif scene_target != source.resolve():
+        with atomic_output(scene_target, "wb") as handle:
+            handle.write(source.read_bytes())
+    made = f" ({generated} generated)" if generated else ""
+    already = f", {kept} already there" if kept else ""
+    print(f"{out}: {written} model file(s) written{made}{already}, {textures} texture(s) "
+          f"copied, scene {scene_target.name}")
+    return 0
