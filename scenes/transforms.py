@@ -219,22 +219,26 @@ class CatmullRomPath:
         i = np.minimum(np.floor(g).astype(np.int64), n - 1)
         return i, g - i
 
-    def _controls(self, i: np.ndarray) -> np.ndarray:
+    def _combine(self, i: np.ndarray, powers: np.ndarray) -> np.ndarray:
+        """sum over k of (powers . M)[k] * P[i - 1 + k]: (..., 3) for (...,) segments."""
+        weights = powers @ CATMULL_ROM
         n = len(self.points)
-        idx = (np.asarray(i)[..., None] + np.arange(-1, 3)) % n
-        return self.points[idx]  # (..., 4, 3)
+        out = np.zeros(weights.shape[:-1] + (3,))
+        for k in range(4):  # the four control points, each for every sample at once
+            out += weights[..., k, None] * self.points[(i + k - 1) % n]
+        return out
 
     def position(self, t: float | np.ndarray) -> np.ndarray:
         """Point(s) on the curve at time(s) t: (3,) or (K, 3)."""
         i, u = self.segment(t)
-        powers = np.stack([u**3, u**2, u, np.ones_like(u)], axis=-1)
-        return np.einsum("...k,kl,...lj->...j", powers, CATMULL_ROM, self._controls(i))
+        return self._combine(i, np.stack([u**3, u**2, u, np.ones_like(u)], axis=-1))
 
     def tangent(self, t: float | np.ndarray) -> np.ndarray:
         """Derivative with respect to the segment parameter, [3u^2 2u 1 0] . M . P."""
         i, u = self.segment(t)
-        powers = np.stack([3 * u**2, 2 * u, np.ones_like(u), np.zeros_like(u)], axis=-1)
-        return np.einsum("...k,kl,...lj->...j", powers, CATMULL_ROM, self._controls(i))
+        return self._combine(
+            i, np.stack([3 * u**2, 2 * u, np.ones_like(u), np.zeros_like(u)], axis=-1)
+        )
 
     def velocity(self, t: float | np.ndarray) -> np.ndarray:
         """Derivative with respect to time (units per second)."""

@@ -1,0 +1,49 @@
+"""Scene reading against the stdlib's unsafe ElementTree, and vectorized path sampling
+against a per-sample loop of the Catmull-Rom formula."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+from benchmarks.harness import Result, best_time
+from scenes import CatmullRomPath, read_scene
+from scenes.transforms import CATMULL_ROM
+
+COURSE = Path(__file__).resolve().parents[1] / "tests" / "data" / "course-scenes"
+SCENE = COURSE / "phase4_pereiramarco_solar_system.xml"  # the largest course file
+
+
+def _loop_positions(points: np.ndarray, period: float, times: np.ndarray) -> np.ndarray:
+    # the baseline: what an engine does per frame, one time value at a time
+    n = len(points)
+    out = np.empty((len(times), 3))
+    for k, t in enumerate(times):
+        g = (t / period) % 1.0 * n
+        i = min(int(g), n - 1)
+        u = g - i
+        controls = points[[(i - 1) % n, i, (i + 1) % n, (i + 2) % n]]
+        out[k] = np.array([u**3, u**2, u, 1.0]) @ CATMULL_ROM @ controls
+    return out
+
+
+def run() -> list[Result]:
+    read = best_time(lambda: read_scene(SCENE), repeat=5)
+    stdlib = best_time(lambda: ET.parse(SCENE), repeat=5)
+    rng = np.random.default_rng(1)
+    points = rng.normal(size=(36, 3)) * 50
+    path = CatmullRomPath(points, 14.0)
+    times = np.linspace(0.0, 28.0, 20_000)
+    vectorized = best_time(lambda: path.position(times), repeat=5)
+    looped = best_time(lambda: _loop_positions(points, 14.0, times), repeat=1)
+    if not np.allclose(path.position(times), _loop_positions(points, 14.0, times)):
+        raise AssertionError("vectorized path positions differ from the per-sample formula")
+    lines = len(SCENE.read_text().splitlines())
+    return [
+        Result("scenes", f"read_scene {SCENE.name} ({lines} lines: safe, lines, warnings)",
+               read, "xml.etree.ElementTree.parse (unsafe, no lines)", stdlib, target=0.1),
+        Result("scenes", "CatmullRomPath.position at 20,000 times", vectorized,
+               "per-sample loop of the same formula", looped, target=20.0),
+    ]
