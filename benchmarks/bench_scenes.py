@@ -43,7 +43,7 @@ def run() -> list[Result]:
     lines = len(SCENE.read_text().splitlines())
     return [
         Result("scenes", f"read_scene {SCENE.name} ({lines} lines: safe, lines, warnings)",
-               read, "xml.etree.ElementTree.parse (unsafe, no lines)", stdlib, target=0.1),
+               read, "xml.etree.ElementTree.parse (unsafe, no lines)", stdlib, target=0.05),
         Result("scenes", "CatmullRomPath.position at 20,000 times", vectorized,
                "per-sample loop of the same formula", looped, target=20.0),
     ]
