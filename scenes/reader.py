@@ -211,8 +211,7 @@ class _Reader:
             if name == "name":
                 continue
             if name not in table:
-                known = ", ".join(sorted({k for k in table}))
-                self.warn(el, f"unknown attribute {name}={value!r} ignored (known: {known})")
+                self.warn(el, f"unknown attribute {name}={value!r} ignored")
                 continue
             meaning, note = table[name]
             if meaning in out:
