@@ -53,6 +53,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     info.set_defaults(func=run_info)
     demos = actions.add_parser("demos", help="list the demo scenes and where their XML is",
                                description="List meshgen's demo scenes.")
+    demos.add_argument("--path", metavar="NAME",
+                       help="print only this demo's XML path (for scripts)")
     demos.set_defaults(func=run_demos)
     p.set_defaults(func=lambda args: _usage(p))
 
@@ -231,6 +233,9 @@ def run_demos(args: argparse.Namespace) -> int:
     """List the demo scenes."""
     from scenes import demos
 
+    if args.path:
+        print(demos.path(args.path))
+        return 0
     for name in demos.names():
         print(f"{name:<14} {demos.path(name)}")
         print(f"{'':<14} {demos.DEMOS[name]}")

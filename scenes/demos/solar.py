@@ -252,7 +252,7 @@ def build() -> Scene:
     root = Node(name="scene", lights=[Light(kind="point", position=(0.0, 0.0, 0.0))])
     root.children = [sun, *(planet_node(p, i) for i, p in enumerate(PLANETS)), belt_node(),
                      comet_node()]
-    camera = Camera(position=(0.0, 80.0, 140.0), look_at=(0.0, 0.0, 0.0), up=UP, fov=50.0,
+    camera = Camera(position=(0.0, 50.0, 120.0), look_at=(0.0, 0.0, 0.0), up=UP, fov=45.0,
                     near=0.5, far=1000.0)
     return Scene(root=root, camera=camera, path=XML.resolve())
 

@@ -4,10 +4,10 @@
      Every period divides 240 s, so the whole scene loops every 240 s. -->
 <scene>
   <camera>
-    <position x="0" y="80" z="140" />
+    <position x="0" y="50" z="120" />
     <lookAt x="0" y="0" z="0" />
     <up x="0" y="1" z="0" />
-    <projection fov="50" near="0.5" far="1000" />
+    <projection fov="45" near="0.5" far="1000" />
   </camera>
   <lights>
     <light type="POINT" posX="0" posY="0" posZ="0" />

@@ -76,6 +76,13 @@ def test_demos_lists_every_demo(capsys):
         assert str(demos.path(name)) in out
 
 
+def test_demos_path_prints_one_path(capsys):
+    assert main(["scene", "demos", "--path", "solar_system"]) == 0
+    assert capsys.readouterr().out == f"{demos.path('solar_system')}\n"
+    assert main(["scene", "demos", "--path", "pluto"]) == 1
+    assert "no demo named 'pluto'" in capsys.readouterr().err
+
+
 def test_build_without_generate_missing_says_how(capsys, tmp_path):
     assert main(["build", str(demos.path("sphere")), "-o", str(tmp_path / "out")]) == 1
     err = capsys.readouterr().err

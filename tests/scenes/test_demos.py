@@ -207,16 +207,16 @@ def test_all_periods_divide_the_loop(solar_system):
         assert math.isclose(loop / period, round(loop / period), rel_tol=1e-12)
 
 
-def test_the_camera_sees_every_planet(solar_system):
+def test_the_camera_sees_every_planet_and_the_comet_all_loop_long(solar_system):
     scene = solar_system
     view = np.linalg.inv(scene.camera.matrix())
-    half = math.radians(scene.camera.fov / 2)
-    for t in (0.0, 40.0, 130.0):
-        for name in PLANETS:
+    limit = math.tan(math.radians(scene.camera.fov / 2))
+    for t in np.linspace(0.0, solar.LOOP, 49):
+        for name in [*PLANETS, "Comet"]:
             p = view @ np.array([*scene.world_matrix_of(scene.find(name), t)[:3, 3], 1])
             assert p[2] < 0  # in front
-            assert abs(p[1] / -p[2]) < math.tan(half)
-            assert abs(p[0] / -p[2]) < math.tan(half) * 16 / 9
+            assert abs(p[1] / -p[2]) < limit  # inside a 16:9 frame
+            assert abs(p[0] / -p[2]) < limit * 16 / 9
 
 
 def test_the_solar_xml_is_what_its_builder_makes():
