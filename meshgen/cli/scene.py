@@ -7,6 +7,7 @@ import math
 import sys
 from pathlib import Path
 
+from meshgen.course import course_mesh
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
@@ -78,23 +79,8 @@ def _usage(parser: argparse.ArgumentParser) -> int:
 
 
 def course_generator(args: list[str], target: Path) -> Mesh:
-    """A mesh from a scene's generator call, with meshgen's generators.
-
-    A `.patch` file is looked up beside the model file; a missing `teapot.patch` means the
-    shipped course teapot.
-    """
-    from meshgen.cli.generate import mesh_from_course_args
-
-    primitive, params = args[0].lower(), list(args[1:])
-    if primitive in ("patch", "bezier") and len(params) == 2:
-        patch = Path(params[0])
-        if not patch.is_absolute():
-            patch = target.parent / patch
-        if not patch.is_file() and patch.name == "teapot.patch":
-            params = [params[1]]
-        else:
-            params = [str(patch), params[1]]
-    return mesh_from_course_args(primitive, params)
+    """A mesh from a scene's generator call, with meshgen's generators (see meshgen.course)."""
+    return course_mesh(args, target)
 
 
 def _read(args: argparse.Namespace, load: bool) -> Scene:
