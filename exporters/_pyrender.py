@@ -1,0 +1,284 @@
+"""The one door to pyrender: picks the headless OpenGL platform, patches pyrender, imports it.
+
+Everything the project needs to know about pyrender 0.1.45's quirks lives here.
+
+Choosing the platform (EGL first, OSMesa as the fallback)
+---------------------------------------------------------
+PyOpenGL binds itself to one platform (``PYOPENGL_PLATFORM``) the first time ``OpenGL``
+is imported, and cannot switch afterwards. So the choice is made *before* that import,
+in this order:
+
+1. the ``platform`` argument of :func:`load` (the CLI's ``--gl``);
+2. the environment variable ``MESHGEN_GL`` (``egl`` or ``osmesa``);
+3. when ``OpenGL`` is already imported in this process: the platform it was imported
+   with (asking for another one then is an error, not a silent switch);
+4. ``PYOPENGL_PLATFORM`` when the user already set it to ``egl`` or ``osmesa``;
+5. otherwise a probe: a short-lived subprocess creates a real 8x8 context with
+   pyrender's own platform class (EGL first, then OSMesa) and reports the GL renderer.
+   The probe runs in a subprocess because a failed EGL start leaves PyOpenGL bound to
+   EGL in the process that tried, and because a broken driver may crash or hang (the
+   probe has a timeout). It loads only ``pyrender.platforms`` (not pyrender's package,
+   which imports trimesh and scipy), so it costs a few tenths of a second, once per
+   process. The result is written to ``PYOPENGL_PLATFORM`` so child processes skip it.
+
+Patches (applied once, before pyrender renders anything)
+--------------------------------------------------------
+- NumPy 2 removed ``np.infty``, which pyrender's ``Mesh.bounds`` still uses (hit by
+  ``pyrender.Scene.bounds``/``centroid``/``scale``, e.g. with directional shadows); it is
+  restored as an alias of ``np.inf``. No other removed NumPy name is used by pyrender.
+- pyrender's fragment shader multiplies the emissive factor in twice (``emissive *
+  emissive_factor`` with ``emissive`` already the factor when there is no emissive
+  texture), so an emissive colour e came out as e^2; the patched shader adds it once.
+- pyrender draws at most 4 lights of each kind; the course's engine has OpenGL's 8
+  (GL_LIGHT0..GL_LIGHT7), so the limit is raised to 8 per kind.
+- Primitive stores triangle indices as float32, which is exact only below 2^24; the
+  helper :func:`primitive` hands pyrender uint32 indices directly.
+- Point and spot lights in pyrender fall off with 1/d^2; the course's engine uses
+  OpenGL's fixed-function default (constant attenuation 1, no falloff), so the patched
+  shader drops the 1/d^2. Both shader patches are applied to a copy of pyrender's shader
+  folder in a temporary directory (removed at exit), used by the renderers made here.
+"""
+
+from __future__ import annotations
+
+import atexit
+import importlib.util
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+from meshgen.errors import MeshgenError
+
+PLATFORMS = ("egl", "osmesa")
+ENV_VAR = "MESHGEN_GL"
+PROBE_TIMEOUT = 60.0
+MAX_LIGHTS_PER_KIND = 8
+
+_platform: str | None = None
+_pyrender: ModuleType | None = None
+_shader_dir: Path | None = None
+_renderer_class: type | None = None
+
+# The probe: build a real context with pyrender's own platform code, without importing
+# the pyrender package itself (a bare package object stands in for it).
+_PROBE = """
+import importlib.util, sys, types
+spec = importlib.util.find_spec("pyrender")
+pkg = types.ModuleType("pyrender")
+pkg.__path__ = list(spec.submodule_search_locations)
+sys.modules["pyrender"] = pkg
+which = sys.argv[1]
+if which == "egl":
+    from pyrender.platforms import egl
+    platform = egl.EGLPlatform(8, 8, device=egl.get_device_by_index(0))
+else:
+    from pyrender.platforms.osmesa import OSMesaPlatform
+    platform = OSMesaPlatform(8, 8)
+platform.init_context()
+platform.make_current()
+from OpenGL.GL import GL_RENDERER, GL_VERSION, glGetString
+print(glGetString(GL_RENDERER).decode(), "/", glGetString(GL_VERSION).decode())
+platform.delete_context()
+"""
+
+# (what pyrender 0.1.45's mesh.frag says, what the patched copy says instead)
+_SHADER_PATCHES = (
+    (
+        "float attenuation = point_lights[i].intensity / (dist * dist);",
+        "float attenuation = point_lights[i].intensity;",
+    ),
+    ("attenuation = attenuation / (dist * dist);", ""),
+    ("color.xyz += emissive * material.emissive_factor;", "color.xyz += emissive;"),
+)
+
+_HINT = (
+    "headless rendering needs Mesa's EGL or OSMesa: install the Debian packages "
+    "libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 (`make system`)"
+)
+
+
+def _check_name(name: str, where: str) -> str:
+    value = name.strip().lower()
+    if value not in PLATFORMS:
+        raise MeshgenError(f"{where}: unknown OpenGL platform {name!r} (egl, osmesa)")
+    return value
+
+
+def probe(platform: str, timeout: float = PROBE_TIMEOUT) -> tuple[bool, str]:
+    """Try to create a context on `platform` in a subprocess: (works, renderer or error)."""
+    env = {**os.environ, "PYOPENGL_PLATFORM": platform}
+    try:
+        done = subprocess.run(
+            [sys.executable, "-c", _PROBE, platform],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
+    except subprocess.TimeoutExpired:
+        return False, f"no answer within {timeout:g} s"
+    if done.returncode != 0:
+        lines = [line for line in done.stderr.strip().splitlines() if line.strip()]
+        return False, lines[-1] if lines else f"exit status {done.returncode}"
+    return True, done.stdout.strip()
+
+
+def _bound_platform() -> str | None:
+    """The platform PyOpenGL already loaded in this process ("" if unknown), or None.
+
+    PyOpenGL's platform object lives in OpenGL.platform.<name> (egl, osmesa, glx, ...).
+    """
+    module = sys.modules.get("OpenGL.platform")
+    if module is None:
+        return None
+    loaded = getattr(module, "PLATFORM", None)
+    name = type(loaded).__module__.rsplit(".", 1)[-1] if loaded is not None else ""
+    return name or os.environ.get("PYOPENGL_PLATFORM", "").lower()
+
+
+def choose_platform(preferred: str | None = None) -> str:
+    """The OpenGL platform to use in this process (see the module docstring for the order)."""
+    global _platform
+    bound = _bound_platform()
+    wanted = None
+    if preferred:
+        wanted = _check_name(preferred, "platform argument")
+    elif os.environ.get(ENV_VAR):
+        wanted = _check_name(os.environ[ENV_VAR], ENV_VAR)
+    if bound is not None:
+        if bound not in PLATFORMS:
+            raise MeshgenError(
+                f"OpenGL was imported in this process for platform {bound or '(default)'!r}, "
+                "which cannot render headless; import meshgen's renderer before OpenGL or "
+                "set PYOPENGL_PLATFORM=egl|osmesa"
+            )
+        if wanted is not None and wanted != bound:
+            raise MeshgenError(
+                f"OpenGL is already bound to {bound} in this process; cannot switch to "
+                f"{wanted} (set {ENV_VAR}={wanted} before starting instead)"
+            )
+        _platform = bound
+        return bound
+    if wanted is None and _platform is not None:
+        return _platform
+    if wanted is None:
+        preset = os.environ.get("PYOPENGL_PLATFORM", "").lower()
+        if preset in PLATFORMS:
+            wanted = preset
+    if wanted is None:
+        failures = []
+        for candidate in PLATFORMS:
+            works, detail = probe(candidate)
+            if works:
+                wanted = candidate
+                break
+            failures.append(f"{candidate}: {detail}")
+        if wanted is None:
+            tried = "; ".join(failures)
+            raise MeshgenError(f"no headless OpenGL platform works ({tried}); {_HINT}")
+    os.environ["PYOPENGL_PLATFORM"] = wanted
+    _platform = wanted
+    return wanted
+
+
+def _patch_numpy() -> None:
+    import numpy as np
+
+    if not hasattr(np, "infty"):
+        np.infty = np.inf  # removed in NumPy 2.0; pyrender.mesh.Mesh.bounds uses it
+
+
+def _patched_shaders(pyrender_dir: Path) -> Path:
+    global _shader_dir
+    if _shader_dir is not None:
+        return _shader_dir
+    target = Path(tempfile.mkdtemp(prefix="meshgen-pyrender-shaders-"))
+    atexit.register(shutil.rmtree, target, True)
+    shutil.copytree(pyrender_dir / "shaders", target, dirs_exist_ok=True)
+    frag = target / "mesh.frag"
+    text = frag.read_text()
+    for old, new in _SHADER_PATCHES:
+        if text.count(old) != 1:
+            raise MeshgenError(
+                f"pyrender's mesh.frag is not the one meshgen patches (looking for {old!r}); "
+                "install pyrender==0.1.45"
+            )
+        text = text.replace(old, new)
+    frag.write_text(text)
+    _shader_dir = target
+    return target
+
+
+def load(platform: str | None = None) -> ModuleType:
+    """Choose the platform, patch NumPy, import and return the pyrender module."""
+    global _pyrender
+    chosen = choose_platform(platform)
+    if _pyrender is not None:
+        return _pyrender
+    if importlib.util.find_spec("pyrender") is None:
+        raise MeshgenError("pyrender is not installed (make venv installs pyrender==0.1.45)")
+    os.environ["PYOPENGL_PLATFORM"] = chosen
+    _patch_numpy()
+    import pyrender
+    import pyrender.renderer
+
+    pyrender.renderer.MAX_N_LIGHTS = MAX_LIGHTS_PER_KIND
+    _patched_shaders(Path(pyrender.__file__).parent)
+    _pyrender = pyrender
+    return pyrender
+
+
+def platform() -> str | None:
+    """The platform chosen in this process so far (None before the first load)."""
+    return _platform
+
+
+def offscreen_renderer(width: int, height: int, platform: str | None = None) -> Any:
+    """A pyrender OffscreenRenderer that uses the patched shaders (see the module docstring)."""
+    global _renderer_class
+    pyrender = load(platform)
+    if _renderer_class is None:
+        from pyrender.shader_program import ShaderProgramCache
+
+        shader_dir = str(_patched_shaders(Path(pyrender.__file__).parent))
+
+        class PatchedOffscreenRenderer(pyrender.OffscreenRenderer):
+            """OffscreenRenderer whose every (re)created Renderer reads the patched shaders."""
+
+            def _create(self) -> None:
+                super()._create()
+                self._renderer._program_cache = ShaderProgramCache(shader_dir=shader_dir)
+
+        _renderer_class = PatchedOffscreenRenderer
+    try:
+        return _renderer_class(int(width), int(height))
+    except Exception as exc:  # EGL/OSMesa failures surface as assertions or ctypes errors
+        raise MeshgenError(
+            f"cannot create an off-screen OpenGL context with {_platform}: "
+            f"{type(exc).__name__}: {exc}; {_HINT}"
+        ) from exc
+
+
+def primitive(
+    positions: np.ndarray,
+    indices: np.ndarray,
+    *,
+    mode: int = 4,
+    normals: np.ndarray | None = None,
+    texcoord_0: np.ndarray | None = None,
+    material: Any = None,
+) -> Any:
+    """A pyrender Primitive whose indices stay exact uint32 (mode 4 triangles, 1 lines)."""
+    pyrender = load()
+    prim = pyrender.Primitive(
+        positions=positions, normals=normals, texcoord_0=texcoord_0, material=material, mode=mode
+    )
+    prim._indices = np.ascontiguousarray(indices, dtype=np.uint32)  # the setter makes float32
+    return prim
