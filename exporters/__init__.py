@@ -1,6 +1,6 @@
 """File formats, one module each, registered by extension for `read_mesh` and `write_mesh`."""
 
-from exporters import threed, trimesh_io  # noqa: F401  (each registers itself)
+from exporters import preview, threed, trimesh_io  # noqa: F401  (each registers itself)
 from exporters.registry import (
     Format,
     format_for,

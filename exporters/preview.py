@@ -52,6 +52,7 @@ from typing import Any
 
 import numpy as np
 
+from exporters.registry import Format, register
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import atomic_output, atomic_path
 from meshgen.mesh import Mesh, vertex_normals
@@ -667,3 +668,41 @@ def write_animation(
                     writer.append_data(picture)
             finally:
                 writer.close()
+
+
+# --------------------------------------------------------------------------------------
+# registration: `convert` can write pictures too
+# --------------------------------------------------------------------------------------
+def _write_picture(subject: Subject, path: Path) -> None:
+    write_png(subject, path)
+
+
+def _write_movie(scene: Scene, path: Path) -> None:
+    write_animation(scene, path)
+
+
+register(
+    Format(
+        name="png",
+        extensions=(".png",),
+        write_mesh=_write_picture,
+        write_scene=_write_picture,
+        description="PNG preview picture (pyrender, off-screen), the scene at t = 0",
+    )
+)
+register(
+    Format(
+        name="gif",
+        extensions=(".gif",),
+        write_scene=_write_movie,
+        description="GIF preview animation of one loop of the scene (48 frames)",
+    )
+)
+register(
+    Format(
+        name="mp4",
+        extensions=(".mp4",),
+        write_scene=_write_movie,
+        description="MP4 preview animation of one loop (needs imageio-ffmpeg)",
+    )
+)

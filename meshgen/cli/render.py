@@ -1,0 +1,113 @@
+"""`meshgen render IN OUT`: a lit preview picture (PNG) or animation (GIF, MP4) of a mesh/scene."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from meshgen.errors import MeshgenError, ParameterError
+
+PICTURE_SUFFIXES = (".png",)
+MOVIE_SUFFIXES = (".gif", ".mp4")
+SCENE_SUFFIXES = (".xml",)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `render` command."""
+    p = sub.add_parser(
+        "render",
+        help="draw a lit preview picture or animation of a mesh or a scene",
+        description="Render IN (a mesh file, or a scene .xml) off-screen with pyrender. "
+        "OUT.png is one picture at --time; OUT.gif / OUT.mp4 an animation of --frames "
+        "pictures over --duration seconds (default: one loop of the scene). Uses the "
+        "scene's camera and lights, or a framing camera and a default light rig.",
+    )
+    p.add_argument("input", metavar="IN", help="mesh file (any readable format) or scene .xml")
+    p.add_argument("output", metavar="OUT", help="output .png, .gif or .mp4")
+    p.add_argument("--time", type=float, default=0.0, metavar="T",
+                   help="scene time in seconds of the picture (of the first frame) (default 0)")
+    p.add_argument("--size", default="512x512", metavar="WxH",
+                   help="image size in pixels (default 512x512)")
+    p.add_argument("--background", default="black", metavar="COLOR",
+                   help="background: a name, #rrggbb[aa], r,g,b[,a] or 'transparent' "
+                   "(default black)")
+    p.add_argument("--wireframe", action="store_true", help="draw the triangle edges over it")
+    p.add_argument("--axes", action="store_true", help="draw the X (red), Y (green), Z (blue) axes")
+    p.add_argument("--frames", type=int, metavar="N",
+                   help="number of frames of an animation (default 48)")
+    p.add_argument("--duration", type=float, metavar="S",
+                   help="seconds of scene time the animation covers (default: one loop)")
+    p.add_argument("--gl", choices=("egl", "osmesa"),
+                   help="OpenGL platform (default: EGL if it works, else OSMesa; "
+                   "or set MESHGEN_GL)")
+    p.add_argument("--allow-outside", action="store_true",
+                   help="let a scene reference model and texture files outside its folder")
+    p.set_defaults(func=run)
+
+
+def _progress_bar() -> Any:
+    """A rich progress bar on stderr when it is a terminal, else None (quiet in logs/CI)."""
+    if not sys.stderr.isatty():
+        return None
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    return Progress(
+        "rendering", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+        console=Console(stderr=True), transient=True,
+    )
+
+
+def _read(src: Path, allow_outside: bool) -> Any:
+    """The Mesh in a mesh file or the Scene in a scene .xml (warnings go to stderr)."""
+    import exporters
+
+    if src.suffix.lower() in SCENE_SUFFIXES:
+        from scenes import read_scene
+
+        scene = read_scene(src, mesh_loader=exporters.read_mesh, allow_outside=allow_outside)
+        for warning in scene.warnings:
+            print(f"meshgen: warning: {warning}", file=sys.stderr)
+        return scene
+    return exporters.read_mesh(src)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Read IN, render it, write OUT."""
+    from exporters import preview
+
+    src, dst = Path(args.input), Path(args.output)
+    suffix = dst.suffix.lower()
+    if suffix not in PICTURE_SUFFIXES + MOVIE_SUFFIXES:
+        raise ParameterError(f"OUT must end in .png, .gif or .mp4, got {dst.name!r}")
+    if suffix in PICTURE_SUFFIXES and (args.frames is not None or args.duration is not None):
+        raise ParameterError("--frames and --duration make an animation: write a .gif or .mp4")
+    if not src.exists():
+        raise MeshgenError("no such file", file=src)
+    options = {
+        "size": preview.parse_size(args.size),
+        "background": preview.parse_color(args.background),
+        "wireframe": args.wireframe,
+        "axes": args.axes,
+        "platform": args.gl,
+    }
+    subject = _read(src, args.allow_outside)
+    if suffix in PICTURE_SUFFIXES:
+        preview.write_png(subject, dst, t=args.time, **options)
+    else:
+        frames = 48 if args.frames is None else args.frames
+        bar = _progress_bar()
+        if bar is None:
+            preview.write_animation(subject, dst, frames=frames, duration=args.duration,
+                                    start=args.time, **options)
+        else:
+            with bar:
+                task = bar.add_task("frames", total=frames)
+                preview.write_animation(
+                    subject, dst, frames=frames, duration=args.duration, start=args.time,
+                    progress=lambda done, total: bar.update(task, completed=done), **options,
+                )
+    print(f"wrote {dst}")
+    return 0
