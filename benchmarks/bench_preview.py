@@ -1,0 +1,90 @@
+"""Preview rendering: a 512 x 512 picture of a 100k-triangle mesh, against pyrender directly.
+
+Both sides draw the same mesh from the same camera with one light, off-screen, in the
+same process and on the same platform, after a warm-up (steady state: contexts made and
+shaders compiled). Two comparisons:
+
+- one picture: meshgen's render() (scene translation, upload, draw, read back) against
+  pyrender.Mesh.from_trimesh + a pyrender.Scene + OffscreenRenderer.render;
+- one animation frame of an already translated scene (poses only, then draw) against
+  re-rendering an already built pyrender scene.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from benchmarks.harness import Result, best_time
+
+SIZE = (512, 512)
+# sphere triangles = 2 * slices * (stacks - 1) = 2 * 250 * 200 = 100,000
+SLICES, STACKS = 250, 201
+
+
+def run() -> list[Result]:
+    import trimesh
+
+    from exporters import _pyrender, preview
+    from meshgen.shapes import sphere
+    from scenes import Light, Model, Node, Scene
+
+    mesh = sphere(1.0, SLICES, STACKS)
+    assert mesh.triangle_count == 100_000
+    light = Light("directional", direction=(0.3, 0.5, 1.0))
+    scene = Scene(root=Node(lights=[light], models=[Model(file="sphere", mesh=mesh)]))
+    camera = preview.framing_camera(scene, SIZE[0] / SIZE[1])
+
+    pyrender = _pyrender.load()
+    direct_renderer = pyrender.OffscreenRenderer(*SIZE)  # pyrender's own, unpatched shaders
+    tm = trimesh.Trimesh(
+        vertices=mesh.positions, faces=mesh.triangles, vertex_normals=mesh.normals, process=False
+    )
+    light_pose = preview.Previewer.light_pose(light, np.eye(4))
+
+    def direct_scene():
+        pscene = pyrender.Scene(ambient_light=[0.04, 0.04, 0.04])
+        pscene.add(pyrender.Mesh.from_trimesh(tm))
+        pscene.add(
+            pyrender.PerspectiveCamera(
+                yfov=np.radians(camera.fov), znear=camera.near, zfar=camera.far
+            ),
+            pose=camera.matrix(),
+        )
+        pscene.add(pyrender.DirectionalLight(intensity=np.pi), pose=light_pose)
+        return pscene
+
+    def direct_picture():
+        return direct_renderer.render(direct_scene())
+
+    def meshgen_picture():
+        return preview.render(scene, size=SIZE, camera=camera)
+
+    built = direct_scene()
+    previewer = preview.Previewer(scene, size=SIZE, camera=camera)
+
+    def direct_frame():
+        return direct_renderer.render(built)
+
+    def meshgen_frame():
+        return previewer.render(0.0)
+
+    results = [
+        Result(
+            topic="preview",
+            subject="meshgen render(), 100k triangles, 512x512",
+            subject_value=best_time(meshgen_picture, repeat=5, warmup=2),
+            baseline="pyrender from_trimesh + render",
+            baseline_value=best_time(direct_picture, repeat=5, warmup=2),
+            target=0.8,
+        ),
+        Result(
+            topic="preview",
+            subject="meshgen animation frame (scene translated once)",
+            subject_value=best_time(meshgen_frame, repeat=7, warmup=2),
+            baseline="pyrender re-render of a built scene",
+            baseline_value=best_time(direct_frame, repeat=7, warmup=2),
+            target=0.8,
+        ),
+    ]
+    direct_renderer.delete()
+    return results
