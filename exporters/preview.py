@@ -30,6 +30,7 @@ shader gamma-corrects its output (x^(1/2.2)).
 - Back faces are culled, as in the course's engine. Texture coordinates keep their
   lower-left origin: pyrender flips the image rows when it uploads a texture, so (0, 0)
   samples the image's lower-left corner, as OpenGL does (tested with an asymmetric image).
+  Textures repeat (GL_REPEAT); a texture on a mesh without UVs is left out.
 - Camera: the scene's <camera> (position, lookAt, up, vertical fov, near, far), else a
   framing camera looking at the centre of the scene's bounds (over its whole loop, so an
   animation never leaves the picture) from the front right, above.
@@ -326,9 +327,7 @@ class Previewer:
             raise ParameterError(f"image size must be 1..{MAX_SIZE} pixels each, got {size}")
         self.scene = as_scene(subject)
         self.size = (width, height)
-        self.background = parse_color(background) if isinstance(background, str) else tuple(
-            float(c) for c in background
-        )
+        self.background = parse_color(background)
         self.platform = platform
         self._pr = _pyrender.load(platform)
         self.camera = camera or self.scene.camera or framing_camera(self.scene, width / height)
