@@ -30,7 +30,8 @@ shader gamma-corrects its output (x^(1/2.2)).
 - Back faces are culled, as in the course's engine. Texture coordinates keep their
   lower-left origin: pyrender flips the image rows when it uploads a texture, so (0, 0)
   samples the image's lower-left corner, as OpenGL does (tested with an asymmetric image).
-  Textures repeat (GL_REPEAT); a texture on a mesh without UVs is left out.
+  Textures repeat (GL_REPEAT); a texture on a mesh without UVs, or whose file is missing
+  (the scene reader has warned about it), is left out; an unreadable image is an error.
 - Camera: the scene's <camera> (position, lookAt, up, vertical fov, near, far), else a
   framing camera looking at the centre of the scene's bounds (over its whole loop, so an
   animation never leaves the picture) from the front right, above.
@@ -407,7 +408,7 @@ class Previewer:
         if normals is None:
             normals = vertex_normals(mesh.positions, mesh.triangles)
         texture = None
-        if model.texture is not None and mesh.uvs is not None:
+        if model.texture is not None and mesh.uvs is not None and Path(model.texture).exists():
             texture = self._texture(Path(model.texture))
         emissive = np.asarray(mat.emissive) + np.asarray(mat.ambient) * self._ambient
         material = pr.MetallicRoughnessMaterial(

@@ -325,10 +325,16 @@ def test_textured_render_differs_where_the_texture_varies(tmp_path):
     assert np.abs(hue[:, 30:44].mean(axis=(0, 1)) - hue[:, 52:66].mean(axis=(0, 1))).max() > 40
 
 
-def test_missing_texture_file_is_one_clear_error(tmp_path):
-    scene = one_model_scene(sphere(1.0, 8, 4), texture=tmp_path / "nope.png")
-    with pytest.raises(MeshgenError, match="nope.png"):
-        preview.render(scene, size=(16, 16))
+def test_missing_texture_is_left_out_and_a_broken_one_is_an_error(tmp_path):
+    # the scene reader warns about a missing texture; the model is drawn untextured
+    mesh = sphere(1.0, 16, 8)
+    missing = preview.render(one_model_scene(mesh, texture=tmp_path / "nope.png"), size=(32, 32))
+    plain = preview.render(one_model_scene(mesh), size=(32, 32))
+    assert np.array_equal(missing.color, plain.color)
+    broken = tmp_path / "broken.png"
+    broken.write_bytes(b"not a picture")
+    with pytest.raises(MeshgenError, match="broken.png"):
+        preview.render(one_model_scene(mesh, texture=broken), size=(16, 16))
 
 
 # -- animation ---------------------------------------------------------------------------

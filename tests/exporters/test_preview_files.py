@@ -174,3 +174,42 @@ def test_cli_usage_errors_exit_2(tmp_path, obj_file, capsys):
 def test_cli_missing_input_exits_1(tmp_path, capsys):
     assert main(["render", str(tmp_path / "nope.obj"), str(tmp_path / "x.png")]) == 1
     assert "no such file" in capsys.readouterr().err
+
+
+WORLD = """<world>
+  <camera>
+    <position x="0" y="0" z="4"/> <lookAt x="0" y="0" z="0"/> <up x="0" y="1" z="0"/>
+    <projection fov="50" near="1" far="100"/>
+  </camera>
+  <lights>
+    <light type="directional" dirx="0" diry="0" dirz="1"/>
+  </lights>
+  <group>
+    <transform>
+      <rotate time="2" x="0" y="1" z="0"/>
+    </transform>
+    <models>
+      <model file="ball.obj"/>
+    </models>
+  </group>
+</world>
+"""
+
+
+def test_cli_renders_a_scene_with_its_camera_and_animates_it(tmp_path, capsys):
+    exporters.write_mesh(sphere(1.0, 48, 24), tmp_path / "ball.obj")
+    xml = tmp_path / "world.xml"
+    xml.write_text(WORLD)
+    png = tmp_path / "world.png"
+    assert main(["render", str(xml), str(png), "--size", "80x80", "--time", "0.5"]) == 0
+    picture = np.asarray(Image.open(png)).max(axis=2) > 0
+    # the scene's camera: a unit sphere 4 away seen with a 50 degree vertical fov covers a
+    # disc of radius f tan(asin(1/4)) pixels, f = 40 / tan(25 deg)
+    radius = 40 / np.tan(np.radians(25)) * np.tan(np.arcsin(0.25))
+    assert picture.sum() == pytest.approx(np.pi * radius**2, rel=0.08)
+    gif = tmp_path / "world.gif"
+    assert main(["render", str(xml), str(gif), "--size", "32x32", "--frames", "5"]) == 0
+    with Image.open(gif) as movie:
+        assert movie.n_frames == 5
+        assert movie.info["duration"] == 400  # the 2 s loop over 5 frames
+    assert "wrote" in capsys.readouterr().out
