@@ -130,9 +130,9 @@ def test_animation_suffix_is_checked(tmp_path):
 
 
 # -- the command line --------------------------------------------------------------------
-@pytest.fixture
-def obj_file(tmp_path):
-    path = tmp_path / "ball.obj"
+@pytest.fixture(params=[".3d", ".obj"])
+def obj_file(tmp_path, request):
+    path = tmp_path / f"ball{request.param}"
     exporters.write_mesh(sphere(1.0, 24, 12), path)
     return path
 
