@@ -44,6 +44,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "or set MESHGEN_GL)")
     p.add_argument("--allow-outside", action="store_true",
                    help="let a scene reference model and texture files outside its folder")
+    p.add_argument("--generate-missing", action="store_true",
+                   help="make a scene's missing model files in memory from their generator "
+                   "comments (the demo scenes ship none)")
     p.set_defaults(func=run)
 
 
@@ -60,14 +63,15 @@ def _progress_bar() -> Any:
     )
 
 
-def _read(src: Path, allow_outside: bool) -> Any:
+def _read(src: Path, allow_outside: bool, generate_missing: bool) -> Any:
     """The Mesh in a mesh file or the Scene in a scene .xml (warnings go to stderr)."""
     import exporters
 
     if src.suffix.lower() in SCENE_SUFFIXES:
         from scenes import read_scene
 
-        scene = read_scene(src, mesh_loader=exporters.read_mesh, allow_outside=allow_outside)
+        scene = read_scene(src, mesh_loader=exporters.read_mesh, allow_outside=allow_outside,
+                           generate_missing=generate_missing)
         for warning in scene.warnings:
             print(f"meshgen: warning: {warning}", file=sys.stderr)
         return scene
@@ -93,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
         "axes": args.axes,
         "platform": args.gl,
     }
-    subject = _read(src, args.allow_outside)
+    subject = _read(src, args.allow_outside, args.generate_missing)
     if suffix in PICTURE_SUFFIXES:
         preview.write_png(subject, dst, t=args.time, **options)
     else:

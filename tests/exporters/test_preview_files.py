@@ -196,6 +196,19 @@ WORLD = """<world>
 """
 
 
+def test_cli_generates_missing_models_when_asked(tmp_path):
+    xml = tmp_path / "gen.xml"
+    xml.write_text(
+        '<scene><group><models>\n'
+        '<model file="ball.3d"/> <!-- generator sphere 1 16 8 ball.3d -->\n'
+        '</models></group></scene>\n'
+    )
+    png = tmp_path / "gen.png"
+    assert main(["render", str(xml), str(png), "--size", "32"]) == 1  # ball.3d is missing
+    assert main(["render", str(xml), str(png), "--size", "32", "--generate-missing"]) == 0
+    assert (np.asarray(Image.open(png)).max(axis=2) > 0).mean() > 0.1
+
+
 def test_cli_renders_a_scene_with_its_camera_and_animates_it(tmp_path, capsys):
     exporters.write_mesh(sphere(1.0, 48, 24), tmp_path / "ball.obj")
     xml = tmp_path / "world.xml"
