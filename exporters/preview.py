@@ -45,6 +45,7 @@ shader gamma-corrects its output (x^(1/2.2)).
 
 from __future__ import annotations
 
+import atexit
 import io
 import math
 from collections.abc import Callable, Iterator, Sequence
@@ -289,10 +290,18 @@ def _offscreen(width: int, height: int, platform: str | None) -> Any:
     if renderer is None:
         renderer = _pyrender.offscreen_renderer(width, height, platform)
         _shared["renderer"] = renderer
+        atexit.register(close)
     else:
         _pyrender.choose_platform(platform)  # refuses a switch the process cannot make
     renderer.viewport_width, renderer.viewport_height = width, height
     return renderer
+
+
+def close() -> None:
+    """Free the shared OpenGL context (done at exit, while PyOpenGL can still clean up)."""
+    renderer = _shared.pop("renderer", None)
+    if renderer is not None:
+        renderer.delete()
 
 
 def _roughness(material: Material) -> float:

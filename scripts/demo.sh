@@ -15,3 +15,6 @@ echo "== generating every primitive into $OUT/meshes"
 
 echo "== meshgen info"
 "$MESHGEN" info "$OUT"/meshes/*.3d
+
+echo "== rendering the solar system into $OUT"
+"$MESHGEN" render "$("$MESHGEN" scene demos --path solar_system)" "$OUT/solar_system.png" --generate-missing --time 3 --size 960x540

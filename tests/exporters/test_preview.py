@@ -29,6 +29,7 @@ from scenes import (
     Scene,
     Spin,
     Translate,
+    demos,
 )
 
 PRIMITIVES = {
@@ -458,3 +459,30 @@ def test_size_and_model_errors():
         preview.render(broken, size=(16, 16))
     with pytest.raises(MeshgenError):
         preview.render(object(), size=(16, 16))
+
+
+# -- the demo scenes ---------------------------------------------------------------------
+DEMO_COVERAGE = {  # foreground fraction each demo must reach (and not exceed)
+    "solar_system": (0.003, 0.2),  # small planets seen from the scene's distant camera
+}
+
+
+@pytest.mark.parametrize("name", demos.names())
+def test_every_demo_renders(name):
+    scene = demos.load(name)
+    frame = preview.render(scene, 3.0, size=(160, 120))
+    low, high = DEMO_COVERAGE.get(name, (0.03, 0.75))
+    assert low <= frame.foreground.mean() <= high, frame.foreground.mean()
+    assert luminance(frame.color)[frame.foreground].max() > 100  # lit or glowing
+
+
+def test_solar_system_moves_and_loops():
+    scene = demos.load("solar_system")
+    loop = scene.loop_duration()
+    assert loop > 0
+    previewer = preview.Previewer(scene, size=(160, 120))
+    start, later, looped = (previewer.render(t) for t in (3.0, 3.0 + loop / 7, 3.0 + loop))
+    moved = np.abs(start.color.astype(int) - later.color.astype(int)).max(axis=2) > 30
+    assert moved.sum() > 20
+    again = np.abs(start.color.astype(int) - looped.color.astype(int)).max(axis=2) > 30
+    assert again.sum() <= 2  # the same picture, up to float noise in t mod period

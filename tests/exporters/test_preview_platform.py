@@ -46,6 +46,7 @@ def run_render(tmp_path: Path, name: str, **env: str) -> tuple[str, np.ndarray]:
         capture_output=True, text=True, timeout=300,
     )
     assert done.returncode == 0, done.stderr
+    assert "shutting down" not in done.stderr and "Traceback" not in done.stderr, done.stderr
     return json.loads(done.stdout.strip().splitlines()[-1])["platform"], np.load(out)
 
 
