@@ -15,6 +15,7 @@ from PIL import Image
 from scipy.ndimage import binary_dilation
 
 from exporters import preview
+from meshgen.bezier import teapot
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh
 from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
@@ -39,6 +40,7 @@ PRIMITIVES = {
     "cone": lambda: cone(0.8, 1.5, 24, 3),
     "plane": lambda: plane(2.0, 2),
     "torus": lambda: torus(1.0, 0.3, 32, 16),
+    "teapot": lambda: teapot(6),  # the Bezier patch primitive (Z-up, as the course's)
 }
 BLACK = Material(diffuse=(0, 0, 0), ambient=(0, 0, 0))
 
