@@ -33,6 +33,10 @@ Patches (applied once, before pyrender renders anything)
   (GL_LIGHT0..GL_LIGHT7), so the limit is raised to 8 per kind.
 - Primitive stores triangle indices as float32, which is exact only below 2^24; the
   helper :func:`primitive` hands pyrender uint32 indices directly.
+- Every pyrender EGL context on a device shares one EGL display, and pyrender's
+  EGLPlatform.delete_context terminates that display, which breaks every other live
+  context in the process (EGL_BAD_DISPLAY). The patched delete_context destroys only its
+  own context and leaves the shared display initialised.
 - Point and spot lights in pyrender fall off with 1/d^2; the course's engine uses
   OpenGL's fixed-function default (constant attenuation 1, no falloff), so the patched
   shader drops the 1/d^2. Both shader patches are applied to a copy of pyrender's shader
@@ -216,6 +220,22 @@ def _patched_shaders(pyrender_dir: Path) -> Path:
     return target
 
 
+def _keep_egl_display() -> None:
+    from pyrender.platforms import egl
+
+    def delete_context(self: Any) -> None:
+        """Destroy this context only; the display is shared by every context on the device."""
+        from OpenGL.EGL import EGL_NO_CONTEXT, EGL_NO_SURFACE, eglDestroyContext, eglMakeCurrent
+
+        if self._egl_display is not None and self._egl_context is not None:
+            eglMakeCurrent(self._egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT)
+            eglDestroyContext(self._egl_display, self._egl_context)
+        self._egl_context = None
+        self._egl_display = None
+
+    egl.EGLPlatform.delete_context = delete_context
+
+
 def load(platform: str | None = None) -> ModuleType:
     """Choose the platform, patch NumPy, import and return the pyrender module."""
     global _pyrender
@@ -230,6 +250,8 @@ def load(platform: str | None = None) -> ModuleType:
     import pyrender.renderer
 
     pyrender.renderer.MAX_N_LIGHTS = MAX_LIGHTS_PER_KIND
+    if chosen == "egl":
+        _keep_egl_display()
     _patched_shaders(Path(pyrender.__file__).parent)
     _pyrender = pyrender
     return pyrender

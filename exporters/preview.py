@@ -301,7 +301,7 @@ def close() -> None:
     """Free the shared OpenGL context (done at exit, while PyOpenGL can still clean up)."""
     renderer = _shared.pop("renderer", None)
     if renderer is not None:
-        renderer.delete()
+        renderer.delete()  # the next render makes a new context
 
 
 def _roughness(material: Material) -> float:

@@ -134,3 +134,15 @@ def test_indices_stay_exact_integers():
     prim = _pyrender.primitive(np.zeros((3, 3)), big)
     assert prim.indices.dtype == np.uint32
     assert prim.indices.tolist() == big.tolist()
+
+
+def test_other_pyrender_renderers_can_come_and_go():
+    # pyrender's EGL contexts share one display; deleting one must not break the others
+    first = preview.render(sphere(1.0, 16, 8), size=(32, 32))
+    pyrender = _pyrender.load()
+    other = pyrender.OffscreenRenderer(16, 16)
+    other.delete()
+    again = preview.render(sphere(1.0, 16, 8), size=(32, 32))
+    assert np.array_equal(first.color, again.color)
+    preview.close()  # and a closed shared renderer is made anew on the next render
+    assert np.array_equal(preview.render(sphere(1.0, 16, 8), size=(32, 32)).color, first.color)
