@@ -21,6 +21,17 @@ in this order:
    which imports trimesh and scipy), so it costs a few tenths of a second, once per
    process. The result is written to ``PYOPENGL_PLATFORM`` so child processes skip it.
 
+The on-screen platform (GLX, for the interactive viewer)
+-------------------------------------------------------
+pyrender's Viewer is a pyglet window, whose OpenGL context comes from GLX on the X
+display; PyOpenGL must then be bound to ``glx``. :func:`load_onscreen` makes that choice
+(it never probes and ignores ``MESHGEN_GL``, which is about headless rendering) after
+:func:`check_display` has made sure, in a fraction of a second, that ``$DISPLAY`` names
+an X server that answers and has the GLX extension: without one the viewer fails at
+once with one clear message instead of a traceback from deep inside pyglet. A process
+that loaded the headless platform cannot open a window, nor the other way round.
+:func:`viewer_class` gives pyrender's Viewer with the patched shaders below.
+
 Patches (applied once, before pyrender renders anything)
 --------------------------------------------------------
 - NumPy 2 removed ``np.infty``, which pyrender's ``Mesh.bounds`` still uses (hit by
@@ -61,14 +72,17 @@ import numpy as np
 from meshgen.errors import MeshgenError
 
 PLATFORMS = ("egl", "osmesa")
+ONSCREEN = "glx"
 ENV_VAR = "MESHGEN_GL"
 PROBE_TIMEOUT = 60.0
+DISPLAY_TIMEOUT = 5.0
 MAX_LIGHTS_PER_KIND = 8
 
 _platform: str | None = None
 _pyrender: ModuleType | None = None
 _shader_dir: Path | None = None
 _renderer_class: type | None = None
+_viewer_class: type | None = None
 
 # The probe: build a real context with pyrender's own platform code, without importing
 # the pyrender package itself (a bare package object stands in for it).
@@ -237,9 +251,19 @@ def _keep_egl_display() -> None:
 
 
 def load(platform: str | None = None) -> ModuleType:
-    """Choose the platform, patch NumPy, import and return the pyrender module."""
+    """Choose the platform, patch NumPy, import and return the pyrender module.
+
+    In a process that loaded the on-screen platform (load_onscreen), load() without a
+    platform returns that same module, so scenes can still be translated for the window.
+    """
+    if _pyrender is not None and _platform == ONSCREEN and platform is None:
+        return _pyrender
+    return _import(choose_platform(platform))
+
+
+def _import(chosen: str) -> ModuleType:
+    """Patch NumPy, import pyrender bound to `chosen`, patch it (once per process)."""
     global _pyrender
-    chosen = choose_platform(platform)
     if _pyrender is not None:
         return _pyrender
     if importlib.util.find_spec("pyrender") is None:
@@ -255,6 +279,109 @@ def load(platform: str | None = None) -> ModuleType:
     _patched_shaders(Path(pyrender.__file__).parent)
     _pyrender = pyrender
     return pyrender
+
+
+_ONSCREEN_HINT = (
+    "the interactive viewer needs an X display with OpenGL (GLX); "
+    "use `meshgen render` for pictures and animations without one"
+)
+
+
+def _query_display(name: bytes | None, answer: dict[str, Any]) -> None:
+    """Open the X display `name` (None: $DISPLAY) with Xlib, note whether it has GLX."""
+    import ctypes
+    import ctypes.util
+
+    library = ctypes.util.find_library("X11")
+    if library is None:
+        answer["error"] = "Xlib (libX11) is not installed"
+        return
+    xlib = ctypes.CDLL(library)
+    xlib.XOpenDisplay.restype = ctypes.c_void_p
+    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    xlib.XQueryExtension.argtypes = [ctypes.c_void_p, ctypes.c_char_p] + [
+        ctypes.POINTER(ctypes.c_int)
+    ] * 3
+    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = xlib.XOpenDisplay(name)
+    if not display:
+        answer["error"] = "cannot connect to it"
+        return
+    codes = [ctypes.c_int() for _ in range(3)]
+    answer["glx"] = bool(xlib.XQueryExtension(display, b"GLX", *map(ctypes.byref, codes)))
+    xlib.XCloseDisplay(display)
+
+
+def check_display(timeout: float = DISPLAY_TIMEOUT) -> str:
+    """The X display in $DISPLAY if it answers and has GLX, else one clear MeshgenError.
+
+    The connection is tried in a helper thread, so a display that never answers costs
+    `timeout` seconds, not a hang.
+    """
+    import threading
+
+    name = os.environ.get("DISPLAY", "").strip()
+    if not name:
+        raise MeshgenError(f"no display ($DISPLAY is not set): {_ONSCREEN_HINT}")
+    answer: dict[str, Any] = {}
+    worker = threading.Thread(
+        target=_query_display, args=(name.encode(), answer), daemon=True
+    )
+    worker.start()
+    worker.join(timeout)
+    if worker.is_alive():
+        raise MeshgenError(f"the display {name!r} does not answer: {_ONSCREEN_HINT}")
+    if "error" in answer:
+        raise MeshgenError(f"cannot open the display {name!r} ({answer['error']}): "
+                           f"{_ONSCREEN_HINT}")
+    if not answer.get("glx"):
+        raise MeshgenError(f"the display {name!r} has no GLX extension: {_ONSCREEN_HINT}")
+    return name
+
+
+def choose_onscreen() -> str:
+    """Bind this process to GLX for an on-screen window (refused after a headless choice)."""
+    global _platform
+    bound = _bound_platform()
+    if bound is not None and bound != ONSCREEN:
+        raise MeshgenError(
+            f"OpenGL is already bound to {bound or '(default)'} in this process; "
+            f"an on-screen window needs {ONSCREEN} (open the viewer in a fresh process)"
+        )
+    if bound is None and _platform is not None and _platform != ONSCREEN:
+        raise MeshgenError(
+            f"this process chose the headless platform {_platform}; "
+            f"an on-screen window needs {ONSCREEN}"
+        )
+    os.environ["PYOPENGL_PLATFORM"] = ONSCREEN
+    _platform = ONSCREEN
+    return ONSCREEN
+
+
+def load_onscreen() -> ModuleType:
+    """Check the display, bind PyOpenGL to GLX, import and return (patched) pyrender."""
+    check_display()
+    return _import(choose_onscreen())
+
+
+def viewer_class() -> type:
+    """pyrender's Viewer (a pyglet window) whose renderer reads the patched shaders."""
+    global _viewer_class
+    pyrender = load_onscreen()
+    if _viewer_class is None:
+        from pyrender.shader_program import ShaderProgramCache
+
+        shader_dir = str(_patched_shaders(Path(pyrender.__file__).parent))
+
+        class PatchedViewer(pyrender.Viewer):
+            """Viewer whose Renderer reads the patched shaders (set before its window opens)."""
+
+            def _init_and_start_app(self) -> None:
+                self._renderer._program_cache = ShaderProgramCache(shader_dir=shader_dir)
+                super()._init_and_start_app()
+
+        _viewer_class = PatchedViewer
+    return _viewer_class
 
 
 def platform() -> str | None:

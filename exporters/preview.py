@@ -41,6 +41,9 @@ shader gamma-corrects its output (x^(1/2.2)).
   Z blue lines from the origin. Both are unlit (emissive-only line materials).
 - Animated transforms are evaluated with a fresh FrameState for every frame, so the
   picture at t depends on t alone (and repeats every loop period).
+- The interactive viewer (exporters.viewer) draws the same translated scene in a window:
+  it poses it with one FrameState carried through time, toggles the axes (show_axes),
+  turns the default rig with its camera (follow_camera) and adds line loops (line_mesh).
 """
 
 from __future__ import annotations
@@ -398,18 +401,50 @@ class Previewer:
         self._wire_pull = pull
         # lights
         self._light_nodes: list[tuple[int, Light, Any]] = []
+        self._rig_nodes: list[tuple[Any, np.ndarray]] = []  # (node, pose relative to camera)
         if lights:
             for node, light in lights:
                 self._light_nodes.append((self._index[id(node)], light, self._light(light)))
         else:
             for direction, strength in DEFAULT_RIG:
-                pose = self._camera_pose @ _pose_with_z(np.asarray(direction))
-                self._pscene.add(
+                relative = _pose_with_z(np.asarray(direction))
+                rig = self._pscene.add(
                     pr.DirectionalLight(color=np.ones(3), intensity=LIGHT_INTENSITY * strength),
-                    pose=pose,
+                    pose=self._camera_pose @ relative,
                 )
-        if axes:
-            self._pscene.add(self._axes())
+                self._rig_nodes.append((rig, relative))
+        self._axes_node: Any = None
+        self.show_axes(axes)
+
+    @property
+    def pyrender_scene(self) -> Any:
+        """The translated pyrender Scene (its poses are those of the latest pose(t))."""
+        return self._pscene
+
+    def show_axes(self, visible: bool) -> None:
+        """Add the X/Y/Z axes to the scene, or take them out."""
+        if visible and self._axes_node is None:
+            self._axes_node = self._pscene.add(self._axes())
+        elif not visible and self._axes_node is not None:
+            self._pscene.remove_node(self._axes_node)
+            self._axes_node = None
+
+    def follow_camera(self, camera_pose: np.ndarray) -> None:
+        """Turn the default light rig (scenes without lights) with a camera at this pose."""
+        for rig, relative in self._rig_nodes:
+            self._pscene.set_pose(rig, camera_pose @ relative)
+
+    def line_mesh(
+        self, positions: np.ndarray, indices: np.ndarray, color: Color, mode: int = 1
+    ) -> Any:
+        """An unlit pyrender Mesh of lines (mode 1 GL_LINES, 2 GL_LINE_LOOP) in one colour."""
+        from exporters import _pyrender
+
+        prim = _pyrender.primitive(
+            np.asarray(positions, dtype=np.float32), indices, mode=mode,
+            material=self._line_material(color),
+        )
+        return self._pr.Mesh(primitives=[prim])
 
     def _mesh(self, model: Model) -> Any:
         pr, mesh, mat = self._pr, model.mesh, model.material
@@ -534,15 +569,20 @@ class Previewer:
         return pose
 
     # -- drawing -----------------------------------------------------------------------
-    def pose(self, t: float = 0.0) -> None:
-        """Move every model, wire and light to where it is at time t."""
-        worlds = self.scene.world_matrices(float(t), FrameState())
+    def pose(self, t: float = 0.0, state: FrameState | None = None) -> list[np.ndarray]:
+        """Move every model, wire and light to where it is at time t; the world matrices.
+
+        Aligned paths start from a fresh FrameState unless one carried through increasing
+        times is given (as a real-time player does, to follow the engine's rule exactly).
+        """
+        worlds = self.scene.world_matrices(float(t), FrameState() if state is None else state)
         for index, pnode in self._model_nodes:
             self._pscene.set_pose(pnode, worlds[index])
         for index, pnode in self._wire_nodes:
             self._pscene.set_pose(pnode, self._wire_pull @ worlds[index])
         for index, light, pnode in self._light_nodes:
             self._pscene.set_pose(pnode, self.light_pose(light, worlds[index]))
+        return worlds
 
     def render(self, t: float = 0.0) -> Frame:
         """The picture at time t (seconds)."""
