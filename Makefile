@@ -5,14 +5,15 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
-APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb
+APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglx-mesa0 xdotool
 PYRENDER := pyrender==0.1.45
 
 .PHONY: setup system venv demo test lint bench clean
 
 setup: system venv
 
-# Debian packages the preview renderer needs (headless EGL/OSMesa); installed only when missing.
+# Debian packages the preview renderer needs (headless EGL/OSMesa) and the viewer's tests
+# (Xvfb with GLX, xdotool to send keys); installed only when missing.
 system:
 	@missing=""; for p in $(APT_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \

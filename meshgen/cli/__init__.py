@@ -22,6 +22,7 @@ COMMANDS = [
     "meshgen.cli.convert",
     "meshgen.cli.scene",
     "meshgen.cli.render",
+    "meshgen.cli.view",
 ]
 
 
