@@ -8,7 +8,7 @@ PIP := $(PY) -m pip
 APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb
 PYRENDER := pyrender==0.1.45
 
-.PHONY: setup system venv demo test lint bench clean
+.PHONY: setup system venv node_tools demo test lint bench clean
 
 setup: system venv
 
@@ -36,10 +36,22 @@ demo: setup
 	$(VENV)/bin/meshgen --version
 	bash scripts/demo.sh out
 
+# npm tools the tests run (gltf-validator, three), installed locally under tools/ from the lock;
+# node and npm come from Debian when missing.
+node_tools: tools/node_modules/.installed
+
+tools/node_modules/.installed: tools/package.json tools/package-lock.json
+	@command -v node >/dev/null && command -v npm >/dev/null || { \
+	  echo "installing Debian packages: nodejs npm"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq nodejs npm >/dev/null; }
+	npm ci --prefix tools --no-audit --no-fund --loglevel=error
+	touch $@
+
 lint: venv
 	$(VENV)/bin/ruff check .
 
-test: setup lint
+test: setup lint node_tools
 	$(PY) -m pytest -q
 
 bench: setup

@@ -1,0 +1,88 @@
+// Load a .glb with three.js's GLTFLoader in Node and report what it sees, as JSON:
+// node names, animation clips and their durations, textures found, and the world position
+// of named nodes at given times (AnimationMixer.setTime + updateMatrixWorld).
+// usage: node three_probe.mjs FILE.glb [--at T1,T2,...] [--nodes NAME1,NAME2,...]
+// Images are not decoded (Node has no DOM image loader): a loader plugin hands each texture
+// back as a THREE.Texture that records the embedded image's bytes, after checking them.
+import fs from "node:fs";
+import * as THREE from "three";
+import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
+
+function option(name, fallback) {
+  const i = process.argv.indexOf(name);
+  return i > 0 ? process.argv[i + 1] : fallback;
+}
+
+const MAGIC = { "image/png": [0x89, 0x50, 0x4e, 0x47], "image/jpeg": [0xff, 0xd8, 0xff] };
+
+class StubTextures {
+  constructor(parser) {
+    this.parser = parser;
+    this.name = "meshgen_stub_textures";
+  }
+  async loadTexture(index) {
+    const json = this.parser.json;
+    const image = json.images[json.textures[index].source];
+    if (image.bufferView === undefined) throw new Error(`texture ${index}: image is not embedded`);
+    const bytes = new Uint8Array(await this.parser.getDependency("bufferView", image.bufferView));
+    const magic = MAGIC[image.mimeType];
+    if (!magic || !magic.every((b, k) => bytes[k] === b)) {
+      throw new Error(`texture ${index}: bytes do not start like ${image.mimeType}`);
+    }
+    const texture = new THREE.Texture();
+    texture.name = image.name || `image${json.textures[index].source}`;
+    texture.userData = { mimeType: image.mimeType, byteLength: bytes.length };
+    return texture;
+  }
+}
+
+const file = process.argv[2];
+const times = option("--at", "").split(",").filter(Boolean).map(Number);
+const wanted = option("--nodes", "").split(",").filter(Boolean);
+const data = fs.readFileSync(file);
+const buffer = data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength);
+const loader = new GLTFLoader();
+loader.register((parser) => new StubTextures(parser));
+const gltf = await loader.parseAsync(buffer, "");
+const scene = gltf.scene;
+
+const names = [];
+const meshes = [];
+const textures = new Set();
+const lights = [];
+scene.traverse((object) => {
+  names.push(object.name);
+  if (object.isMesh) {
+    meshes.push(object.name);
+    const map = object.material && object.material.map;
+    if (map) textures.add(JSON.stringify([map.name, map.userData.byteLength]));
+  }
+  if (object.isLight) lights.push({ type: object.type, name: object.name });
+});
+
+const report = {
+  names,
+  meshes,
+  lights,
+  textures: [...textures].map((t) => JSON.parse(t)),
+  cameras: gltf.cameras.map((c) => ({ fov: c.fov, near: c.near, far: c.far, aspect: c.aspect })),
+  clips: gltf.animations.map((clip) => ({ name: clip.name, duration: clip.duration, tracks: clip.tracks.length })),
+  positions: {},
+};
+
+const mixer = new THREE.AnimationMixer(scene);
+for (const clip of gltf.animations) mixer.clipAction(clip).play();
+for (const t of times) {
+  mixer.setTime(t);
+  scene.updateMatrixWorld(true);
+  const at = {};
+  for (const name of wanted) {
+    const object = scene.getObjectByName(name);
+    if (!object) throw new Error(`no node named ${name}`);
+    const p = new THREE.Vector3();
+    object.getWorldPosition(p);
+    at[name] = [p.x, p.y, p.z];
+  }
+  report.positions[String(t)] = at;
+}
+process.stdout.write(JSON.stringify(report));
