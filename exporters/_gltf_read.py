@@ -180,7 +180,8 @@ class GltfFile:
                 vals["bufferView"], int(vals.get("byteOffset", 0)), dtype, n, width, element
             )
         if acc.get("normalized") and dtype.kind in "iu":
-            # normalized integers (glTF 2.0, 3.11): unsigned c / (2^n - 1), signed max(c / (2^(n-1) - 1), -1)
+            # normalized integers (glTF 2.0, 3.11): unsigned c / (2^n - 1),
+            # signed max(c / (2^(n-1) - 1), -1)
             top = float(np.iinfo(dtype).max)
             values = np.maximum(values.astype(np.float64) / top, -1.0).astype(np.float32)
         return values

@@ -1,4 +1,4 @@
-"""Builds a glTF 2.0 document (pygltflib dataclasses) and its one binary buffer from a Mesh or Scene.
+"""Builds a glTF 2.0 document (pygltflib dataclasses) and its binary buffer from a Mesh or Scene.
 
 The mapping follows shared/spec/EXPORT.md; `exporters.gltf` writes the result as .glb or .gltf.
 """
