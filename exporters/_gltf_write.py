@@ -33,7 +33,7 @@ LINEAR_FILTER, REPEAT = 9729, 10497
 #: exactly what slerp produces.
 SPIN_KEY_DEGREES = 90.0
 #: Aligned paths: rotation keys per path segment (the course's frame rule, sampled).
-ALIGN_SAMPLES_PER_SEGMENT = 16
+ALIGN_SAMPLES_PER_SEGMENT = 32
 #: The course XML gives no aspect ratio (the window decides); a square viewport is written.
 DEFAULT_ASPECT_RATIO = 1.0
 #: Custom vertex attribute (application-specific attributes start with "_", glTF 2.0 3.7.2.1)
@@ -607,8 +607,9 @@ def _to_png(data: bytes, path: Path) -> bytes:
 
 
 def mesh_document(mesh: Mesh, name: str, doc: Document) -> Document:
-    """One node holding one mesh (no material: viewers use the glTF default)."""
-    index = doc.gltf_mesh([(mesh, None)], mesh.name or name)
+    """One node holding one mesh with OpenGL's default material (what the course draws)."""
+    material = doc.material(Model(file=name, mesh=mesh))
+    index = doc.gltf_mesh([(mesh, material)], mesh.name or name)
     doc.gltf.nodes.append(g.Node(name=mesh.name or name, mesh=index))
     doc.gltf.scenes = [g.Scene(name=mesh.name or name, nodes=[0])]
     doc.gltf.scene = 0
@@ -621,13 +622,16 @@ def scene_document(scene: Scene, doc: Document, aspect_ratio: float = DEFAULT_AS
     """The scene's hierarchy, meshes, materials, lights, camera and one looping animation."""
     duration = scene.loop_duration()
     animation = g.Animation(name="loop")
-    root = _scene_node(scene.root, doc, animation, duration)
-    roots = [root]
+    top = scene.root
+    if top.transforms or top.models or top.lights:
+        roots = [_scene_node(top, doc, animation, duration)]
+    else:  # an empty root is only a grouping: the glTF scene is that already
+        roots = [_scene_node(child, doc, animation, duration) for child in top.children]
     if scene.camera is not None:
         roots.append(doc.camera(scene.camera, aspect_ratio))
     if animation.channels:
         doc.gltf.animations.append(animation)
-    name = scene.path.stem if scene.path is not None else scene.root.name
+    name = scene.path.stem if scene.path is not None else None
     doc.gltf.scenes = [g.Scene(name=name, nodes=roots)]
     doc.gltf.scene = 0
     return doc
