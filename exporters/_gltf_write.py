@@ -289,14 +289,16 @@ class Document:
         rows = array.reshape(len(array), -1)
         if len(rows) == 0:
             raise MeshgenError(f"cannot write an empty {label} accessor to glTF")
-        if component == FLOAT and not np.isfinite(rows).all():
-            raise MeshgenError(f"{label} contains values that are not finite")
         low = high = None
         if bounds:
-            # column by column: a strided 1-D reduction is ~10x faster than .min(axis=0)
             cast = float if component == FLOAT else int
-            low = [cast(rows[:, k].min()) for k in range(rows.shape[1])]
-            high = [cast(rows[:, k].max()) for k in range(rows.shape[1])]
+            low, high = ([cast(v) for v in side] for side in _column_bounds(rows))
+            finite = all(map(math.isfinite, low + high))  # NaN and inf reach min or max
+        else:
+            # a float64 sum of float32 data cannot overflow: it is finite iff every value is
+            finite = math.isfinite(float(np.sum(rows, dtype=np.float64)))
+        if component == FLOAT and not finite:
+            raise MeshgenError(f"{label} contains values that are not finite")
         view = self.buffer_view(array, target)
         self.gltf.accessors.append(
             g.Accessor(
@@ -574,6 +576,26 @@ class Document:
             total += 8 + self.length + pad
         pieces[0] = struct.pack("<4sII", GLB_MAGIC, 2, total)
         return pieces
+
+
+def _column_bounds(rows: np.ndarray, block: int = 1024) -> tuple[np.ndarray, np.ndarray]:
+    """Per-column min and max of an (N, K) array.
+
+    NumPy's `.min(axis=0)` over a narrow (N, 3) array is slow (it walks the short axis
+    innermost); viewing the rows as (N / block, K * block) makes the reduction run along
+    long contiguous rows, then the block partial results are folded.
+    """
+    n, k = rows.shape
+    whole = n - n % block
+    if whole == 0:
+        return rows.min(axis=0), rows.max(axis=0)
+    wide = np.ascontiguousarray(rows[:whole]).reshape(-1, k * block)
+    low = wide.min(axis=0).reshape(block, k).min(axis=0)
+    high = wide.max(axis=0).reshape(block, k).max(axis=0)
+    if whole < n:
+        low = np.minimum(low, rows[whole:].min(axis=0))
+        high = np.maximum(high, rows[whole:].max(axis=0))
+    return low, high
 
 
 def _image_mime(data: bytes) -> str | None:
