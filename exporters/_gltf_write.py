@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+from urllib.parse import quote
 
 import numpy as np
 import pygltflib as g
@@ -212,7 +213,7 @@ def slots_matrix(slots: NodeSlots, t: float = 0.0, state: FrameState | None = No
 
 @dataclass
 class ImageFile:
-    """An image to write beside a .gltf: the name it is referenced by and its bytes."""
+    """An image to write beside a .gltf: its file name (the uri is that, percent-encoded)."""
 
     name: str
     data: bytes
@@ -388,9 +389,9 @@ class Document:
         else:
             suffix = ".png" if mime == "image/png" else ".jpg"
             wanted = path.stem + (path.suffix if _image_mime_for(path.suffix) == mime else suffix)
-            uri = self.name_image(wanted, data) if self.name_image else wanted
-            self.image_files.append(ImageFile(uri, data))
-            self.gltf.images.append(g.Image(name=path.stem, uri=uri, mimeType=mime))
+            file_name = self.name_image(wanted, data) if self.name_image else wanted
+            self.image_files.append(ImageFile(file_name, data))
+            self.gltf.images.append(g.Image(name=path.stem, uri=quote(file_name), mimeType=mime))
         self._images[key] = len(self.gltf.images) - 1
         return self._images[key]
 
@@ -551,9 +552,10 @@ class Document:
 
     # -- output -----------------------------------------------------------------------
     def finish(self, buffer_uri: str | None = None) -> None:
-        """Declare the binary buffer (embedded when uri is None)."""
+        """Declare the binary buffer: embedded, or in the file named `buffer_uri` beside."""
         if self.length:
-            self.gltf.buffers = [g.Buffer(byteLength=self.length, uri=buffer_uri)]
+            uri = None if buffer_uri is None else quote(buffer_uri)
+            self.gltf.buffers = [g.Buffer(byteLength=self.length, uri=uri)]
 
     def json_bytes(self, indent: int | None = None) -> bytes:
         """The document as UTF-8 JSON."""

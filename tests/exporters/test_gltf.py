@@ -610,3 +610,19 @@ def test_several_models_in_a_group_become_one_mesh_with_several_primitives(tmp_p
                for p in mesh.primitives]
     assert colours == [[1, 0, 0, 1], pytest.approx([0.8, 0.8, 0.8, 1])]
     assert gltf.read_mesh(tmp_path / "p.glb").vertex_count == ball.vertex_count + cube.vertex_count
+
+
+def test_file_names_with_spaces_are_percent_encoded_uris(tmp_path, textures):
+    picture = tmp_path / "in" / "blue marble.png"
+    picture.parent.mkdir()
+    picture.write_bytes(textures["earth"].read_bytes())
+    scene = Scene(root=Node("scene", children=[
+        Node("a", models=[Model("box.3d", box(1.0), texture=picture)])
+    ]))
+    out = tmp_path / "my scene.gltf"
+    gltf.write_scene(scene, out)
+    doc = json.loads(out.read_text())
+    assert doc["buffers"][0]["uri"] == "my%20scene.bin"
+    assert doc["images"][0]["uri"] == "blue%20marble.png"
+    assert (tmp_path / "my scene.bin").is_file() and (tmp_path / "blue marble.png").is_file()
+    assert gltf.read_mesh(out) == box(1.0)

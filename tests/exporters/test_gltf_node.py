@@ -25,7 +25,7 @@ TIMES = (1.234, 7.5)
 def solar(tmp_path_factory):
     folder = tmp_path_factory.mktemp("solar")
     scene = solar_system(write_textures(folder / "textures"))
-    glb, text = folder / "solar.glb", folder / "out" / "solar.gltf"
+    glb, text = folder / "solar.glb", folder / "out" / "solar system.gltf"
     text.parent.mkdir()
     gltf.write_scene(scene, glb)
     gltf.write_scene(scene, text)
@@ -73,7 +73,7 @@ def test_validator_passes_the_solar_system(solar):
         # the textures of the .gltf were found beside it and checked too
         uris = {r.get("uri") for r in info["resources"] if r.get("uri")}
         if name.endswith(".gltf"):
-            assert uris == {"solar.bin", "earth.png", "mars.jpg", "sun.png"}
+            assert uris == {"solar%20system.bin", "earth.png", "mars.jpg", "sun.png"}
 
 
 def test_validator_reports_a_broken_file(tmp_path):
