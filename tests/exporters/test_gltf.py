@@ -257,8 +257,10 @@ statics = st.one_of(
 )
 animated = st.one_of(
     st.builds(Spin, st.sampled_from([1.0, 2.5, 4.0]), axes),
-    st.builds(lambda T, a: CatmullRomPath(COMET_PATH / 10, T, align=a),
-              st.sampled_from([2.0, 4.0]), st.booleans()),
+    st.builds(lambda T: CatmullRomPath(COMET_PATH / 10, T), st.sampled_from([2.0, 4.0])),
+    # aligned paths share one period, so one sequence of evaluation times fits all of them
+    # (the frame rule depends on the times it was evaluated at)
+    st.builds(lambda: CatmullRomPath(COMET_PATH / 10, 4.0, align=True)),
 )
 
 

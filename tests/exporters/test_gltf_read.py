@@ -14,7 +14,7 @@ import trimesh
 from exporters import gltf
 from meshgen.cli import main
 from meshgen.errors import MeshgenError
-from meshgen.shapes import box, torus
+from meshgen.shapes import box, sphere, torus
 
 
 def _canonical(corners: np.ndarray) -> np.ndarray:
@@ -213,3 +213,22 @@ def test_our_own_scene_reads_back_as_the_scene_at_time_zero(tmp_path):
     np.testing.assert_allclose(mesh.positions, expected.positions, atol=1e-6)
     np.testing.assert_allclose(mesh.normals, expected.normals, atol=1e-6)
     np.testing.assert_array_equal(mesh.triangles, expected.triangles)
+
+
+@pytest.mark.parametrize("suffix", [".glb", ".gltf"])
+def test_3d_to_gltf_to_3d_gives_the_identical_arrays(tmp_path, suffix):
+    import exporters
+    from tests.exporters._gltf_support import primitives
+
+    for name, mesh in {**primitives(), "odd_uvs": sphere(1.0, 10, 7)}.items():
+        source = tmp_path / f"{name}.3d"
+        exporters.write_mesh(mesh, source)
+        first = exporters.read_mesh(source)
+        middle, back = tmp_path / f"{name}{suffix}", tmp_path / f"{name}_back.3d"
+        assert main(["convert", str(source), str(middle)]) == 0
+        assert main(["convert", str(middle), str(back)]) == 0
+        again = exporters.read_mesh(back)
+        for field in ("positions", "normals", "uvs", "triangles"):
+            a, b = getattr(first, field), getattr(again, field)
+            assert a.dtype == b.dtype and np.array_equal(a, b), (name, field)
+        assert back.read_bytes() == source.read_bytes()
