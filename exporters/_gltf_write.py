@@ -35,6 +35,8 @@ LINEAR_FILTER, REPEAT = 9729, 10497
 SPIN_KEY_DEGREES = 90.0
 #: Aligned paths: rotation keys per path segment (the course's frame rule, sampled).
 ALIGN_SAMPLES_PER_SEGMENT = 32
+#: Most keys one channel may get (a short period repeated through a very long clip).
+MAX_KEYS = 1_000_000
 #: The course XML gives no aspect ratio (the window decides); a square viewport is written.
 DEFAULT_ASPECT_RATIO = 1.0
 #: Custom vertex attribute (application-specific attributes start with "_", glTF 2.0 3.7.2.1)
@@ -422,8 +424,13 @@ class Document:
             metallicFactor=0.0,
             roughnessFactor=roughness_from_shininess(mat.shininess),
         )
+        extras: dict[str, Any] = {}
         if model.texture is not None:
-            pbr.baseColorTexture = g.TextureInfo(index=self.texture(Path(model.texture)))
+            if Path(model.texture).is_file():
+                pbr.baseColorTexture = g.TextureInfo(index=self.texture(Path(model.texture)))
+            else:
+                # the scene reader already warned; the file name is kept, not the picture
+                extras["missing_texture"] = str(model.texture)
         self._use_extension("KHR_materials_specular")
         material = g.Material(
             name=f"material{len(self.gltf.materials)}",
@@ -436,6 +443,7 @@ class Document:
             },
             # Phong has terms PBR has not: the whole material is kept for readers that want it
             extras={
+                **extras,
                 "phong": {
                     "ambient": _floats(mat.ambient),
                     "diffuse": _floats(mat.diffuse),
@@ -702,7 +710,7 @@ def _scene_node(node: Node, doc: Document, animation: g.Animation, duration: flo
 def spin_keys(spin: Spin, duration: float) -> tuple[np.ndarray, np.ndarray]:
     """Key times and (K, 4) quaternions of a spin over [0, duration], a key per quarter turn."""
     step = spin.time * SPIN_KEY_DEGREES / 360.0
-    times = _key_times(step, duration)
+    times = _key_times(step, duration, f"a {spin.time:g} s spin")
     return times, _spin_rotation(spin.axis, 2.0 * math.pi * times / spin.time)
 
 
@@ -717,7 +725,7 @@ def path_keys(path: CatmullRomPath, duration: float) -> tuple[np.ndarray, np.nda
     points = path.points
     n = len(points)
     step = path.time / n
-    times = _key_times(step, duration)
+    times = _key_times(step, duration, f"a {path.time:g} s path")
     tangents = (np.roll(points, -1, axis=0) - np.roll(points, 1, axis=0)) / 2.0 / step
     ordinal = np.rint(times / step).astype(np.int64)
     on_key = np.isclose(ordinal * step, times, rtol=0, atol=1e-9 * max(1.0, duration))
@@ -734,15 +742,21 @@ def path_keys(path: CatmullRomPath, duration: float) -> tuple[np.ndarray, np.nda
 def align_keys(path: CatmullRomPath, duration: float) -> tuple[np.ndarray, np.ndarray]:
     """Key times and (K, 4) quaternions of an aligned path's frame, sampled in time order."""
     step = path.time / len(path.points) / ALIGN_SAMPLES_PER_SEGMENT
-    times = _key_times(step, duration)
+    times = _key_times(step, duration, f"a {path.time:g} s aligned path")
     state = FrameState()
     frames = np.stack([path.frame(float(t), state) for t in times])
     return times, _continuous(Rotation.from_matrix(frames).as_quat())
 
 
-def _key_times(step: float, duration: float) -> np.ndarray:
+def _key_times(step: float, duration: float, what: str) -> np.ndarray:
     """0, step, 2 step, ... up to `duration`, which is always the last key."""
     count = int(math.floor(duration / step + 1e-9))
+    if count + 1 > MAX_KEYS:
+        raise MeshgenError(
+            f"{what} would need {count + 1:,} keys to repeat through the {duration:g} s clip "
+            f"(the longest period); at most {MAX_KEYS:,} are written. Are some times in "
+            "milliseconds?"
+        )
     times = np.arange(count + 1) * step
     if duration - times[-1] > 1e-9 * max(1.0, duration):
         times = np.append(times, duration)

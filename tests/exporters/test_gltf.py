@@ -568,13 +568,43 @@ def test_gltf_writes_bin_and_textures_beside_it_and_never_clobbers(tmp_path, tex
     assert sorted(p.name for p in folder.iterdir()) == files
 
 
-def test_a_failed_export_leaves_nothing_behind(tmp_path):
+@pytest.mark.parametrize("suffix", [".glb", ".gltf"])
+def test_a_failed_export_leaves_nothing_behind(tmp_path, suffix):
+    broken = tmp_path / "in" / "broken.png"
+    broken.parent.mkdir()
+    broken.write_bytes(b"not a picture at all")
     scene = Scene(root=Node("scene", children=[
-        Node("a", models=[Model("box.3d", box(1.0), texture=tmp_path / "missing.png")])
+        Node("a", models=[Model("box.3d", box(1.0), texture=broken)])
     ]))
-    with pytest.raises(MeshgenError, match="missing.png"):
+    out = tmp_path / "out"
+    out.mkdir()
+    with pytest.raises(MeshgenError, match="broken.png"):
+        gltf.write_scene(scene, out / f"a{suffix}")
+    assert list(out.iterdir()) == []
+
+
+def test_a_missing_texture_is_left_out_and_named(tmp_path):
+    """The scene reader warns about a missing texture; the export still goes through."""
+    scene = Scene(root=Node("scene", children=[
+        Node("a", models=[Model("box.3d", box(1.0), texture=tmp_path / "gone.png")])
+    ]))
+    gltf.write_scene(scene, tmp_path / "a.glb")
+    out = Loaded(tmp_path / "a.glb")
+    (material,) = out.json["materials"]
+    assert "baseColorTexture" not in material["pbrMetallicRoughness"]
+    assert material["extras"]["missing_texture"] == str(tmp_path / "gone.png")
+    assert out.doc.images == []
+
+
+def test_a_clip_that_would_need_too_many_keys_is_refused(tmp_path):
+    """Course files sometimes give times in milliseconds: 1 s against 10^7 s is refused."""
+    scene = Scene(root=Node("scene", children=[
+        Node("slow", transforms=[Spin(1e7, (0, 1, 0))]),
+        Node("fast", transforms=[Spin(1.0, (0, 1, 0))], models=[Model("box.3d", box(1.0))]),
+    ]))
+    with pytest.raises(MeshgenError, match=r"a 1 s spin would need 40,000,001 keys"):
         gltf.write_scene(scene, tmp_path / "a.glb")
-    assert list(tmp_path.iterdir()) == []
+    assert not (tmp_path / "a.glb").exists()
 
 
 @pytest.mark.parametrize(
