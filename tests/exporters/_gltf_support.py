@@ -61,7 +61,9 @@ def problems(report: dict) -> list[dict]:
 
 
 def primitives() -> dict:
-    """Every primitive generator at a small size, with its course parameters."""
+    """Every primitive generator at a small size, with its course parameters, and the teapot."""
+    from meshgen.bezier import teapot
+
     return {
         "plane": plane(2.0, 3),
         "box": box(1.0, 2.0, 3.0, 2),
@@ -69,6 +71,7 @@ def primitives() -> dict:
         "cone": cone(1.0, 2.0, 10, 4),
         "cylinder": cylinder(1.0, 2.0, 10, 3),
         "torus": torus(1.0, 0.3, 12, 8),
+        "teapot": teapot(6),
     }
 
 

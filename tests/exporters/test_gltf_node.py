@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import scenes.demos
 from exporters import gltf
 from tests.exporters._gltf_support import (
     node_tool,
@@ -116,4 +117,50 @@ def test_three_loads_the_solar_system_as_meshgen_evaluates_it(solar):
             expected = scene.world_matrix_of(scene.find(name), t)[:3, 3]
             got = np.array(report["positions"][str(t)][name])
             # 1e-4 relative to the distance from the origin
+            assert np.linalg.norm(got - expected) <= 1e-4 * np.linalg.norm(expected), (name, t)
+
+
+@pytest.fixture(scope="module")
+def demos(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("demos")
+    loaded, files = {}, []
+    for name in scenes.demos.names():
+        loaded[name] = scenes.demos.load(name)
+        for suffix in (".glb", ".gltf"):
+            files.append(folder / f"{name}{suffix}")
+            gltf.write_scene(loaded[name], files[-1])
+    return loaded, files
+
+
+def test_validator_passes_every_demo_scene(demos):
+    loaded, files = demos
+    assert "solar_system" in loaded and len(files) == 2 * len(loaded)
+    reports = validate(*files)
+    for name, report in reports.items():
+        assert problems(report) == [], name
+        assert report["errors"] == 0 and report["warnings"] == 0, name
+        # the validator counts each glTF mesh once: between every distinct Mesh once and
+        # every model's triangles (shared meshes with different materials are two meshes)
+        demo = loaded[name.rsplit(".", 1)[0]]
+        drawn = sum(model.mesh.triangle_count for _, model in demo.models())
+        distinct = sum(mesh.triangle_count for mesh in demo.meshes())
+        assert distinct <= report["info"]["totalTriangleCount"] <= drawn, name
+        if len(demo.models()) == 1:
+            assert report["info"]["totalTriangleCount"] == drawn, name
+    assert reports["solar_system.glb"]["info"]["animationCount"] == 1
+
+
+def test_three_loads_the_demo_solar_system_as_meshgen_evaluates_it(demos):
+    loaded, files = demos
+    scene = loaded["solar_system"]
+    glb = next(f for f in files if f.name == "solar_system.glb")
+    watched = ["Earth", "Moon", "Jupiter", "Comet"]  # planets, a moon, the aligned comet
+    report = _probe(glb, watched)
+    assert {node.name for node in scene.nodes()} <= set(report["names"])
+    assert [c["duration"] for c in report["clips"]] == [pytest.approx(scene.loop_duration())]
+    assert scene.loop_duration() == 240.0
+    for t in TIMES:
+        for name in watched:
+            expected = scene.world_matrix_of(scene.find(name), t)[:3, 3]
+            got = np.array(report["positions"][str(t)][name])
             assert np.linalg.norm(got - expected) <= 1e-4 * np.linalg.norm(expected), (name, t)

@@ -232,3 +232,39 @@ def test_3d_to_gltf_to_3d_gives_the_identical_arrays(tmp_path, suffix):
             a, b = getattr(first, field), getattr(again, field)
             assert a.dtype == b.dtype and np.array_equal(a, b), (name, field)
         assert back.read_bytes() == source.read_bytes()
+
+
+def test_convert_a_scene_xml_to_glb_and_gltf(tmp_path, capsys):
+    import exporters
+    from scenes import read_scene
+
+    ball = sphere(1.0, 12, 8)
+    exporters.write_mesh(ball, tmp_path / "sphere.3d")
+    from PIL import Image
+
+    Image.new("RGB", (4, 4), (0, 0, 255)).save(tmp_path / "earth.png")
+    (tmp_path / "scene.xml").write_text(
+        "<scene>\n"
+        "  <group> <!-- Earth -->\n"
+        '    <rotate time="4" axisY="1"/>\n'
+        '    <translate X="3"/>\n'
+        '    <models><model file="sphere.3d" texture="earth.png"/></models>\n'
+        "  </group>\n"
+        "</scene>\n"
+    )
+    out = tmp_path / "out"
+    out.mkdir()
+    for name in ("solar.glb", "solar.gltf"):
+        assert main(["convert", str(tmp_path / "scene.xml"), str(out / name)]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["earth.png", "solar.bin", "solar.glb",
+                                                     "solar.gltf"]
+    scene = read_scene(tmp_path / "scene.xml", mesh_loader=exporters.read_mesh)
+    for name in ("solar.glb", "solar.gltf"):
+        doc = json.loads((out / name).read_text()) if name.endswith("gltf") else None
+        if doc is not None:
+            assert [n["name"] for n in doc["nodes"]] == ["Earth_spin0", "Earth"]
+            assert doc["animations"][0]["channels"][0]["target"]["path"] == "rotation"
+        # read back as one mesh: the scene at t = 0
+        mesh = gltf.read_mesh(out / name)
+        expected = ball.transformed(scene.world_matrix_of(scene.find("Earth"), 0.0))
+        np.testing.assert_allclose(mesh.positions, expected.positions, atol=1e-6)
