@@ -124,9 +124,6 @@ class NodeSlots:
             and self.animated is None
         )
 
-    def _moves_t(self) -> bool:
-        return isinstance(self.animated, CatmullRomPath)
-
     def _moves_r(self) -> bool:
         return isinstance(self.animated, Spin) or (
             isinstance(self.animated, CatmullRomPath) and self.animated.align
@@ -185,7 +182,8 @@ def transform_chain(transforms: list[Any]) -> list[NodeSlots]:
     """Ordered transforms packed left to right into as few T.R.S nodes as express them exactly.
 
     Static runs share a node while one T.R.S can hold them; every animated transform gets a
-    node of its own (a spin may follow a static translation in it, static scales may follow).
+    node of its own, which may also hold the static parts its channel leaves free (a
+    translation before a spin; rotations after a path that is not aligned; scales after).
     """
     chain = [NodeSlots()]
     for transform in transforms:
@@ -194,20 +192,6 @@ def transform_chain(transforms: list[Any]) -> list[NodeSlots]:
             if not chain[-1].take(transform):  # pragma: no cover - an empty node takes anything
                 raise AssertionError(transform)
     return chain
-
-
-def slots_matrix(slots: NodeSlots, t: float = 0.0, state: FrameState | None = None) -> np.ndarray:
-    """The 4x4 matrix T.R.S of one chain node at time t (for tests and checks)."""
-    m = np.eye(4)
-    if slots.translation is not None:
-        m[:3, 3] = slots.translation
-    if slots.rotation is not None:
-        m[:3, :3] = slots.rotation.as_matrix()
-    if slots.animated is not None:
-        m = m @ slots.animated.matrix_at(t, state)
-    if slots.scale is not None:
-        m = m @ np.diag([*slots.scale, 1.0])
-    return m
 
 
 # -- the document -----------------------------------------------------------------------
