@@ -21,6 +21,7 @@ COMMANDS = [
     "meshgen.cli.info",
     "meshgen.cli.convert",
     "meshgen.cli.scene",
+    "meshgen.cli.render",
 ]
 
 
