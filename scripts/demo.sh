@@ -5,16 +5,31 @@ OUT=${1:-out}
 MESHGEN=${MESHGEN:-.venv/bin/meshgen}
 mkdir -p "$OUT/meshes"
 
-echo "== generating every primitive into $OUT/meshes"
+echo "== generating every primitive and the teapot into $OUT/meshes"
 "$MESHGEN" plane 2 4 "$OUT/meshes/plane.3d"
 "$MESHGEN" box 1 2 3 4 "$OUT/meshes/box.3d"
 "$MESHGEN" sphere 1 32 16 "$OUT/meshes/sphere.3d"
 "$MESHGEN" cone 1 2 32 8 "$OUT/meshes/cone.3d"
 "$MESHGEN" cylinder 1 2 32 4 "$OUT/meshes/cylinder.3d"
 "$MESHGEN" torus 1 0.3 48 24 "$OUT/meshes/torus.3d"
+"$MESHGEN" patch 10 "$OUT/meshes/teapot.3d"
 
 echo "== meshgen info"
 "$MESHGEN" info "$OUT"/meshes/*.3d
 
-echo "== rendering the solar system into $OUT"
-"$MESHGEN" render "$("$MESHGEN" scene demos --path solar_system)" "$OUT/solar_system.png" --generate-missing --time 3 --size 960x540
+echo "== building the solar system demo into $OUT/solar_system"
+SOLAR=$("$MESHGEN" scene demos --path solar_system)
+"$MESHGEN" build "$SOLAR" -o "$OUT/solar_system" --generate-missing
+"$MESHGEN" scene info "$OUT/solar_system/solar_system.xml" > "$OUT/solar_system/scene-info.txt"
+head -n 7 "$OUT/solar_system/scene-info.txt"
+
+echo "== exporting the solar system"
+for ext in usda usdc usdz; do
+  "$MESHGEN" convert "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.$ext"
+done
+
+echo "== rendering the solar system"
+"$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.png" --time 3 --size 960x540
+
+echo "== done: $OUT"
+ls -l "$OUT"

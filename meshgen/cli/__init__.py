@@ -74,6 +74,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except MeshgenError as exc:
         print(f"meshgen: error: {exc}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        # the reader went away (`meshgen scene info x.xml | head`): stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
     except KeyboardInterrupt:
         print("meshgen: interrupted", file=sys.stderr)
         return 130
