@@ -92,6 +92,8 @@ def _write(doc: Document, path: Path) -> None:
                 handle.write(piece)
         return
     # .gltf: images and the buffer first, the JSON that names them last
+    if not path.parent.is_dir():
+        raise MeshgenError(f"cannot write {path}: folder {path.parent} does not exist")
     for image in doc.image_files:
         target = path.parent / image.name
         if not _same_bytes(target, image.data):

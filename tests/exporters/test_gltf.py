@@ -658,3 +658,9 @@ def test_file_names_with_spaces_are_percent_encoded_uris(tmp_path, textures):
     assert doc["images"][0]["uri"] == "blue%20marble.png"
     assert (tmp_path / "my scene.bin").is_file() and (tmp_path / "blue marble.png").is_file()
     assert gltf.read_mesh(out) == box(1.0)
+
+
+def test_a_gltf_into_a_missing_folder_names_the_gltf(tmp_path, textures):
+    scene = solar_system(textures)
+    with pytest.raises(MeshgenError, match=r"solar\.gltf: folder .* does not exist"):
+        gltf.write_scene(scene, tmp_path / "nowhere" / "solar.gltf")
