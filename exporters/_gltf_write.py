@@ -51,12 +51,6 @@ LIGHT_INTENSITY = 1.0
 GLB_MAGIC, GLB_JSON, GLB_BIN = b"glTF", 0x4E4F534A, 0x004E4942
 
 
-def roughness_from_shininess(shininess: float) -> float:
-    """EXPORT.md's roughness: sqrt(2 / (shininess + 2)), shininess clamped to OpenGL's 0..128."""
-    s = min(max(float(shininess), 0.0), 128.0)
-    return math.sqrt(2.0 / (s + 2.0))
-
-
 def _floats(values: Any) -> list[float]:
     return [float(v) for v in np.asarray(values, dtype=np.float64).reshape(-1)]
 
@@ -406,7 +400,7 @@ class Document:
         pbr = g.PbrMetallicRoughness(
             baseColorFactor=[*_unit01(mat.diffuse), 1.0],
             metallicFactor=0.0,
-            roughnessFactor=roughness_from_shininess(mat.shininess),
+            roughnessFactor=mat.roughness(),
         )
         extras: dict[str, Any] = {}
         if model.texture is not None:

@@ -326,11 +326,6 @@ def author_transforms(
 
 
 # -- materials, lights, camera -----------------------------------------------------------
-def roughness(shininess: float) -> float:
-    """UsdPreviewSurface roughness sqrt(2 / (shininess + 2)), shininess clamped to 0..128."""
-    return math.sqrt(2.0 / (min(max(float(shininess), 0.0), 128.0) + 2.0))
-
-
 def _texture_shader(
     stage: Usd.Stage, path: Sdf.Path, asset: str, reader: UsdShade.Shader, scale: tuple
 ) -> UsdShade.Shader:
@@ -367,7 +362,7 @@ def author_material(
     surface.CreateInput("specularColor", Sdf.ValueTypeNames.Color3f).Set(
         Gf.Vec3f(*material.specular)
     )
-    surface.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(roughness(material.shininess))
+    surface.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(material.roughness())
     surface.CreateOutput("surface", Sdf.ValueTypeNames.Token)
     mat.CreateSurfaceOutput().ConnectToSource(surface.ConnectableAPI(), "surface")
     if texture_asset is None:

@@ -307,7 +307,7 @@ def close() -> None:
 def _roughness(material: Material) -> float:
     if not any(material.specular):
         return 1.0
-    return math.sqrt(2.0 / (max(float(material.shininess), 0.0) + 2.0))
+    return material.roughness()
 
 
 class Previewer:

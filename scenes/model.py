@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,6 +28,15 @@ class Material:
     specular: Color = (0.0, 0.0, 0.0)
     emissive: Color = (0.0, 0.0, 0.0)
     shininess: float = 0.0
+
+    def roughness(self) -> float:
+        """PBR roughness for this shininess: sqrt(2 / (shininess + 2)), shininess in 0..128.
+
+        EXPORT.md's mapping: the Blinn-Phong/Beckmann correspondence n = 2 / a^2 - 2
+        (Walter et al. 2007) solved for a, used as the roughness value; one function for
+        glTF, USD and the previews so all three agree.
+        """
+        return math.sqrt(2.0 / (min(max(float(self.shininess), 0.0), 128.0) + 2.0))
 
 
 @dataclass

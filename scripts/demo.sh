@@ -24,7 +24,7 @@ SOLAR=$("$MESHGEN" scene demos --path solar_system)
 head -n 7 "$OUT/solar_system/scene-info.txt"
 
 echo "== exporting the solar system"
-for ext in usda usdc usdz; do
+for ext in glb gltf usda usdc usdz; do
   "$MESHGEN" convert "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.$ext"
 done
 
