@@ -1,0 +1,93 @@
+"""`unwrap`: xatlas texture coordinates for a mesh, and a count of the seams that creates."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from meshgen.errors import MeshgenError
+from meshgen.mesh import Mesh
+from meshgen.ops import _topology
+from meshgen.ops.weld import vertex_classes
+
+
+@dataclass(frozen=True)
+class UnwrapResult:
+    """The unwrapped mesh (or the input, when it had uvs and unwrapping was not forced).
+
+    charts: uv islands; seam_edges: edges that became seams (one edge by position, several
+    in the render topology); seam_vertices: positions that now carry more than one uv.
+    """
+
+    mesh: Mesh
+    unwrapped: bool
+    charts: int = 0
+    seam_edges: int = 0
+    seam_vertices: int = 0
+    vertices_before: int = 0
+    vertices_after: int = 0
+
+
+def _chart_count(uv_count: int, triangles: np.ndarray) -> int:
+    """Number of uv islands: atlas vertices joined by triangle edges."""
+    n, label = _topology.components(
+        uv_count, np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
+    )
+    return int(len(np.unique(label[triangles[:, 0]])))
+
+
+def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
+    """Texture coordinates from xatlas for a mesh without uvs (or any mesh with `force`).
+
+    xatlas cuts the welded (by position) surface into charts; render vertices are then
+    split wherever a chart border runs, and kept split wherever normals already differ.
+    xatlas's packer may mirror a chart, so a face's uvs can run clockwise (engines take
+    that into account through the tangent's handedness).
+    """
+    before = mesh.vertex_count
+    if mesh.uvs is not None and not force:
+        return UnwrapResult(mesh, False, vertices_before=before, vertices_after=before)
+    if mesh.triangle_count == 0:
+        raise MeshgenError("cannot unwrap a mesh without triangles")
+    if not np.isfinite(mesh.positions).all():
+        raise MeshgenError("cannot unwrap a mesh with non-finite positions")
+    import xatlas
+
+    welded = mesh.welded()
+    vmapping, indices, atlas_uvs = xatlas.parametrize(welded.positions, welded.triangles)
+    indices = np.asarray(indices, dtype=np.int64)
+    if indices.shape != welded.triangles.shape or not np.array_equal(
+        np.asarray(vmapping)[indices], welded.triangles
+    ):
+        raise MeshgenError("xatlas changed the triangles it was given; cannot map its uvs back")
+    uvs = np.asarray(atlas_uvs, dtype=np.float32)
+    charts = _chart_count(len(uvs), indices)
+    # one output vertex per (render vertex class ignoring old uvs, atlas vertex)
+    label, rep = vertex_classes(mesh, use_uvs=False)
+    corner_class = label[mesh.triangles.reshape(-1).astype(np.int64)]
+    corner_atlas = indices.reshape(-1)
+    key = corner_class * len(uvs) + corner_atlas
+    unique_keys, inverse = np.unique(key, return_inverse=True)
+    source = rep[unique_keys // len(uvs)]
+    out = Mesh(
+        mesh.positions[source],
+        inverse.reshape(-1, 3),
+        None if mesh.normals is None else mesh.normals[source],
+        uvs[unique_keys % len(uvs)],
+        name=mesh.name,
+        finite=False,
+    )
+    seams_before = _topology.seam_mask(mesh.triangles, welded.triangles)
+    seams_after = _topology.seam_mask(out.triangles, welded.triangles)
+    per_position = np.bincount(np.asarray(vmapping, dtype=np.int64),
+                               minlength=len(welded.positions))
+    return UnwrapResult(
+        out,
+        True,
+        charts=charts,
+        seam_edges=int((seams_after & ~seams_before).sum()),
+        seam_vertices=int((per_position > 1).sum()),
+        vertices_before=before,
+        vertices_after=out.vertex_count,
+    )
