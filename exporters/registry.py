@@ -15,9 +15,20 @@ MeshWriter = Callable[[Mesh, Path], None]
 SceneWriter = Callable[[Any, Path], None]
 
 
+#: everything a conversion can carry; a Format's `keeps` is the part it can store
+ATTRIBUTES = (
+    "positions", "normals", "uvs", "hierarchy", "animations", "materials", "textures", "lights",
+)
+MESH_ATTRIBUTES = frozenset({"positions", "normals", "uvs"})
+
+
 @dataclass(frozen=True)
 class Format:
-    """One file format: its name, extensions (with the dot, lower case) and what it can do."""
+    """One file format: its name, extensions (with the dot, lower case) and what it can do.
+
+    `keeps` names the ATTRIBUTES a file of this format can hold (default: the mesh ones),
+    so that `convert` can warn when something the input has would be lost.
+    """
 
     name: str
     extensions: tuple[str, ...]
@@ -26,6 +37,7 @@ class Format:
     write_scene: SceneWriter | None = None
     description: str = ""
     options: dict[str, Any] = field(default_factory=dict)
+    keeps: frozenset[str] = MESH_ATTRIBUTES
 
 
 _BY_NAME: dict[str, Format] = {}

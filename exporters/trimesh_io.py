@@ -129,11 +129,13 @@ def write_trimesh_file(mesh: Mesh, path: Path) -> None:
         handle.write(data)
 
 
-for _name, _ext, _text in (
-    ("obj", ".obj", "Wavefront OBJ: positions, normals, texture coordinates"),
-    ("stl", ".stl", "STL: positions only (binary)"),
-    ("ply", ".ply", "PLY (binary): positions, normals, texture coordinates as float32"),
-    ("off", ".off", "OFF: positions and triangles"),
+for _name, _ext, _text, _keeps in (
+    ("obj", ".obj", "Wavefront OBJ: positions, normals, texture coordinates",
+     {"positions", "normals", "uvs"}),
+    ("stl", ".stl", "STL: positions only (binary)", {"positions"}),
+    ("ply", ".ply", "PLY (binary): positions, normals, texture coordinates as float32",
+     {"positions", "normals", "uvs"}),
+    ("off", ".off", "OFF: positions and triangles", {"positions"}),
 ):
     register(
         Format(
@@ -142,5 +144,6 @@ for _name, _ext, _text in (
             read_mesh=read_trimesh_file,
             write_mesh=write_trimesh_file,
             description=_text,
+            keeps=frozenset(_keeps),
         )
     )
