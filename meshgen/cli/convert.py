@@ -1,27 +1,73 @@
-"""`meshgen convert IN OUT`: a mesh or a scene from one format to another, chosen by extension."""
+"""`meshgen convert`: one file IN to OUT, or many inputs into a folder (-o), with mesh operations
+(--weld, --recompute-normals, --unwrap, --repair, --scale, --up-axis); formats by extension.
+"""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
+import signal
+import sys
+from collections.abc import Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from meshgen.errors import MeshgenError
+from meshgen.errors import ParameterError
 
-SCENE_SUFFIXES = (".xml",)
+if TYPE_CHECKING:  # imported lazily at run time: keeps `meshgen --help` quick
+    from rich.table import Table
+
+    from meshgen.cli.batch import JobResult
+    from meshgen.cli.conversion import Options, Outcome
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `convert` command."""
     p = sub.add_parser(
         "convert",
-        help="convert a mesh or a scene between formats",
-        description="Convert IN to OUT; formats are chosen by extension (--from/--to override). "
-        "A scene .xml converts to a scene format (glTF, USD); a mesh file to any mesh format.",
+        help="convert meshes and scenes between formats, one file or a batch",
+        description="Convert IN to OUT, formats chosen by extension (--from/--to override). "
+        "A scene .xml converts to a scene format (glTF, USD), to a folder of .3d files plus "
+        "the scene XML (OUT a folder, --to 3d), or flattened into one mesh. With -o OUTDIR "
+        "every IN (files, quoted glob patterns, folders) is converted into OUTDIR with the "
+        "extension --to, in parallel; outputs newer than their inputs are skipped.",
     )
-    p.add_argument("input", metavar="IN", help="input mesh file or scene .xml")
-    p.add_argument("output", metavar="OUT", help="output file")
+    p.add_argument("paths", nargs="+", metavar="IN",
+                   help="input file(s); without -o the last one is the output OUT")
+    p.add_argument("-o", "--output-dir", metavar="OUTDIR",
+                   help="batch mode: convert every IN into this folder")
     p.add_argument("--from", dest="from_format", metavar="FORMAT", help="input format")
-    p.add_argument("--to", dest="to_format", metavar="FORMAT", help="output format")
+    p.add_argument("--to", dest="to_format", metavar="FORMAT",
+                   help="output format (the extension of batch outputs)")
+    p.add_argument("-r", "--recursive", action="store_true",
+                   help="batch: descend into sub-folders of folder inputs (and ** in globs)")
+    p.add_argument("-j", "--jobs", type=int, default=min(os.cpu_count() or 1, 4), metavar="N",
+                   help="batch: worker processes (default: min(CPUs, 4))")
+    p.add_argument("--force", action="store_true",
+                   help="batch: convert even when the output is newer than the input")
+    ops = p.add_argument_group("mesh operations (applied in this order)")
+    ops.add_argument("--repair", action="store_true",
+                     help="remove degenerate and duplicate triangles, fix winding and "
+                     "inside-out shells, close small holes; prints validation before/after")
+    ops.add_argument("--max-hole-edges", type=int, default=30, metavar="N",
+                     help="--repair closes holes of at most N edges (default 30)")
+    ops.add_argument("--scale", type=float, metavar="S", help="scale uniformly by S")
+    ops.add_argument("--up-axis", choices=("y", "z"),
+                     help="make this axis up: y turns a Z-up input Y-up (-90 degrees about X), "
+                     "z turns a Y-up input Z-up")
+    ops.add_argument("--recompute-normals", dest="normals", nargs="?", const="smooth",
+                     choices=("smooth", "flat"),
+                     help="new normals: smooth (default; see --angle) or flat")
+    ops.add_argument("--angle", type=float, metavar="DEG",
+                     help="smooth normals: split vertices at edges whose faces differ by more "
+                     "than DEG degrees")
+    ops.add_argument("--unwrap", nargs="?", const="auto", choices=("auto", "force"),
+                     help="xatlas texture coordinates for meshes without uvs (force: for all)")
+    ops.add_argument("--weld", action="store_true",
+                     help="merge vertices whose position, normal and uv agree")
+    ops.add_argument("--weld-tolerance", type=float, metavar="D",
+                     help="--weld position tolerance (default 1e-6 of the bounding box diagonal)")
     p.add_argument(
         "--allow-outside",
         action="store_true",
@@ -30,25 +76,210 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
+def options_from(args: argparse.Namespace) -> Options:
+    """The conversion Options the arguments ask for (checked)."""
+    from meshgen.cli.conversion import Options
+
+    return Options(
+        from_format=args.from_format,
+        to_format=args.to_format,
+        repair=args.repair,
+        max_hole_edges=args.max_hole_edges,
+        scale=args.scale,
+        up_axis=args.up_axis,
+        normals=args.normals,
+        angle=args.angle,
+        unwrap=args.unwrap,
+        weld=args.weld,
+        weld_tolerance=args.weld_tolerance,
+        allow_outside=args.allow_outside,
+    ).check()
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt() -> Iterator[None]:
+    """Turn SIGTERM into KeyboardInterrupt while converting, so cleanup code runs."""
+
+    def handler(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def run(args: argparse.Namespace) -> int:
-    """Read IN, write OUT."""
+    """Convert one file, or a batch with -o."""
+    options = options_from(args)
+    with sigterm_as_interrupt():
+        if args.output_dir is not None:
+            return run_batch(args, options)
+        if len(args.paths) == 1:
+            raise ParameterError("convert needs IN and OUT (or -o OUTDIR for a batch)")
+        if len(args.paths) > 2:
+            raise ParameterError("several inputs need -o OUTDIR (and --to EXT)")
+        return run_single(Path(args.paths[0]), args.paths[1], options)
+
+
+def _is_folder(name: str) -> bool:
+    return name.endswith(("/", os.sep)) or Path(name).is_dir()
+
+
+def run_single(source: Path, output: str, options: Options) -> int:
+    """IN to OUT; OUT may be a folder (the file keeps its name, with --to's extension)."""
+    from meshgen.cli.conversion import convert_file, is_scene_input
+
+    target = Path(output)
+    if _is_folder(output):
+        if options.to_format is None:
+            raise ParameterError("an output folder needs --to FORMAT")
+        if is_scene_input(source, options) and options.to_format.lower().lstrip(".") == "3d":
+            from meshgen.cli.conversion import convert_scene_to_folder
+
+            outcome = convert_scene_to_folder(source, target, options)
+            _print_outcome(outcome)
+            return 0
+        target.mkdir(parents=True, exist_ok=True)
+        target = target / (source.stem + "." + options.to_format.lower().lstrip("."))
+    outcome = convert_file(source, target, options)
+    _print_outcome(outcome)
+    return 0
+
+
+def _print_outcome(outcome: Outcome) -> None:
+    for warning in outcome.warnings:
+        print(f"meshgen: warning: {warning}", file=sys.stderr)
+    if outcome.reports:
+        from rich.console import Console
+
+        Console().print(validation_table(outcome.reports))
+    for note in outcome.notes:
+        print(note)
+    written = ", ".join(str(p) for p in outcome.written)
+    print(f"wrote {written} ({outcome.vertices:,} vertices, {outcome.triangles:,} triangles)")
+
+
+def run_batch(args: argparse.Namespace, options: Options) -> int:
+    """Every input into OUTDIR, in parallel, with a progress bar and a summary table."""
+    from meshgen.cli import batch
+
+    if not args.to_format:
+        raise ParameterError("a batch (-o OUTDIR) needs --to EXT for its outputs")
+    if args.jobs < 1:
+        raise ParameterError(f"--jobs must be at least 1, got {args.jobs}")
     import exporters
 
-    src, dst = Path(args.input), Path(args.output)
-    if not src.exists():
-        raise MeshgenError("no such file", file=src)
-    if dst.exists() and dst.resolve() == src.resolve():
-        raise MeshgenError("refusing to overwrite the input with the output", file=dst)
-    is_scene = (args.from_format or src.suffix).lower().lstrip(".") in ("xml", "scene")
-    if is_scene:
-        from scenes import read_scene
+    exporters.format_for(Path("x"), args.to_format)  # an unknown --to is a usage error
+    outdir = Path(args.output_dir)
+    if outdir.exists() and not outdir.is_dir():
+        raise ParameterError(f"{outdir} is not a folder")
+    jobs = batch.plan(args.paths, outdir, args.to_format, recursive=args.recursive)
+    outdir.mkdir(parents=True, exist_ok=True)
 
-        scene = read_scene(src, mesh_loader=exporters.read_mesh, allow_outside=args.allow_outside)
-        for warning in scene.warnings:
-            print(f"meshgen: warning: {warning}")
-        exporters.write_scene(scene, dst, format=args.to_format)
-    else:
-        mesh = exporters.read_mesh(src, format=args.from_format)
-        exporters.write_mesh(mesh, dst, format=args.to_format)
-    print(f"wrote {dst}")
-    return 0
+    from rich.console import Console
+
+    # a terminal gets its own width; a pipe or a log gets lines that do not wrap
+    console = Console() if sys.stdout.isatty() else Console(width=250)
+    done: list[JobResult] = []
+    progress = None
+    if sys.stdout.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+        progress = Progress("[progress.description]{task.description}", BarColumn(),
+                            MofNCompleteColumn(), TimeElapsedColumn(), console=console,
+                            transient=True)
+        task = progress.add_task("converting", total=len(jobs))
+
+    def step(result: JobResult) -> None:
+        done.append(result)
+        if progress is not None:
+            progress.update(task, advance=1, description=result.job.source.name)
+
+    try:
+        if progress is not None:
+            progress.start()
+        results = batch.run_batch(jobs, options, workers=args.jobs, force=args.force,
+                                  progress=step)
+    except KeyboardInterrupt:
+        if progress is not None:
+            progress.stop()
+        finished = sum(1 for r in done if r.status != "failed")
+        print(f"meshgen: interrupted after {finished} of {len(jobs)} files; no partial "
+              "outputs were left, run the same command again to finish", file=sys.stderr)
+        return 130
+    finally:
+        if progress is not None:
+            progress.stop()
+    console.print(summary_table(results))
+    _print_batch_warnings(results)
+    failed = [r for r in results if r.status == "failed"]
+    counts = {s: sum(1 for r in results if r.status == s) for s in ("converted", "skipped")}
+    console.print(f"{counts['converted']} converted, {counts['skipped']} up to date, "
+                  f"{len(failed)} failed", highlight=False)
+    return 1 if failed else 0
+
+
+def validation_table(reports: list) -> Table:
+    """Findings before and after --repair side by side: one row per code, one column per report."""
+    from rich.table import Table
+
+    table = Table(title="validation", title_justify="left")
+    table.add_column("finding")
+    table.add_column("severity")
+    codes: dict[str, str] = {}
+    for report in reports:
+        table.add_column(f"{report.label} ({report.expect})", justify="right")
+        for code, severity, _ in report.findings:
+            codes.setdefault(code, severity)
+    for code, severity in codes.items():
+        table.add_row(code, severity, *[str(r.count(code)) for r in reports])
+    table.add_row("[bold]errors[/bold]", "", *[str(r.errors) for r in reports])
+    table.add_row("[bold]warnings[/bold]", "", *[str(r.warnings) for r in reports])
+    return table
+
+
+def summary_table(results: list[JobResult]) -> Table:
+    """The rich Table printed after a batch: file, result, vertices, triangles, time."""
+    from rich.table import Table
+
+    table = Table(title="meshgen convert", title_justify="left")
+    table.add_column("file", overflow="fold")
+    table.add_column("result", overflow="fold")
+    table.add_column("vertices", justify="right")
+    table.add_column("triangles", justify="right")
+    table.add_column("time", justify="right")
+    with_notes = any(r.outcome is not None and r.outcome.notes for r in results)
+    if with_notes:
+        table.add_column("notes", overflow="fold")
+    for r in results:
+        if r.status == "failed":
+            result = f"[red]failed[/red]: {r.error}"
+        elif r.status == "skipped":
+            result = "up to date"
+        else:
+            result = "[green]converted[/green]"
+        vertices = f"{r.outcome.vertices:,}" if r.outcome else ""
+        triangles = f"{r.outcome.triangles:,}" if r.outcome else ""
+        seconds = f"{r.seconds:.2f} s" if r.status != "skipped" else ""
+        row = [str(r.job.source), result, vertices, triangles, seconds]
+        if with_notes:
+            row.append("; ".join(r.outcome.notes) if r.outcome else "")
+        table.add_row(*row)
+    return table
+
+
+def _print_batch_warnings(results: list[JobResult]) -> None:
+    counts: dict[str, int] = {}
+    for r in results:
+        if r.outcome is not None:
+            for warning in dict.fromkeys(r.outcome.warnings):
+                counts[warning] = counts.get(warning, 0) + 1
+    for warning, count in counts.items():
+        files = "1 file" if count == 1 else f"{count} files"
+        print(f"meshgen: warning: {warning} ({files})", file=sys.stderr)

@@ -1,0 +1,357 @@
+"""One conversion, IN to OUT, as a value: read, apply the mesh operations, write, and say what
+was done and what the output format could not keep. Prints nothing (the CLI does).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from meshgen import ops
+from meshgen.errors import MeshgenError, ParameterError
+from meshgen.mesh import Mesh
+from meshgen.ops.normals import MODES as NORMAL_MODES
+from meshgen.ops.repair import MAX_HOLE_EDGES
+from meshgen.ops.transform import UP_AXES
+
+SCENE_FORMATS = ("xml", "scene")
+
+
+@dataclass(frozen=True)
+class Options:
+    """What `convert` does between reading and writing (all off by default)."""
+
+    from_format: str | None = None
+    to_format: str | None = None
+    repair: bool = False
+    max_hole_edges: int = MAX_HOLE_EDGES
+    scale: float | None = None
+    up_axis: str | None = None
+    normals: str | None = None
+    angle: float | None = None
+    unwrap: str | None = None
+    weld: bool = False
+    weld_tolerance: float | None = None
+    allow_outside: bool = False
+
+    def check(self) -> Options:
+        """Refuse impossible combinations early (a ParameterError: a usage error)."""
+        if self.normals not in (None, *NORMAL_MODES):
+            raise ParameterError(f"--recompute-normals must be smooth or flat, got {self.normals}")
+        if self.angle is not None and self.normals != "smooth":
+            raise ParameterError("--angle needs --recompute-normals smooth")
+        if self.angle is not None and not (0 < self.angle <= 180):
+            raise ParameterError(f"--angle must be in (0, 180] degrees, got {self.angle:g}")
+        if self.unwrap not in (None, "auto", "force"):
+            raise ParameterError(f"--unwrap takes auto or force, got {self.unwrap}")
+        if self.up_axis not in (None, *UP_AXES):
+            raise ParameterError(f"--up-axis must be y or z, got {self.up_axis}")
+        if self.scale is not None and not (np.isfinite(self.scale) and self.scale > 0):
+            raise ParameterError(f"--scale must be a finite number > 0, got {self.scale:g}")
+        if self.max_hole_edges < 0:
+            raise ParameterError(f"--max-hole-edges must be >= 0, got {self.max_hole_edges}")
+        return self
+
+    @property
+    def changes_meshes(self) -> bool:
+        """True when any mesh operation is asked for."""
+        return bool(self.repair or self.scale is not None or self.up_axis or self.normals
+                    or self.unwrap or self.weld)
+
+
+@dataclass
+class Outcome:
+    """What one conversion did: counts of the written geometry, op notes, warnings, reports.
+
+    `reports` holds the validation of each repaired mesh before and after --repair.
+    """
+
+    source: Path
+    target: Path
+    vertices: int = 0
+    triangles: int = 0
+    meshes: int = 0
+    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    reports: list[Validation] = field(default_factory=list)
+    written: list[Path] = field(default_factory=list)
+    seconds: float = 0.0
+
+
+# -- mesh operations --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Validation:
+    """The gist of a validation report: its label, expectation and (code, severity, count)."""
+
+    label: str
+    expect: str
+    errors: int
+    warnings: int
+    findings: tuple[tuple[str, str, int], ...]
+
+    def count(self, code: str) -> int:
+        """How many elements the finding `code` counts (0 when absent)."""
+        return next((n for c, _, n in self.findings if c == code), 0)
+
+
+def validate(mesh: Mesh, label: str, expect: str) -> Validation:
+    """Validate a mesh with validation.validate and keep the gist (picklable, printable)."""
+    import validation
+
+    report = validation.validate(mesh, expect=expect)
+    findings = tuple(
+        (f.code, f.severity.label, int(f.count)) for section in report.meshes
+        for f in section.findings
+    )
+    return Validation(label, expect, int(report.errors), int(report.warnings), findings)
+
+
+def _closed(mesh: Mesh) -> bool:
+    from meshgen.ops import _topology
+
+    _, counts = _topology.edge_groups(mesh.welded().triangles)
+    return bool(len(counts)) and bool((counts == 2).all())
+
+
+def process_mesh(mesh: Mesh, options: Options, label: str = "") -> tuple[Mesh, list[str],
+                                                                        list[Validation]]:
+    """Apply the requested operations in a fixed order; return the mesh, notes and reports.
+
+    Order: repair (on the raw topology), scale, up axis, normals, unwrap (which reads the
+    normals to split vertices), weld last (it merges whatever the others left equal).
+    """
+    notes: list[str] = []
+    reports: list[Validation] = []
+    prefix = f"{label}: " if label else ""
+    if options.repair:
+        result = ops.repair(mesh, max_hole_edges=options.max_hole_edges)
+        # judge both by what the repaired mesh is: closed if repair could close it
+        expect = "closed" if _closed(result.mesh) else "open"
+        reports.append(validate(mesh, f"{prefix}before repair", expect))
+        notes.append(prefix + describe_repair(result))
+        notes.extend(f"{prefix}repair: {note}" for note in result.notes)
+        mesh = result.mesh
+        reports.append(validate(mesh, f"{prefix}after repair", expect))
+    if options.scale is not None:
+        mesh = ops.scaled(mesh, options.scale)
+    if options.up_axis:
+        mesh = ops.change_up_axis(mesh, options.up_axis)
+    if options.normals:
+        result_n = ops.recompute_normals(mesh, options.normals, options.angle)
+        mesh = result_n.mesh
+        angle = "" if result_n.angle is None else f", split above {result_n.angle:g} degrees"
+        notes.append(
+            f"{prefix}normals: {result_n.mode}{angle}, {result_n.vertices_before} -> "
+            f"{result_n.vertices_after} vertices"
+            + (f", {result_n.sharp_edges} sharp edges" if result_n.mode == "smooth" else "")
+        )
+    if options.unwrap:
+        result_u = ops.unwrap(mesh, force=options.unwrap == "force")
+        mesh = result_u.mesh
+        if result_u.unwrapped:
+            notes.append(
+                f"{prefix}unwrap: {result_u.charts} charts, {result_u.seam_edges} seam edges cut, "
+                f"{result_u.seam_vertices} positions split ({result_u.vertices_before} -> "
+                f"{result_u.vertices_after} vertices)"
+            )
+        else:
+            notes.append(f"{prefix}unwrap: kept the uvs it has (--unwrap force to replace them)")
+    if options.weld:
+        result_w = ops.weld(mesh, options.weld_tolerance)
+        mesh = result_w.mesh
+        notes.append(f"{prefix}weld: merged {result_w.merged} vertices "
+                     f"({mesh.vertex_count} left)")
+    return mesh, notes, reports
+
+
+def describe_repair(result: ops.RepairResult) -> str:
+    """One line of what repair changed."""
+    if not result.changed:
+        return "repair: nothing to repair"
+    parts = [
+        (result.degenerate_removed, "degenerate triangles removed"),
+        (result.duplicates_removed, "duplicate triangles removed"),
+        (result.flipped, "triangles re-wound"),
+        (result.shells_inverted, "inside-out shells turned"),
+        (result.holes_filled, f"holes closed ({result.triangles_added} triangles)"),
+        (result.vertices_removed, "unused vertices removed"),
+    ]
+    return "repair: " + ", ".join(f"{count} {text}" for count, text in parts if count)
+
+
+# -- what an input has, what an output keeps ---------------------------------------------------
+
+
+def mesh_attributes(mesh: Mesh) -> set[str]:
+    """The attributes a mesh carries."""
+    have = {"positions"}
+    if mesh.normals is not None:
+        have.add("normals")
+    if mesh.uvs is not None:
+        have.add("uvs")
+    return have
+
+
+def scene_attributes(scene: Any) -> set[str]:
+    """The attributes a scene carries (its meshes' and its own)."""
+    from scenes import Material
+
+    have: set[str] = set()
+    for mesh in scene.meshes():
+        have |= mesh_attributes(mesh)
+    if len(scene.nodes()) > 1 or scene.root.transforms:
+        have.add("hierarchy")
+    if scene.animations():
+        have.add("animations")
+    models = [model for _, model in scene.models()]
+    if any(model.material != Material() for model in models):
+        have.add("materials")
+    if any(model.texture is not None for model in models):
+        have.add("textures")
+    if scene.lights():
+        have.add("lights")
+    return have
+
+
+def loss_warnings(have: set[str], keeps: frozenset[str], format_name: str) -> list[str]:
+    """One warning per attribute the input has that the output format cannot hold."""
+    from exporters.registry import ATTRIBUTES
+
+    lost = [a for a in ATTRIBUTES if a in have and a not in keeps]
+    return [f"{format_name.upper()} cannot hold {attribute}: dropped" for attribute in lost]
+
+
+# -- scenes -------------------------------------------------------------------------------------
+
+
+def flatten_scene(scene: Any) -> Mesh:
+    """Every model of the scene placed by its world matrix at t = 0, as one mesh.
+
+    Normals are computed for meshes that have none when others have them; uvs are kept
+    only when every mesh has them.
+    """
+    placed: list[Mesh] = []
+    for node, matrix in zip(scene.nodes(), scene.world_matrices(0.0)):
+        for model in node.models:
+            if model.mesh is not None:
+                placed.append(model.mesh.transformed(matrix))
+    if not placed:
+        raise MeshgenError("the scene has no models to convert", file=scene.path)
+    any_normals = any(m.normals is not None for m in placed)
+    if any_normals:
+        placed = [m if m.normals is not None else m.with_vertex_normals() for m in placed]
+    all_uvs = all(m.uvs is not None for m in placed)
+    offsets = np.cumsum([0] + [m.vertex_count for m in placed[:-1]])
+    return Mesh(
+        np.concatenate([m.positions for m in placed]),
+        np.concatenate([m.triangles.astype(np.int64) + o for m, o in zip(placed, offsets)]),
+        np.concatenate([m.normals for m in placed]) if any_normals else None,
+        np.concatenate([m.uvs for m in placed]) if all_uvs else None,
+        name=scene.path.stem if scene.path else "scene",
+        finite=False,
+    )
+
+
+def is_scene_input(source: Path, options: Options) -> bool:
+    """True when the input is read as a scene (by --from or by extension)."""
+    kind = (options.from_format or source.suffix).lower().lstrip(".")
+    return kind in SCENE_FORMATS
+
+
+def read_scene(source: Path, options: Options, notes: list[str],
+               reports: list[Validation]) -> Any:
+    """Read a scene, applying the mesh operations to each distinct mesh file once."""
+    import exporters
+    from scenes import read_scene as read
+
+    def loader(path: Path) -> Mesh:
+        mesh = exporters.read_mesh(path)
+        if options.changes_meshes:
+            mesh, more_notes, more_reports = process_mesh(mesh, options, Path(path).name)
+            notes.extend(more_notes)
+            reports.extend(more_reports)
+        return mesh
+
+    return read(source, mesh_loader=loader, allow_outside=options.allow_outside)
+
+
+# -- the conversion -----------------------------------------------------------------------------
+
+
+def target_format(target: Path, options: Options) -> Any:
+    """The registry Format the output is written with."""
+    import exporters
+
+    return exporters.format_for(target, options.to_format)
+
+
+def convert_file(source: str | Path, target: str | Path, options: Options | None = None) -> (
+    Outcome
+):
+    """Convert one file; raises MeshgenError (naming the file) when it cannot."""
+    import exporters
+
+    options = (options or Options()).check()
+    start = time.perf_counter()
+    source, target = Path(source), Path(target)
+    if not source.is_file():
+        raise MeshgenError("no such file", file=source)
+    if target.exists() and target.resolve() == source.resolve():
+        raise MeshgenError("refusing to overwrite the input with the output", file=target)
+    outcome = Outcome(source, target)
+    fmt = target_format(target, options)
+    if is_scene_input(source, options):
+        scene = read_scene(source, options, outcome.notes, outcome.reports)
+        outcome.warnings.extend(str(w) for w in scene.warnings)
+        have = scene_attributes(scene)
+        meshes = scene.meshes()
+        if fmt.write_scene is not None:
+            outcome.warnings.extend(loss_warnings(have, fmt.keeps, fmt.name))
+            exporters.write_scene(scene, target, format=options.to_format)
+            outcome.vertices = sum(m.vertex_count for m in meshes)
+            outcome.triangles = sum(m.triangle_count for m in meshes)
+            outcome.meshes = len(meshes)
+        else:
+            flat = flatten_scene(scene)
+            if "hierarchy" in have:
+                outcome.warnings.append(
+                    f"{fmt.name.upper()} holds one mesh: the scene's hierarchy is flattened"
+                )
+            if "animations" in have:
+                outcome.warnings.append(
+                    f"{fmt.name.upper()} cannot hold animations: the scene is written at t = 0"
+                )
+            scene_only = have & {"materials", "textures", "lights"}
+            outcome.warnings.extend(loss_warnings(scene_only, fmt.keeps, fmt.name))
+            outcome.warnings.extend(loss_warnings(mesh_attributes(flat), fmt.keeps, fmt.name))
+            if "uvs" in have and flat.uvs is None:
+                outcome.warnings.append("not every model has uvs: uvs dropped")
+            _write_mesh(flat, target, options, fmt)
+            outcome.vertices, outcome.triangles, outcome.meshes = (
+                flat.vertex_count, flat.triangle_count, 1)
+    else:
+        mesh = exporters.read_mesh(source, format=options.from_format)
+        mesh, notes, reports = process_mesh(mesh, options)
+        outcome.notes.extend(notes)
+        outcome.reports.extend(reports)
+        outcome.warnings.extend(loss_warnings(mesh_attributes(mesh), fmt.keeps, fmt.name))
+        _write_mesh(mesh, target, options, fmt)
+        outcome.vertices, outcome.triangles, outcome.meshes = (
+            mesh.vertex_count, mesh.triangle_count, 1)
+    outcome.written.append(target)
+    outcome.seconds = time.perf_counter() - start
+    return outcome
+
+
+def _write_mesh(mesh: Mesh, target: Path, options: Options, fmt: Any) -> None:
+    import exporters
+
+    if fmt.write_mesh is None:
+        raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=target)
+    exporters.write_mesh(mesh, target, format=options.to_format)

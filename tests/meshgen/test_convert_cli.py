@@ -1,0 +1,429 @@
+"""`meshgen convert`: the mesh options end to end, batches (bad files, interruption, resume,
+up-to-date skips), loss warnings, and the measured format-preservation table."""
+
+import dataclasses
+import itertools
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import exporters
+from exporters import registry
+from meshgen import Mesh, box, cylinder, sphere, torus
+from meshgen.cli import main
+from meshgen.cli.batch import temporary_names
+from meshgen.cli.conversion import Options, convert_file
+from meshgen.cli.preservation import measure
+from meshgen.fileio import atomic_output
+
+# -- independent helpers ---------------------------------------------------------------------
+
+
+def key(p):
+    return tuple(np.round(np.asarray(p, dtype=np.float64), 5))
+
+
+def edge_counts(mesh):
+    undirected, directed = Counter(), Counter()
+    for tri in mesh.triangles:
+        for u, v in ((tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0])):
+            pu, pv = key(mesh.positions[u]), key(mesh.positions[v])
+            undirected[frozenset((pu, pv))] += 1
+            directed[(pu, pv)] += 1
+    return undirected, directed
+
+
+def unit_face_normals(mesh):
+    p = mesh.positions.astype(np.float64)
+    t = mesh.triangles
+    n = np.cross(p[t[:, 1]] - p[t[:, 0]], p[t[:, 2]] - p[t[:, 0]])
+    return n / np.linalg.norm(n, axis=1, keepdims=True)
+
+
+def temp_files(folder):
+    return [p for p in Path(folder).rglob(".*") if ".tmp" in p.name]
+
+
+def write(mesh, path):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    exporters.write_mesh(mesh, path)
+    return path
+
+
+# -- single conversions with options -----------------------------------------------------------
+
+
+def test_convert_warns_about_what_stl_cannot_hold(tmp_path, capsys):
+    src = write(sphere(1, 8, 4), tmp_path / "s.obj")
+    assert main(["convert", str(src), str(tmp_path / "s.stl")]) == 0
+    err = capsys.readouterr().err
+    assert "STL cannot hold normals" in err and "STL cannot hold uvs" in err
+    back = exporters.read_mesh(tmp_path / "s.stl")
+    assert back.normals is None and back.uvs is None
+    # nothing to warn about when the output keeps everything
+    assert main(["convert", str(src), str(tmp_path / "s.ply")]) == 0
+    assert "warning" not in capsys.readouterr().err
+
+
+def test_weld_an_stl_gives_one_vertex_per_position(tmp_path, capsys):
+    src = write(torus(2, 0.5, 10, 6), tmp_path / "t.stl")
+    soup = exporters.read_mesh(src)
+    assert main(["convert", str(src), str(tmp_path / "t.ply"), "--weld"]) == 0
+    out = exporters.read_mesh(tmp_path / "t.ply")
+    assert out.vertex_count == len({key(p) for p in soup.positions}) == 60
+    merged = soup.vertex_count - out.vertex_count
+    assert f"merged {merged} vertices" in capsys.readouterr().out
+
+
+def test_flat_normals_through_the_cli(tmp_path, capsys):
+    src = write(sphere(1, 10, 5), tmp_path / "s.ply")
+    assert main(["convert", str(src), str(tmp_path / "f.ply"), "--recompute-normals", "flat"]) == 0
+    out = exporters.read_mesh(tmp_path / "f.ply")
+    corner_normals = out.normals[out.triangles.reshape(-1)]
+    np.testing.assert_allclose(corner_normals, np.repeat(unit_face_normals(out), 3, axis=0),
+                               atol=1e-6)
+
+
+def test_smooth_with_angle_keeps_a_welded_box_sharp(tmp_path, capsys):
+    b = box(1, 2, 3)
+    src = write(b.replace(normals=None, uvs=None), tmp_path / "b.stl")  # no shared vertices
+    out_path = tmp_path / "b.ply"
+    argv = ["convert", str(src), str(out_path), "--weld", "--recompute-normals", "--angle", "30"]
+    assert main(argv) == 0
+    out = exporters.read_mesh(out_path)
+    assert out.vertex_count == 24  # the normals split the 8 corners into 3 each
+    corner_normals = out.normals[out.triangles.reshape(-1)]
+    np.testing.assert_allclose(corner_normals, np.repeat(unit_face_normals(out), 3, axis=0),
+                               atol=1e-6)
+    assert "sharp edges" in capsys.readouterr().out
+
+
+def test_unwrap_only_when_missing_unless_forced(tmp_path, capsys):
+    src = write(torus(2, 0.5, 16, 8), tmp_path / "t.stl")
+    assert main(["convert", str(src), str(tmp_path / "t.obj"), "--weld", "--unwrap"]) == 0
+    text = capsys.readouterr().out
+    assert "charts" in text and "seam edges cut" in text
+    out = exporters.read_mesh(tmp_path / "t.obj")
+    assert out.uvs is not None and 0 <= out.uvs.min() and out.uvs.max() <= 1
+    with_uvs = write(sphere(1, 8, 4), tmp_path / "s.obj")
+    assert main(["convert", str(with_uvs), str(tmp_path / "s2.obj"), "--unwrap"]) == 0
+    assert "kept the uvs" in capsys.readouterr().out
+    np.testing.assert_array_equal(exporters.read_mesh(tmp_path / "s2.obj").uvs,
+                                  exporters.read_mesh(with_uvs).uvs)
+    assert main(["convert", str(with_uvs), str(tmp_path / "s3.obj"), "--unwrap", "force"]) == 0
+    assert "charts" in capsys.readouterr().out
+
+
+def planted_defects():
+    """A closed sphere with a flipped, a duplicate and a degenerate triangle and a hole."""
+    s = sphere(1, 12, 6)
+    welded = s.welded()
+    tri = welded.triangles.astype(np.int64).copy()
+    tri[4] = tri[4][::-1]
+    tri = np.concatenate([tri, tri[8:9], [[1, 1, 2]]])
+    tri = np.delete(tri, 30, axis=0)
+    return Mesh(welded.positions, tri), Mesh(welded.positions, welded.triangles)
+
+
+def test_repair_through_the_cli_prints_validation_before_and_after(tmp_path, capsys):
+    broken, good = planted_defects()
+    src = write(broken, tmp_path / "broken.ply")
+    assert main(["convert", str(src), str(tmp_path / "fixed.ply"), "--repair"]) == 0
+    out = exporters.read_mesh(tmp_path / "fixed.ply")
+    undirected, directed = edge_counts(out)
+    assert all(c == 2 for c in undirected.values())  # watertight
+    assert all(directed.get((v, u)) == 1 for (u, v) in directed)  # coherently wound
+    assert out.signed_volume() > 0
+    assert out.triangle_count == good.triangle_count
+    text = capsys.readouterr().out
+    assert "before repair" in text and "after repair" in text
+    assert "1 degenerate triangles removed" in text and "1 duplicate" in text
+    # the table's before column counts the planted duplicate, the after column does not
+    line = next(row for row in text.splitlines() if "DUPLICATE_TRIANGLES" in row)
+    numbers = [int(x) for x in line.replace("│", " ").split() if x.isdigit()]
+    assert numbers == [1, 0]
+
+
+def test_scale_and_up_axis(tmp_path, capsys):
+    c = cylinder(1, 4, 12)  # Y-up: height along y
+    z_up = c.transformed(np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1.0]]))
+    src = write(z_up, tmp_path / "c.ply")
+    size = np.ptp(z_up.positions, axis=0)
+    assert size[2] == pytest.approx(4)
+    out_path = tmp_path / "y.ply"
+    assert main(["convert", str(src), str(out_path), "--up-axis", "y", "--scale", "0.5"]) == 0
+    out = exporters.read_mesh(out_path)
+    np.testing.assert_allclose(np.ptp(out.positions, axis=0), [1, 2, 1], atol=1e-5)
+    np.testing.assert_allclose(out.positions, c.positions * 0.5, atol=1e-5)
+    np.testing.assert_allclose(out.normals, c.normals, atol=1e-5)
+    assert out.signed_volume() > 0
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["a.obj", "b.ply", "--angle", "30"], "--angle needs --recompute-normals smooth"),
+        (["a.obj", "b.obj", "c.ply"], "several inputs need -o OUTDIR"),
+        (["a.obj"], "convert needs IN and OUT"),
+        (["a.obj", "-o", "out"], "needs --to EXT"),
+        (["a.obj", "-o", "out", "--to", "ply", "-j", "0"], "--jobs must be at least 1"),
+        (["a.obj", "b.ply", "--scale", "-2"], "--scale must be a finite number > 0"),
+        (["a.obj", "-o", "out", "--to", "nope"], "unknown format"),
+    ],
+)
+def test_usage_errors_exit_2(argv, needle, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    write(sphere(1, 6, 3), tmp_path / "a.obj")
+    code = main(["convert", *argv])
+    err = capsys.readouterr().err
+    assert needle in err, err
+    assert code in (1, 2) and (code == 2 or "unknown format" in needle)
+
+
+def test_output_folder_for_one_mesh(tmp_path, capsys):
+    src = write(sphere(1, 6, 3), tmp_path / "a.obj")
+    (tmp_path / "out").mkdir()
+    assert main(["convert", str(src), str(tmp_path / "out"), "--to", "ply"]) == 0
+    back = exporters.read_mesh(tmp_path / "out" / "a.ply")
+    assert back.vertex_count == sphere(1, 6, 3).vertex_count
+
+
+# -- batches -------------------------------------------------------------------------------------
+
+
+def make_inputs(folder, count=5, bad=("bad.obj",)):
+    meshes = {}
+    for i in range(count):
+        mesh = torus(2, 0.5, 6 + i, 4)
+        meshes[f"t{i}"] = write(mesh, folder / f"t{i}.obj"), mesh
+    for name in bad:
+        (folder / name).write_text("v 1 2\nf 1 2 3 4 oops\n")
+    return meshes
+
+
+def test_a_bad_file_is_reported_and_the_others_converted(tmp_path, capsys):
+    meshes = make_inputs(tmp_path / "in")
+    out = tmp_path / "out"
+    code = main(["convert", str(tmp_path / "in"), "-o", str(out), "--to", "ply", "-j", "2"])
+    assert code == 1
+    text = capsys.readouterr().out
+    bad_line = next(line for line in text.splitlines() if "bad.obj" in line)
+    assert "failed" in bad_line
+    assert "5 converted" in text and "1 failed" in text
+    for name, (src, _) in meshes.items():
+        back, original = exporters.read_mesh(out / f"{name}.ply"), exporters.read_mesh(src)
+        np.testing.assert_array_equal(back.positions, original.positions)  # PLY: float32 exact
+        np.testing.assert_array_equal(back.triangles, original.triangles)
+    assert not (out / "bad.ply").exists()
+    assert temp_files(out) == []
+
+
+def test_up_to_date_outputs_are_skipped_unless_forced(tmp_path, capsys):
+    make_inputs(tmp_path / "in", count=3, bad=())
+    out = tmp_path / "out"
+    argv = ["convert", str(tmp_path / "in"), "-o", str(out), "--to", "ply", "-j", "1"]
+    assert main(argv) == 0
+    stamps = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
+    capsys.readouterr()
+    assert main(argv) == 0
+    assert "0 converted, 3 up to date" in capsys.readouterr().out
+    assert {p.name: p.stat().st_mtime_ns for p in out.iterdir()} == stamps
+    # an input edited after its output was written is converted again, alone
+    later = time.time() + 5
+    os.utime(tmp_path / "in" / "t1.obj", (later, later))
+    assert main(argv) == 0
+    assert "1 converted, 2 up to date" in capsys.readouterr().out
+    assert main([*argv, "--force"]) == 0
+    assert "3 converted, 0 up to date" in capsys.readouterr().out
+
+
+def test_globs_folders_and_recursion(tmp_path, capsys):
+    write(sphere(1, 6, 3), tmp_path / "in" / "a.obj")
+    write(sphere(1, 7, 3), tmp_path / "in" / "sub" / "b.obj")
+    (tmp_path / "in" / "notes.txt").write_text("not a mesh")
+    out = tmp_path / "flat"
+    assert main(["convert", str(tmp_path / "in"), "-o", str(out), "--to", "off"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["a.off"]
+    out = tmp_path / "deep"
+    assert main(["convert", str(tmp_path / "in"), "-r", "-o", str(out), "--to", "off"]) == 0
+    assert (out / "a.off").is_file() and (out / "sub" / "b.off").is_file()
+    out = tmp_path / "globbed"
+    pattern = str(tmp_path / "in" / "**" / "*.obj")
+    assert main(["convert", pattern, "-r", "-o", str(out), "--to", "stl"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["a.stl", "b.stl"]
+    text = capsys.readouterr()
+    assert "(2 files)" in text.err  # the STL loss warnings, counted over the batch
+
+
+def test_two_inputs_for_one_output_name_is_a_usage_error(tmp_path, capsys):
+    write(sphere(1, 6, 3), tmp_path / "a.obj")
+    write(sphere(1, 6, 3), tmp_path / "a.stl")
+    code = main(["convert", str(tmp_path / "a.obj"), str(tmp_path / "a.stl"), "-o",
+                 str(tmp_path / "out"), "--to", "ply"])
+    assert code == 2
+    assert "would both be written to" in capsys.readouterr().err
+
+
+def test_temporary_names_match_what_fileio_creates(tmp_path):
+    target = tmp_path / "x.ply"
+    pattern = temporary_names(target)
+    with pytest.raises(RuntimeError):
+        with atomic_output(target, "wb"):
+            made = [p for p in tmp_path.iterdir()]
+            assert len(made) == 1 and pattern.match(made[0].name)
+            raise RuntimeError
+    from meshgen.fileio import atomic_path
+
+    with pytest.raises(RuntimeError):
+        with atomic_path(target) as tmp:
+            tmp.write_bytes(b"x")
+            assert pattern.match(tmp.name)
+            raise RuntimeError
+    assert not pattern.match("x.ply") and not pattern.match(".y.ply.abc.tmp")
+
+
+def test_stale_temporaries_of_ours_are_swept_and_others_kept(tmp_path, capsys):
+    make_inputs(tmp_path / "in", count=2, bad=())
+    out = tmp_path / "out"
+    out.mkdir()
+    ours = [out / ".t0.ply.k3j_x9q1.tmp", out / ".t1.a8dk2m0p.tmp.ply"]
+    foreign = [out / ".notes.tmp", out / ".t9.ply.abcdefgh.tmp"]  # t9 is not in this batch
+    for p in ours + foreign:
+        p.write_bytes(b"half")
+    assert main(["convert", str(tmp_path / "in"), "-o", str(out), "--to", "ply"]) == 0
+    assert not any(p.exists() for p in ours)
+    assert all(p.exists() for p in foreign)
+
+
+def fake_ply_writer(monkeypatch, fail_on):
+    """A PLY writer that starts writing and is interrupted (KeyboardInterrupt) on some files."""
+    real = registry._BY_EXTENSION[".ply"]
+
+    def write_mesh(mesh, path):
+        if Path(path).stem in fail_on:
+            with atomic_output(path, "wb") as handle:
+                handle.write(b"ply\nformat binary_little_endian 1.0\n")  # half a file
+                raise KeyboardInterrupt
+        real.write_mesh(mesh, path)
+
+    fake = dataclasses.replace(real, write_mesh=write_mesh)
+    monkeypatch.setitem(registry._BY_EXTENSION, ".ply", fake)
+    monkeypatch.setitem(registry._BY_NAME, "ply", fake)
+
+
+def test_an_interrupted_batch_leaves_no_partial_output_and_a_rerun_finishes(
+    tmp_path, capsys, monkeypatch
+):
+    meshes = make_inputs(tmp_path / "in", count=4, bad=())
+    out = tmp_path / "out"
+    argv = ["convert", str(tmp_path / "in"), "-o", str(out), "--to", "ply", "-j", "1"]
+    fake_ply_writer(monkeypatch, fail_on={"t2"})
+    assert main(argv) == 130
+    assert "run the same command again" in capsys.readouterr().err
+    assert temp_files(out) == []
+    assert sorted(p.name for p in out.iterdir()) == ["t0.ply", "t1.ply"]
+    monkeypatch.undo()
+    assert main(argv) == 0
+    assert "2 converted, 2 up to date" in capsys.readouterr().out
+    for name, (_, mesh) in meshes.items():
+        assert exporters.read_mesh(out / f"{name}.ply").vertex_count == mesh.vertex_count
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_killed_batch_process_leaves_complete_files_only(tmp_path, signum):
+    folder = tmp_path / "in"
+    expected = {}
+    for i in range(24):
+        mesh = torus(2, 0.5, 90 + i, 50)
+        write(mesh, folder / f"t{i:02d}.obj")
+        expected[f"t{i:02d}"] = mesh
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "meshgen", "convert", str(folder), "-o", str(out),
+           "--to", "ply", "-j", "2", "--repair"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if out.is_dir() and any(p.suffix == ".ply" for p in out.iterdir()):
+            break
+        time.sleep(0.02)
+    proc.send_signal(signum)
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 130, stderr
+    assert "Traceback" not in stderr
+    assert temp_files(out) == []
+    done = sorted(p.stem for p in out.iterdir())
+    assert 1 <= len(done) < 24  # stopped part way
+    for stem in done:  # every file there is whole
+        back = exporters.read_mesh(out / f"{stem}.ply")
+        assert back.vertex_count == expected[stem].vertex_count
+    rerun = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr
+    assert f"{24 - len(done)} converted, {len(done)} up to date" in rerun.stdout
+    assert sorted(p.stem for p in out.iterdir()) == sorted(expected)
+
+
+def test_a_file_that_crashes_its_worker_is_reported_and_the_rest_converted(
+    tmp_path, capsys, monkeypatch
+):
+    meshes = make_inputs(tmp_path / "in", count=4, bad=())
+    (tmp_path / "in" / "evil.crash").write_text("boom")
+
+    def crash(path):
+        os._exit(7)  # what a segfaulting native reader would do to the worker
+
+    fmt = registry.Format(name="crash", extensions=(".crash",), read_mesh=crash)
+    monkeypatch.setitem(registry._BY_EXTENSION, ".crash", fmt)
+    monkeypatch.setitem(registry._BY_NAME, "crash", fmt)
+    code = main(["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), "--to", "ply",
+                 "-j", "2"])
+    assert code == 1
+    text = capsys.readouterr().out
+    line = next(row for row in text.splitlines() if "evil.crash" in row)
+    assert "failed" in line and "crashed" in text
+    for name in meshes:
+        assert (tmp_path / "out" / f"{name}.ply").is_file()
+
+
+def test_progress_bar_only_on_a_terminal(tmp_path):
+    make_inputs(tmp_path / "in", count=2, bad=())
+    done = subprocess.run(
+        [sys.executable, "-m", "meshgen", "convert", str(tmp_path / "in"), "-o",
+         str(tmp_path / "out"), "--to", "ply"], capture_output=True, text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "converting" not in done.stdout and "\r" not in done.stdout
+    assert "2 converted" in done.stdout
+
+
+# -- what survives a conversion --------------------------------------------------------------
+
+
+def mesh_formats():
+    return [f for f in exporters.formats() if f.read_mesh and f.write_mesh]
+
+
+@pytest.mark.parametrize(
+    "source, target",
+    [(a.name, b.name) for a, b in itertools.product(mesh_formats(), repeat=2)],
+)
+def test_measured_preservation_agrees_with_what_formats_declare(source, target, tmp_path):
+    src, dst = exporters.format_for("x", source), exporters.format_for("x", target)
+    result = measure(source, target, tmp_path)
+    for attr in ("positions", "normals", "uvs"):
+        if attr in src.keeps:
+            assert result.kept[attr] is (attr in dst.keeps), (attr, result.kept)
+        else:
+            assert result.kept[attr] is None, (attr, result.kept)
+    # and convert warns about exactly the measured losses
+    outcome = convert_file(tmp_path / "source" / f"reference{src.extensions[0]}",
+                           tmp_path / f"again{dst.extensions[0]}", Options())
+    warned = {a for a in ("positions", "normals", "uvs")
+              if any(f"cannot hold {a}" in w for w in outcome.warnings)}
+    assert warned == set(result.lost())
