@@ -13,12 +13,32 @@ def half_edges(triangles: np.ndarray) -> np.ndarray:
     return np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
 
 
+def row_keys(rows: np.ndarray) -> np.ndarray:
+    """One int64 per row of non-negative integers, equal exactly when the rows are equal.
+
+    Rows of k columns below n pack into one number when n**k fits in 63 bits; otherwise
+    the rows are ranked with a (slower) row-wise unique.
+    """
+    rows = np.asarray(rows, dtype=np.int64)
+    if rows.size == 0:
+        return np.zeros(len(rows), dtype=np.int64)
+    n = int(rows.max()) + 1
+    k = rows.shape[1]
+    if n ** k < 2**63:
+        keys = rows[:, 0].copy()
+        for j in range(1, k):
+            keys = keys * n + rows[:, j]
+        return keys
+    _, inverse = np.unique(rows, axis=0, return_inverse=True)
+    return inverse.reshape(-1).astype(np.int64)
+
+
 def edge_groups(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Undirected edge id of each half-edge (3M,) and how many half-edges share each id."""
     edges = np.sort(half_edges(triangles), axis=1)
     if len(edges) == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    _, inverse, counts = np.unique(edges, axis=0, return_inverse=True, return_counts=True)
+    _, inverse, counts = np.unique(row_keys(edges), return_inverse=True, return_counts=True)
     return inverse.reshape(-1), counts
 
 
@@ -26,7 +46,7 @@ def unique_edge_count(triangles: np.ndarray) -> int:
     """Number of distinct undirected edges."""
     if len(triangles) == 0:
         return 0
-    return int(len(np.unique(np.sort(half_edges(triangles), axis=1), axis=0)))
+    return int(len(np.unique(row_keys(np.sort(half_edges(triangles), axis=1)))))
 
 
 def seam_mask(triangles: np.ndarray, welded_triangles: np.ndarray) -> np.ndarray:
@@ -38,10 +58,13 @@ def seam_mask(triangles: np.ndarray, welded_triangles: np.ndarray) -> np.ndarray
         return np.zeros(0, dtype=bool)
     welded_edges = np.sort(half_edges(welded_triangles), axis=1)
     render_edges = np.sort(half_edges(triangles), axis=1)
-    _, welded_id = np.unique(welded_edges, axis=0, return_inverse=True)
+    _, welded_id = np.unique(row_keys(welded_edges), return_inverse=True)
     welded_id = welded_id.reshape(-1)
-    pairs = np.unique(np.concatenate([welded_id[:, None], render_edges], axis=1), axis=0)
-    copies = np.bincount(pairs[:, 0], minlength=int(welded_id.max()) + 1)
+    _, render_id = np.unique(row_keys(render_edges), return_inverse=True)
+    n_render = int(render_id.max()) + 1
+    # (welded edge, render edge) pairs: at most 3M each, so the product fits in int64
+    pairs = np.unique(welded_id * n_render + render_id.reshape(-1))
+    copies = np.bincount(pairs // n_render, minlength=int(welded_id.max()) + 1)
     return copies > 1
 
 

@@ -67,7 +67,7 @@ def duplicate_faces(triangles: np.ndarray) -> np.ndarray:
     """(M,) bool: faces using the same three vertices as an earlier face (either winding)."""
     if len(triangles) == 0:
         return np.zeros(0, dtype=bool)
-    _, first = np.unique(np.sort(triangles, axis=1), axis=0, return_index=True)
+    _, first = np.unique(_topology.row_keys(np.sort(triangles, axis=1)), return_index=True)
     duplicate = np.ones(len(triangles), dtype=bool)
     duplicate[first] = False
     return duplicate
