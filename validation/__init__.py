@@ -1,0 +1,18 @@
+"""Mesh validation: checks over welded and render topology, and reports for people and for CI."""
+
+from validation.checks import CHECKS, Options
+from validation.findings import CODES, Finding, Severity
+from validation.report import MeshReport, Report, validate, validate_mesh, validate_meshes
+
+__all__ = [
+    "CHECKS",
+    "CODES",
+    "Finding",
+    "MeshReport",
+    "Options",
+    "Report",
+    "Severity",
+    "validate",
+    "validate_mesh",
+    "validate_meshes",
+]

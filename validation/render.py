@@ -1,0 +1,245 @@
+"""Reports for people: Markdown text and a self-contained HTML page (inline CSS, embedded PNGs)."""
+
+from __future__ import annotations
+
+import base64
+import html
+from typing import TYPE_CHECKING
+
+from validation.findings import Finding, Severity
+
+if TYPE_CHECKING:
+    from validation.report import MeshReport, Report
+
+_ICON = {Severity.ERROR: "✖", Severity.WARNING: "▲", Severity.INFO: "ℹ", Severity.HINT: "·"}
+
+
+def _sample(finding: Finding) -> str:
+    if not finding.sample:
+        return ""
+    items = [
+        "-".join(str(i) for i in s) if isinstance(s, (list, tuple)) else str(s)
+        for s in finding.sample
+    ]
+    more = "…" if finding.count > len(items) else ""
+    return ", ".join(items) + more
+
+
+def _status(mesh: MeshReport) -> str:
+    if mesh.errors:
+        return "errors"
+    if mesh.warnings:
+        return "warnings"
+    return "clean"
+
+
+def _number(value: object) -> str:
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return f"{value:,}"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def _stat_rows(stats: dict) -> list[tuple[str, str]]:
+    bounds = stats.get("bounds")
+    size = "—"
+    if bounds:
+        low, high = bounds["min"], bounds["max"]
+        size = " × ".join(f"{h - lo:.4g}" for lo, h in zip(low, high))
+    rows = [
+        ("vertices (render / welded)",
+         f"{_number(stats['vertices'])} / {_number(stats['welded_vertices'])}"),
+        ("triangles", _number(stats["triangles"])),
+        ("edges", _number(stats.get("edges"))),
+        ("size (x × y × z)", size),
+        ("surface area", _number(stats.get("area"))),
+        ("volume", _number(stats.get("volume"))),
+        ("closed", _number(stats.get("closed"))),
+        ("components", _number(stats.get("components"))),
+        ("holes", _number(stats.get("holes"))),
+        ("Euler characteristic", _number(stats.get("euler_characteristic"))),
+        ("genus", _number(stats.get("genus"))),
+        ("normals / texture coordinates",
+         f"{_number(stats['has_normals'])} / {_number(stats['has_uvs'])}"),
+    ]
+    return rows
+
+
+def _md_cell(text: str) -> str:
+    return text.replace("|", "\\|").replace("\n", " ")
+
+
+def markdown(report: Report) -> str:
+    """The report as Markdown: an overall summary, then a section per mesh."""
+    lines = ["# Mesh validation report", ""]
+    verdict = "passed" if report.passed() else "failed"
+    lines += [
+        f"{len(report.meshes)} mesh{'es' if len(report.meshes) != 1 else ''} checked, "
+        f"**{verdict}**: {report.errors} errors, {report.warnings} warnings, "
+        f"{report.infos} notes (validated {report.validated_at}).",
+        "",
+        "| mesh | expected | vertices | triangles | errors | warnings | notes |",
+        "|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for m in report.meshes:
+        lines.append(
+            f"| {_md_cell(m.name)} | {m.expect} | {m.statistics['vertices']:,} | "
+            f"{m.statistics['triangles']:,} | {m.errors} | {m.warnings} | "
+            f"{m.count(Severity.INFO)} |"
+        )
+    for m in report.meshes:
+        lines += ["", f"## {m.name}", ""]
+        if m.source:
+            lines += [f"Source: `{m.source}`", ""]
+        lines += ["| statistic | value |", "|---|---|"]
+        lines += [f"| {k} | {_md_cell(v)} |" for k, v in _stat_rows(m.statistics)]
+        lines.append("")
+        if not m.findings:
+            lines.append("No findings.")
+            continue
+        lines += ["| severity | code | count | message | first elements |",
+                  "|---|---|---:|---|---|"]
+        for f in m.findings:
+            lines.append(
+                f"| {_ICON[f.severity]} {f.severity.label} | `{f.code}` | {f.count:,} | "
+                f"{_md_cell(f.message)} | {_md_cell(_sample(f))} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+_CSS = """
+:root { --err:#c62828; --warn:#b26a00; --info:#1565c0; --ok:#2e7d32; --line:#e3e6ea;
+        --ink:#1d232b; --muted:#5f6b7a; --bg:#f6f7f9; }
+* { box-sizing: border-box; }
+body { margin: 0; font: 15px/1.5 system-ui, -apple-system, "Segoe UI", sans-serif;
+       color: var(--ink); background: var(--bg); }
+header { background: #1d232b; color: #fff; padding: 24px 32px; }
+header h1 { margin: 0 0 4px; font-size: 22px; font-weight: 600; }
+header p { margin: 0; color: #b9c2cd; }
+main { max-width: 1100px; margin: 0 auto; padding: 24px 32px 48px; }
+.cards { display: flex; gap: 12px; flex-wrap: wrap; margin-bottom: 24px; }
+.card { background: #fff; border: 1px solid var(--line); border-radius: 10px;
+        padding: 12px 18px; min-width: 140px; }
+.card b { display: block; font-size: 26px; }
+.card.err b { color: var(--err); } .card.warn b { color: var(--warn); }
+.card.info b { color: var(--info); } .card.ok b { color: var(--ok); }
+table { border-collapse: collapse; width: 100%; background: #fff; }
+th, td { text-align: left; padding: 7px 10px; border-bottom: 1px solid var(--line);
+         vertical-align: top; }
+th { font-size: 12px; text-transform: uppercase; letter-spacing: .04em; color: var(--muted); }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+section.mesh { background: #fff; border: 1px solid var(--line); border-radius: 12px;
+               margin: 24px 0; overflow: hidden; }
+section.mesh > h2 { margin: 0; padding: 14px 20px; font-size: 18px;
+                    border-bottom: 1px solid var(--line); display: flex; gap: 12px;
+                    align-items: center; }
+.badge { font-size: 12px; font-weight: 600; border-radius: 99px; padding: 2px 10px;
+         color: #fff; }
+.badge.errors { background: var(--err); } .badge.warnings { background: var(--warn); }
+.badge.clean { background: var(--ok); }
+.body { display: grid; grid-template-columns: minmax(240px, 340px) 1fr; gap: 0; }
+.body > div { padding: 16px 20px; }
+.stats td:first-child { color: var(--muted); }
+.pictures img { max-width: 100%; border-radius: 8px; border: 1px solid var(--line); }
+.pictures .none { color: var(--muted); font-style: italic; }
+.sev { font-weight: 600; white-space: nowrap; }
+.sev.error { color: var(--err); } .sev.warning { color: var(--warn); }
+.sev.info, .sev.hint { color: var(--info); }
+code { font: 13px ui-monospace, SFMono-Regular, Menlo, monospace; }
+.sample { color: var(--muted); font: 12px ui-monospace, monospace; word-break: break-all; }
+.source { color: var(--muted); font-weight: 400; font-size: 13px; }
+p.clean { color: var(--ok); font-weight: 600; padding: 0 20px 16px; margin: 0; }
+@media (max-width: 760px) { .body { grid-template-columns: 1fr; } }
+"""
+
+
+def _e(text: object) -> str:
+    return html.escape(str(text), quote=True)
+
+
+def _image(mesh: MeshReport) -> str:
+    if not mesh.image:
+        return '<p class="none">No picture (the preview renderer was not run).</p>'
+    data = base64.b64encode(mesh.image).decode("ascii")
+    return f'<img alt="preview of {_e(mesh.name)}" src="data:image/png;base64,{data}">'
+
+
+def _mesh_section(index: int, mesh: MeshReport) -> str:
+    status = _status(mesh)
+    stats = "".join(
+        f"<tr><td>{_e(k)}</td><td class=num>{_e(v)}</td></tr>"
+        for k, v in _stat_rows(mesh.statistics)
+    )
+    source = f' <span class="source">{_e(mesh.source)}</span>' if mesh.source else ""
+    parts = [
+        f'<section class="mesh" id="mesh-{index}">',
+        f'<h2>{_e(mesh.name)} <span class="badge {status}">{status}</span>{source}</h2>',
+        '<div class="body">',
+        f'<div><table class="stats"><tbody>{stats}</tbody></table></div>',
+        f'<div class="pictures">{_image(mesh)}</div>',
+        "</div>",
+    ]
+    if mesh.findings:
+        rows = "".join(
+            f'<tr><td class="sev {f.severity.label}">{_ICON[f.severity]} {f.severity.label}</td>'
+            f"<td><code>{_e(f.code)}</code></td><td class=num>{f.count:,}</td>"
+            f'<td>{_e(f.message)}<div class="sample">{_e(_sample(f))}</div></td></tr>'
+            for f in mesh.findings
+        )
+        parts.append(
+            "<table><thead><tr><th>severity</th><th>code</th><th>count</th>"
+            f"<th>message and first elements</th></tr></thead><tbody>{rows}</tbody></table>"
+        )
+    else:
+        parts.append('<p class="clean">No findings: the mesh is clean.</p>')
+    parts.append("</section>")
+    return "\n".join(parts)
+
+
+def html_page(report: Report) -> str:
+    """One self-contained HTML page: summary cards, then each mesh with stats and findings."""
+    verdict = "passed" if report.passed() else "failed"
+    cards = [
+        ("ok" if report.passed() else "err", verdict, "result"),
+        ("err" if report.errors else "ok", report.errors, "errors"),
+        ("warn" if report.warnings else "ok", report.warnings, "warnings"),
+        ("info", report.infos, "notes"),
+        ("info", len(report.meshes), "meshes"),
+    ]
+    card_html = "".join(
+        f'<div class="card {cls}"><b>{_e(value)}</b>{_e(label)}</div>'
+        for cls, value, label in cards
+    )
+    overview = "".join(
+        f'<tr><td><a href="#mesh-{i}">{_e(m.name)}</a></td><td>{_e(m.expect)}</td>'
+        f"<td class=num>{m.statistics['triangles']:,}</td><td class=num>{m.errors}</td>"
+        f"<td class=num>{m.warnings}</td><td class=num>{m.count(Severity.INFO)}</td></tr>"
+        for i, m in enumerate(report.meshes)
+    )
+    sections = "\n".join(_mesh_section(i, m) for i, m in enumerate(report.meshes))
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>Mesh validation report</title>
+<style>{_CSS}</style>
+</head>
+<body>
+<header><h1>Mesh validation report</h1>
+<p>{len(report.meshes)} mesh{"es" if len(report.meshes) != 1 else ""} · validated
+{_e(report.validated_at)} · meshgen</p></header>
+<main>
+<div class="cards">{card_html}</div>
+<table><thead><tr><th>mesh</th><th>expected</th><th>triangles</th><th>errors</th>
+<th>warnings</th><th>notes</th></tr></thead><tbody>{overview}</tbody></table>
+{sections}
+</main>
+</body>
+</html>
+"""

@@ -1,0 +1,296 @@
+"""`validate` / `validate_meshes` and the `Report` they return (JSON, Markdown and HTML views)."""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from meshgen import __version__
+from meshgen.mesh import Mesh
+from validation.analysis import MeshAnalysis
+from validation.checks import Options, run_checks
+from validation.findings import Finding, Severity
+
+#: how many components the statistics list one by one
+COMPONENT_LIMIT = 100
+
+Progress = Callable[[int, int, str], None]
+
+
+@dataclass
+class MeshReport:
+    """The findings and statistics of one mesh, with an optional PNG picture for the HTML page."""
+
+    name: str
+    findings: list[Finding]
+    statistics: dict
+    expect: str = "closed"
+    source: str | None = None
+    image: bytes | None = None
+
+    def count(self, severity: Severity) -> int:
+        """Number of findings of one severity."""
+        return sum(1 for f in self.findings if f.severity == severity)
+
+    @property
+    def errors(self) -> int:
+        """Number of error findings."""
+        return self.count(Severity.ERROR)
+
+    @property
+    def warnings(self) -> int:
+        """Number of warning findings."""
+        return self.count(Severity.WARNING)
+
+    def codes(self, at_most: Severity = Severity.HINT) -> dict[str, int]:
+        """{code: count} of the findings at least as severe as `at_most`."""
+        return {f.code: f.count for f in self.findings if f.severity <= at_most}
+
+    def finding(self, code: str) -> Finding | None:
+        """The finding with this code, if any."""
+        return next((f for f in self.findings if f.code == code), None)
+
+
+@dataclass
+class Report:
+    """Validation results of one or more meshes, one section each."""
+
+    meshes: list[MeshReport]
+    validated_at: str = field(
+        default_factory=lambda: _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+    )
+
+    @property
+    def errors(self) -> int:
+        """Error findings over all meshes."""
+        return sum(m.errors for m in self.meshes)
+
+    @property
+    def warnings(self) -> int:
+        """Warning findings over all meshes."""
+        return sum(m.warnings for m in self.meshes)
+
+    @property
+    def infos(self) -> int:
+        """Information findings over all meshes."""
+        return sum(m.count(Severity.INFO) for m in self.meshes)
+
+    def passed(self, strict: bool = False) -> bool:
+        """No errors (and, when strict, no warnings either)."""
+        return self.errors == 0 and (not strict or self.warnings == 0)
+
+    def exit_code(self, strict: bool = False) -> int:
+        """0 when passed, 1 otherwise (the CLI's convention)."""
+        return 0 if self.passed(strict) else 1
+
+    def to_dict(self) -> dict:
+        """The report in the shape of a Khronos glTF-Validator report (plain JSON values).
+
+        issues.messages has one entry per finding (not per element: `count` says how many
+        elements, `sample` lists the first ones); severity is numbered as glTF-Validator
+        does (0 error, 1 warning, 2 information, 3 hint), and `pointer` is a JSON pointer
+        into `info.meshes`. numErrors etc. count findings.
+        """
+        messages = []
+        for index, mesh in enumerate(self.meshes):
+            for finding in mesh.findings:
+                messages.append({
+                    "code": finding.code,
+                    "message": finding.message,
+                    "severity": int(finding.severity),
+                    "pointer": finding.pointer(index),
+                    "count": finding.count,
+                    "element": finding.element,
+                    "sample": finding.to_dict()["sample"],
+                })
+        tally = {s: sum(1 for m in messages if m["severity"] == s) for s in Severity}
+        sources = [m.source for m in self.meshes if m.source]
+        return {
+            "uri": sources[0] if len(sources) == 1 and len(self.meshes) == 1 else "",
+            "mimeType": None,
+            "validatorVersion": f"meshgen {__version__}",
+            "validatedAt": self.validated_at,
+            "issues": {
+                "numErrors": tally[Severity.ERROR],
+                "numWarnings": tally[Severity.WARNING],
+                "numInfos": tally[Severity.INFO],
+                "numHints": tally[Severity.HINT],
+                "messages": messages,
+                "truncated": False,
+            },
+            "info": {
+                "generator": f"meshgen {__version__} validate",
+                "meshCount": len(self.meshes),
+                "totalVertexCount": sum(m.statistics["vertices"] for m in self.meshes),
+                "totalTriangleCount": sum(m.statistics["triangles"] for m in self.meshes),
+                "meshes": [
+                    {
+                        "name": m.name,
+                        "source": m.source,
+                        "expect": m.expect,
+                        "numErrors": m.errors,
+                        "numWarnings": m.warnings,
+                        "numInfos": m.count(Severity.INFO),
+                        "statistics": m.statistics,
+                    }
+                    for m in self.meshes
+                ],
+            },
+        }
+
+    def to_json(self, indent: int | None = 2) -> str:
+        """The glTF-Validator-shaped report as JSON text."""
+        return json.dumps(self.to_dict(), indent=indent, allow_nan=False) + "\n"
+
+    def to_markdown(self) -> str:
+        """The report as Markdown for people (a summary table, then a section per mesh)."""
+        from validation.render import markdown
+
+        return markdown(self)
+
+    def to_html(self) -> str:
+        """The report as one self-contained HTML page (pictures embedded when given)."""
+        from validation.render import html_page
+
+        return html_page(self)
+
+
+def _finite_or_none(value: float) -> float | None:
+    return float(value) if np.isfinite(value) else None
+
+
+def statistics(analysis: MeshAnalysis) -> dict:
+    """Counts, bounds, area, volume, components, Euler characteristic, genus and holes."""
+    mesh = analysis.mesh
+    stats: dict = {
+        "vertices": mesh.vertex_count,
+        "triangles": mesh.triangle_count,
+        "welded_vertices": int(len(analysis.welded.positions)),
+        "weld_tolerance": analysis.tolerance,
+        "has_normals": mesh.normals is not None,
+        "has_uvs": mesh.uvs is not None,
+    }
+    finite = analysis.finite_positions
+    if finite.any():
+        pos = mesh.positions[finite]
+        stats["bounds"] = {"min": pos.min(axis=0).tolist(), "max": pos.max(axis=0).tolist()}
+    else:
+        stats["bounds"] = None
+    ok = analysis.finite_triangles
+    stats["area"] = float(analysis.double_areas[ok].sum(dtype=np.float64) / 2)
+    if mesh.triangle_count == 0:
+        stats.update(edges=0, boundary_edges=0, non_manifold_edges=0, holes=0, components=0,
+                     closed=False, volume=None, euler_characteristic=None, genus=None,
+                     component_list=[])
+        return stats
+    topo = analysis.topology
+    table = analysis.components
+    closed = bool(table["closed"].all())
+    judged = table["oriented"]
+    stats.update(
+        edges=topo.edge_total,
+        boundary_edges=int(len(topo.boundary_halves)),
+        non_manifold_edges=int(len(topo.non_manifold_halves)),
+        holes=topo.loop_count,
+        components=topo.component_count,
+        closed=closed,
+        volume=_finite_or_none(table["volume"].sum()) if closed and judged.all() else None,
+        euler_characteristic=int(topo.referenced_vertex_count - topo.edge_total
+                                 + topo.face_count),
+        genus=int(table["genus"].sum()) if (table["genus"] >= 0).all() else None,
+    )
+    rows = []
+    for i in range(min(topo.component_count, COMPONENT_LIMIT)):
+        rows.append({
+            "triangles": int(table["triangles"][i]),
+            "closed": bool(table["closed"][i]),
+            "manifold": bool(table["manifold"][i]),
+            "consistent": bool(table["consistent"][i]),
+            "volume": _finite_or_none(table["volume"][i]) if judged[i] else None,
+            "euler_characteristic": int(table["euler"][i]),
+            "holes": int(table["holes"][i]),
+            "genus": int(table["genus"][i]) if table["genus"][i] >= 0 else None,
+        })
+    stats["component_list"] = rows
+    return stats
+
+
+def _options(expect: str, options: Mapping | None) -> Options:
+    return Options(expect=expect, **dict(options or {}))
+
+
+def validate(
+    mesh: Mesh,
+    expect: str = "closed",
+    *,
+    name: str | None = None,
+    source: str | None = None,
+    tolerance: float | None = None,
+    image: bytes | None = None,
+    **thresholds: float,
+) -> Report:
+    """Check one mesh; `expect` is "closed" or "open"; thresholds as in checks.Options."""
+    return validate_meshes(
+        [(name or mesh.name or "mesh", mesh)], expect, sources=[source], tolerance=tolerance,
+        images=[image], **thresholds,
+    )
+
+
+def validate_mesh(
+    mesh: Mesh,
+    expect: str = "closed",
+    *,
+    name: str | None = None,
+    source: str | None = None,
+    tolerance: float | None = None,
+    image: bytes | None = None,
+    **thresholds: float,
+) -> MeshReport:
+    """The section of a report for one mesh."""
+    options = _options(expect, thresholds)
+    analysis = MeshAnalysis(mesh, tolerance)
+    findings = run_checks(analysis, options)
+    return MeshReport(
+        name=name or mesh.name or "mesh",
+        findings=findings,
+        statistics=statistics(analysis),
+        expect=expect,
+        source=source,
+        image=image,
+    )
+
+
+def validate_meshes(
+    items: Sequence[tuple[str, Mesh]],
+    expect: str | Sequence[str] = "closed",
+    *,
+    sources: Sequence[str | None] | None = None,
+    images: Sequence[bytes | None] | None = None,
+    tolerance: float | None = None,
+    progress: Progress | None = None,
+    **thresholds: float,
+) -> Report:
+    """Check several named meshes into one report (a scene's meshes, a list of files).
+
+    expect: one expectation for all, or one per mesh. progress(i, n, name) is called
+    before each mesh.
+    """
+    items = list(items)
+    expects = [expect] * len(items) if isinstance(expect, str) else list(expect)
+    sources = list(sources) if sources is not None else [None] * len(items)
+    images = list(images) if images is not None else [None] * len(items)
+    if not len(expects) == len(sources) == len(images) == len(items):
+        raise ValueError("expect, sources and images must have one entry per mesh")
+    sections = []
+    for i, (name, mesh) in enumerate(items):
+        if progress is not None:
+            progress(i, len(items), name)
+        sections.append(validate_mesh(
+            mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
+            image=images[i], **thresholds,
+        ))
+    return Report(sections)

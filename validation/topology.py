@@ -1,0 +1,284 @@
+"""Connectivity of a triangle set over welded vertices: the edge table, components, fans, loops.
+
+Everything is built from one sort of the half-edges by undirected edge and reused by every
+check; no per-element Python loops. Index arrays are int64 (NumPy's own index type) and
+gathers use np.take, which on this kind of data is several times faster than fancy indexing.
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+from scipy.sparse import coo_matrix, csr_matrix
+from scipy.sparse.csgraph import connected_components
+
+
+def corner_of(h: np.ndarray) -> np.ndarray:
+    """Corner number k (0, 1, 2) of half-edges h = 3 t + k."""
+    return h - 3 * (h // 3)
+
+
+def next_half(h: np.ndarray) -> np.ndarray:
+    """The half-edge after h in its triangle (corner k + 1 mod 3)."""
+    return h + 1 - 3 * (corner_of(h) == 2)
+
+
+def prev_half(h: np.ndarray) -> np.ndarray:
+    """The half-edge before h in its triangle (corner k - 1 mod 3)."""
+    return h - 1 + 3 * (corner_of(h) == 0)
+
+
+def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
+    """Connected components of a graph given as the same number of `targets` per row."""
+    if rows == 0:
+        return 0, np.zeros(0, dtype=np.int32)
+    per_row = len(targets) // rows
+    indptr = np.arange(0, rows * per_row + 1, per_row, dtype=np.int32)
+    graph = csr_matrix(
+        (np.ones(len(targets)), targets.astype(np.int32), indptr), shape=(rows, rows)
+    )
+    count, labels = connected_components(graph, directed=False)
+    return int(count), labels
+
+
+class Topology:
+    """The edge table of triangles over `vertex_count` welded vertices, and what follows from it.
+
+    triangles: (F, 3) welded vertex indices, three distinct per triangle. Half-edges are
+    numbered h = 3 t + k (from corner k to corner k + 1). Attributes are computed on first
+    use and kept.
+    """
+
+    def __init__(self, triangles: np.ndarray, vertex_count: int) -> None:
+        self.triangles = np.asarray(triangles).astype(np.int64).reshape(-1, 3)
+        self.vertex_count = int(vertex_count)
+        self.face_count = len(self.triangles)
+        self.half_edge_count = 3 * self.face_count
+        #: (H,) the vertex each half-edge starts from (= the vertex of corner h)
+        self.src = self.triangles.reshape(-1)
+        #: (H,) the vertex each half-edge ends at
+        self.dst = np.roll(self.triangles, -1, axis=1).reshape(-1)
+        self._sort_half_edges()
+
+    # -- the edge table ------------------------------------------------------------------
+    def _sort_half_edges(self) -> None:
+        """Group half-edges by undirected edge with one stable sort.
+
+        The edge key is lo * D + (hi - lo) with D the largest index gap plus one: it orders
+        like (lo, hi) but needs fewer bits than lo * V + hi. When key and half-edge number
+        fit in 63 bits together they are packed into one int64 and sorted as values
+        (timsort profits from the runs a generated mesh's keys have, and no gather by
+        an argsort is needed); otherwise the keys are arg-sorted.
+        """
+        src, dst, count = self.src, self.dst, self.half_edge_count
+        key = np.minimum(src, dst)
+        gap = np.abs(src - dst)
+        span = int(gap.max()) + 1 if count else 1
+        key *= span
+        key += gap
+        del gap
+        index_bits = max(count - 1, 1).bit_length()
+        key_bits = max(self.vertex_count * span - 1, 1).bit_length()
+        if index_bits + key_bits <= 63:
+            key <<= index_bits
+            key |= np.arange(count, dtype=np.int64)
+            key.sort(kind="stable")
+            order = key & ((1 << index_bits) - 1)
+            key >>= index_bits
+        else:
+            order = np.argsort(key, kind="stable")
+            key = np.take(key, order)
+        new_edge = np.empty(count, dtype=bool)
+        if count:
+            new_edge[0] = True
+            np.not_equal(key[1:], key[:-1], out=new_edge[1:])
+        del key
+        starts = np.flatnonzero(new_edge)
+        #: (H,) half-edge numbers grouped by edge; edge e owns order[start[e]:start[e]+count[e]]
+        self.order = order
+        #: (E,) where each edge's group starts in `order`
+        self.edge_start = starts
+        #: (E,) how many triangles use each edge
+        self.edge_count = np.diff(np.append(starts, count))
+        #: (E,) one half-edge of each edge
+        self.edge_half = np.take(order, starts)
+        # partner: the next half-edge of the same edge, cyclically (itself on a boundary)
+        following = np.arange(1, count + 1, dtype=np.int64)
+        if count:
+            following[np.append(starts[1:], count) - 1] = starts
+        partner = np.empty(count, dtype=np.int64)
+        partner[order] = np.take(order, following)
+        #: (H,) the next half-edge on the same edge (cyclic); a boundary half-edge's is itself
+        self.partner = partner
+
+    @property
+    def edge_total(self) -> int:
+        """Number of distinct undirected edges."""
+        return len(self.edge_start)
+
+    @cached_property
+    def boundary_halves(self) -> np.ndarray:
+        """Half-edges of the edges used by one triangle."""
+        return self.edge_half[self.edge_count == 1]
+
+    @cached_property
+    def non_manifold_halves(self) -> np.ndarray:
+        """One half-edge of each edge used by three or more triangles."""
+        return self.edge_half[self.edge_count >= 3]
+
+    @cached_property
+    def interior_pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """The two half-edges of every edge used by exactly two triangles."""
+        starts = self.edge_start[self.edge_count == 2]
+        return np.take(self.order, starts), np.take(self.order, starts + 1)
+
+    @cached_property
+    def _same_direction(self) -> np.ndarray:
+        first, second = self.interior_pairs
+        return np.take(self.src, first) == np.take(self.src, second)
+
+    @cached_property
+    def inconsistent_halves(self) -> np.ndarray:
+        """One half-edge of each two-triangle edge whose triangles run through it the same way."""
+        return self.interior_pairs[0][self._same_direction]
+
+    # -- duplicates ----------------------------------------------------------------------
+    def duplicate_candidates(self) -> np.ndarray:
+        """Triangles that may repeat another's corners: sorted, unique triangle numbers.
+
+        Two triangles with the same corners share all three edges. On a two-triangle edge
+        the triangles then have the same third corner, which shows as equal corner sums;
+        on an edge of three or more every triangle is a candidate.
+        """
+        first, second = self.interior_pairs
+        corner_sum = self.triangles.sum(axis=1)
+        t1, t2 = first // 3, second // 3
+        same = np.take(corner_sum, t1) == np.take(corner_sum, t2)
+        parts = [t1[same], t2[same]]
+        many = np.flatnonzero(self.edge_count >= 3)
+        if len(many):
+            lengths = self.edge_count[many]
+            offsets = np.repeat(self.edge_start[many], lengths)
+            within = np.arange(lengths.sum()) - np.repeat(np.cumsum(lengths) - lengths, lengths)
+            parts.append(self.order[offsets + within] // 3)
+        return np.unique(np.concatenate(parts))
+
+    # -- components ----------------------------------------------------------------------
+    @cached_property
+    def _components(self) -> tuple[int, np.ndarray]:
+        return _label_graph(self.partner // 3, self.face_count)
+
+    @property
+    def component_count(self) -> int:
+        """Number of edge-connected components (triangles linked through shared edges)."""
+        return self._components[0]
+
+    @property
+    def component_of_triangle(self) -> np.ndarray:
+        """(F,) component label of each triangle."""
+        return self._components[1]
+
+    def per_component(self, triangles: np.ndarray) -> np.ndarray:
+        """How many of the given triangle numbers fall in each component."""
+        labels = np.take(self.component_of_triangle, triangles)
+        return np.bincount(labels, minlength=self.component_count)
+
+    # -- vertex fans ---------------------------------------------------------------------
+    @cached_property
+    def _fans(self) -> tuple[int, np.ndarray]:
+        """Label the corners: two corners of one vertex are linked across a shared edge."""
+        src, partner = self.src, self.partner
+
+        def corner_on_vertex(h: np.ndarray) -> np.ndarray:
+            # the corner of half-edge h's triangle that sits on the vertex of each corner
+            return np.where(np.take(src, h) == src, h, next_half(h))
+
+        out_link = corner_on_vertex(partner)
+        if len(self.non_manifold_halves) == 0 and len(self.inconsistent_halves) == 0:
+            # consistently wound and manifold: the links through the outgoing edges form
+            # the permutation "next triangle around the vertex" and already chain each fan
+            return _label_graph(out_link, self.half_edge_count)
+        corners = np.arange(self.half_edge_count, dtype=np.int64)
+        in_link = corner_on_vertex(np.take(partner, prev_half(corners)))
+        return _label_graph(np.stack([out_link, in_link], axis=1).reshape(-1), len(corners))
+
+    @cached_property
+    def referenced_vertex_count(self) -> int:
+        """Number of welded vertices some triangle uses."""
+        used = np.zeros(self.vertex_count, dtype=bool)
+        used[self.src] = True
+        return int(np.count_nonzero(used))
+
+    @property
+    def fan_count(self) -> int:
+        """Number of fans (a vertex on k separate fans counts k times)."""
+        return self._fans[0]
+
+    @cached_property
+    def fans_per_vertex(self) -> np.ndarray | None:
+        """(V,) fans around each vertex, or None when every used vertex has exactly one."""
+        count, labels = self._fans
+        if count == self.referenced_vertex_count:
+            return None
+        fan_vertex = np.empty(count, dtype=np.int64)
+        fan_vertex[labels] = self.src
+        return np.bincount(fan_vertex, minlength=self.vertex_count)
+
+    @cached_property
+    def non_manifold_vertices(self) -> np.ndarray:
+        """Welded vertices on more than one fan, leaving out ends of non-manifold edges."""
+        fans = self.fans_per_vertex
+        if fans is None:
+            return np.zeros(0, dtype=np.int64)
+        bad = fans > 1
+        ends = self.non_manifold_halves
+        bad[np.take(self.src, ends)] = False
+        bad[np.take(self.dst, ends)] = False
+        return np.flatnonzero(bad)
+
+    def fans_per_component(self) -> np.ndarray:
+        """Fans (vertices counted once per fan) in each component."""
+        count, labels = self._fans
+        if self.component_count <= 1:
+            return np.array([count] * self.component_count, dtype=np.int64)
+        fan_component = np.empty(count, dtype=np.int64)
+        fan_component[labels] = np.repeat(self.component_of_triangle, 3)
+        return np.bincount(fan_component, minlength=self.component_count)
+
+    def corner_of_vertex(self, vertices: np.ndarray) -> np.ndarray:
+        """One corner (half-edge number) on each of the given welded vertices."""
+        first = np.full(self.vertex_count, -1, dtype=np.int64)
+        first[self.src[::-1]] = np.arange(self.half_edge_count - 1, -1, -1)
+        return first[vertices]
+
+    # -- boundary loops ------------------------------------------------------------------
+    @cached_property
+    def _loops(self) -> tuple[int, np.ndarray]:
+        """Connected pieces of the boundary-edge graph, and the piece of each boundary edge."""
+        halves = self.boundary_halves
+        if len(halves) == 0:
+            return 0, np.zeros(0, dtype=np.int64)
+        ends = np.concatenate([self.src[halves], self.dst[halves]])
+        nodes, local = np.unique(ends, return_inverse=True)
+        n = len(halves)
+        graph = coo_matrix(
+            (np.ones(n), (local[:n], local[n:])), shape=(len(nodes), len(nodes))
+        ).tocsr()
+        count, labels = connected_components(graph, directed=False)
+        return int(count), labels[local[:n]]
+
+    @property
+    def loop_count(self) -> int:
+        """Number of holes: connected loops of boundary edges."""
+        return self._loops[0]
+
+    def loops_per_component(self) -> np.ndarray:
+        """Boundary loops in each component."""
+        count, loop_of_edge = self._loops
+        result = np.zeros(self.component_count, dtype=np.int64)
+        if count:
+            loop_component = np.empty(count, dtype=np.int64)
+            loop_component[loop_of_edge] = self.component_of_triangle[self.boundary_halves // 3]
+            np.add.at(result, loop_component, 1)
+        return result
