@@ -103,10 +103,13 @@ class MeshAnalysis:
         return (flat & self.finite_triangles) | self.collapsed
 
     @cached_property
-    def signed_volumes(self) -> np.ndarray:
-        """(M,) float32 signed volume of the tetrahedron each triangle makes with the centre."""
+    def volume_terms(self) -> np.ndarray:
+        """(M,) float32 six times the signed volume of each triangle's tetrahedron with the centre.
+
+        Divided by 6 only after summing, so that exact terms stay exact.
+        """
         a = self._corners[0]
-        return np.einsum("ij,ij->i", a, self.face_normals) / np.float32(6)
+        return np.einsum("ij,ij->i", a, self.face_normals)
 
     # -- welded topology -----------------------------------------------------------------
     @cached_property
@@ -196,10 +199,10 @@ class MeshAnalysis:
             nm_vertices[topo.component_of_triangle[corners // 3]] = True
         inconsistent = topo.per_component(topo.inconsistent_halves // 3) > 0
         kept = self.topology_triangles
-        weights = np.where(self.finite_triangles, self.signed_volumes, 0)
+        weights = np.where(self.finite_triangles, self.volume_terms, 0)
         if len(kept) != self.mesh.triangle_count:
             weights = np.take(weights, kept)
-        volume = np.bincount(topo.component_of_triangle, weights=weights, minlength=count)
+        volume = np.bincount(topo.component_of_triangle, weights=weights, minlength=count) / 6
         edges = topo.per_component(topo.edge_half // 3)
         vertices = topo.fans_per_component()
         euler = vertices - edges + faces

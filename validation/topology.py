@@ -13,6 +13,9 @@ import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import connected_components
 
+#: the bits an edge key and a half-edge number may use together to be sorted packed
+PACKED_BITS = 63
+
 
 def corner_of(h: np.ndarray) -> np.ndarray:
     """Corner number k (0, 1, 2) of half-edges h = 3 t + k."""
@@ -80,7 +83,7 @@ class Topology:
         del gap
         index_bits = max(count - 1, 1).bit_length()
         key_bits = max(self.vertex_count * span - 1, 1).bit_length()
-        if index_bits + key_bits <= 63:
+        if index_bits + key_bits <= PACKED_BITS:
             key <<= index_bits
             key |= np.arange(count, dtype=np.int64)
             key.sort(kind="stable")

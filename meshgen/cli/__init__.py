@@ -20,6 +20,7 @@ COMMANDS = [
     "meshgen.cli.generate",
     "meshgen.cli.info",
     "meshgen.cli.convert",
+    "meshgen.cli.validate",
 ]
 
 

@@ -1,0 +1,82 @@
+"""`meshgen validate FILE...`: check meshes and write one report (JSON, Markdown or HTML)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from meshgen.errors import MeshgenError, ParameterError
+from meshgen.fileio import atomic_output
+
+FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `validate` command."""
+    p = sub.add_parser(
+        "validate",
+        help="check meshes: watertight, manifold, oriented, normals, texture coordinates",
+        description="Check each mesh FILE (on its welded and its render topology) and write "
+        "one report with a section per file. Exit status: 0 clean, 1 errors (or warnings "
+        "with --strict), 2 usage errors.",
+    )
+    p.add_argument("files", nargs="+", metavar="FILE", help="mesh files (any readable format)")
+    p.add_argument("--format", choices=sorted(FORMATS), default=None,
+                   help="report format (default: from the -o suffix, else md)")
+    p.add_argument("-o", "--output", metavar="REPORT",
+                   help="write the report here instead of to standard output")
+    p.add_argument("--strict", action="store_true", help="fail on warnings too")
+    p.add_argument("--expect", choices=["closed", "open"], default="closed",
+                   help="closed: boundary edges are errors (default); open: they are notes")
+    p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
+                   help="weld distance (default: 1e-6 of each mesh's bounding-box diagonal)")
+    p.set_defaults(func=run)
+
+
+def _format(args: argparse.Namespace) -> str:
+    if args.format:
+        return args.format
+    if args.output:
+        suffix = Path(args.output).suffix.lower()
+        for name, ext in FORMATS.items():
+            if suffix == ext or (name == "md" and suffix == ".markdown"):
+                return name
+    return "md"
+
+
+def run(args: argparse.Namespace) -> int:
+    """Read every file, validate them together, write the report; exit 0, 1 (errors) or 2."""
+    import exporters
+    from validation import validate_meshes
+
+    if args.tolerance is not None and not args.tolerance > 0:
+        raise ParameterError(f"--tolerance must be > 0, got {args.tolerance}")
+    paths = [Path(name) for name in args.files]
+    meshes = []
+    for path in paths:
+        if not path.is_file():
+            raise MeshgenError("no such file", file=path)
+        meshes.append(exporters.read_mesh(path))
+    names = [p.name for p in paths]
+    if len(set(names)) != len(names):
+        names = [str(p) for p in paths]
+    report = validate_meshes(
+        list(zip(names, meshes)), args.expect, sources=[str(p) for p in paths],
+        tolerance=args.tolerance,
+    )
+    fmt = _format(args)
+    text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
+    if args.output:
+        with atomic_output(args.output, "w", encoding="utf-8") as handle:
+            handle.write(text)
+    else:
+        sys.stdout.write(text)
+    verdict = "passed" if report.passed(args.strict) else "FAILED"
+    where = f" -> {args.output}" if args.output else ""
+    print(
+        f"meshgen validate: {len(meshes)} mesh{'es' if len(meshes) != 1 else ''} {verdict}: "
+        f"{report.errors} errors, {report.warnings} warnings{where}",
+        file=sys.stderr,
+    )
+    return report.exit_code(args.strict)
