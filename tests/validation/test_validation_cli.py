@@ -1,0 +1,169 @@
+"""`meshgen validate`: exit codes, formats, several files in one report, atomic output."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import validation_corpus as corpus
+
+import exporters
+from meshgen.cli import main
+from meshgen.shapes import cylinder, plane, sphere
+
+# A regular tetrahedron in the course's .3d layout, written by hand: indices (each followed
+# by a comma), then positions, normals (the corners' directions) and texture coordinates,
+# each list after its count. Edge 2 sqrt 2, so its volume is a^3 / (6 sqrt 2) = 8/3; each
+# normal is arccos(1/3) = 70.5 degrees from the faces around it. Two of the four
+# triangles wind clockwise in texture space (worked out by hand from the four uvs).
+TETRA = """0,1,2,0,3,1,0,2,3,1,3,2,
+4
+1 1 1
+1 -1 -1
+-1 1 -1
+-1 -1 1
+4
+0.57735 0.57735 0.57735
+0.57735 -0.57735 -0.57735
+-0.57735 0.57735 -0.57735
+-0.57735 -0.57735 0.57735
+4
+0 0
+1 0
+0 1
+1 1
+"""
+
+
+@pytest.fixture
+def files(tmp_path):
+    def write(name, mesh=None, text=None):
+        path = tmp_path / name
+        if text is not None:
+            path.write_text(text)
+        else:
+            exporters.write_mesh(mesh, path)
+        return str(path)
+
+    return write
+
+
+def run(argv, capsys):
+    code = main(["validate", *argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_clean_file_exits_0_with_markdown_on_stdout(files, capsys):
+    code, out, err = run([files("sphere.3d", sphere(1.0, 16, 8))], capsys)
+    assert code == 0
+    assert out.startswith("# Mesh validation report") and "## sphere.3d" in out
+    assert "1 mesh passed" in err
+
+
+def test_hand_written_tetrahedron(files, capsys):
+    path = files("tetra.3d", text=TETRA)
+    code, out, _ = run(["--format", "json", path], capsys)
+    assert code == 0
+    report = json.loads(out)
+    stats = report["info"]["meshes"][0]["statistics"]
+    assert (stats["vertices"], stats["triangles"], stats["edges"]) == (4, 4, 6)
+    assert stats["volume"] == pytest.approx(8 / 3, rel=1e-6)
+    assert stats["genus"] == 0 and stats["closed"]
+    warnings = {m["code"]: m["count"] for m in report["issues"]["messages"] if m["severity"] == 1}
+    assert warnings == {"UV_WINDING_FLIPPED": 2}
+    assert report["issues"]["numErrors"] == 0
+    assert run(["--strict", path], capsys)[0] == 1
+
+
+def test_errors_exit_1(files, capsys):
+    code, out, _ = run([files("hole.3d", corpus.hole().mesh)], capsys)
+    assert code == 1
+    assert "BOUNDARY_EDGES" in out
+
+
+def test_strict_fails_on_warnings(files, capsys):
+    path = files("stray.3d", corpus.unreferenced_vertex().mesh)
+    assert run([path], capsys)[0] == 0
+    code, out, _ = run(["--strict", path], capsys)
+    assert code == 1 and "UNREFERENCED_VERTICES" in out
+
+
+def test_expectation(files, capsys):
+    path = files("plane.3d", plane(1.0, 3))
+    assert run([path], capsys)[0] == 1
+    assert run(["--expect", "open", path], capsys)[0] == 0
+    tube = files("tube.3d", cylinder(1.0, 2.0, 8, open_ended=True))
+    assert run(["--expect", "open", "--strict", tube], capsys)[0] == 0
+
+
+def test_several_files_one_report(files, capsys, tmp_path):
+    paths = [files("a.3d", sphere(1.0, 8, 4)), files("b.3d", corpus.inside_out().mesh),
+             files("c.obj", plane(1.0))]
+    out_path = tmp_path / "report.json"
+    code, out, err = run(["--expect", "closed", "-o", str(out_path), *paths], capsys)
+    assert code == 1
+    assert out == "" and str(out_path) in err
+    report = json.loads(out_path.read_text())
+    assert [m["name"] for m in report["info"]["meshes"]] == ["a.3d", "b.3d", "c.obj"]
+    codes = {(m["pointer"].split("/")[2], m["code"]) for m in report["issues"]["messages"]
+             if m["severity"] == 0}
+    assert codes == {("1", "INWARD_FACING"), ("2", "BOUNDARY_EDGES")}
+
+
+def test_format_from_the_output_suffix(files, capsys, tmp_path):
+    path = files("s.3d", sphere(1.0, 8, 4))
+    for suffix, start in ((".html", "<!DOCTYPE html>"), (".md", "# Mesh"), (".json", "{")):
+        target = tmp_path / f"report{suffix}"
+        assert run(["-o", str(target), path], capsys)[0] == 0
+        assert target.read_text().startswith(start)
+    # --format wins over the suffix
+    target = tmp_path / "report.txt"
+    run(["--format", "html", "-o", str(target), path], capsys)
+    assert target.read_text().startswith("<!DOCTYPE html>")
+
+
+def test_same_file_names_in_different_folders_keep_their_paths(files, capsys, tmp_path):
+    (tmp_path / "x").mkdir()
+    (tmp_path / "y").mkdir()
+    paths = [files("x/m.3d", sphere(1.0, 8, 4)), files("y/m.3d", sphere(2.0, 8, 4))]
+    _, out, _ = run(["--format", "json", *paths], capsys)
+    assert [m["name"] for m in json.loads(out)["info"]["meshes"]] == paths
+
+
+@pytest.mark.parametrize("argv", [
+    [],
+    ["--format", "pdf", "x.3d"],
+    ["--expect", "sometimes", "x.3d"],
+    ["--tolerance", "-1", "x.3d"],
+    ["--tolerance", "abc", "x.3d"],
+])
+def test_usage_errors_exit_2(argv, capsys, files):
+    files("x.3d", sphere(1.0, 8, 4))
+    code, _, err = run(argv, capsys)
+    assert code == 2
+    assert "Traceback" not in err
+
+
+def test_missing_or_bad_file_is_one_line_exit_1(capsys, tmp_path):
+    code, out, err = run([str(tmp_path / "nope.3d")], capsys)
+    assert code == 1 and "no such file" in err and "nope.3d" in err and out == ""
+    bad = tmp_path / "bad.3d"
+    bad.write_text("0,1,\n")
+    code, _, err = run([str(bad)], capsys)
+    assert code == 1 and "bad.3d" in err and len(err.strip().splitlines()) == 1
+
+
+def test_report_file_is_left_alone_when_the_folder_is_missing(files, capsys, tmp_path):
+    path = files("s.3d", sphere(1.0, 8, 4))
+    code, _, err = run(["-o", str(tmp_path / "missing" / "r.json"), path], capsys)
+    assert code == 1 and "does not exist" in err
+    assert list(tmp_path.iterdir()) == [tmp_path / "s.3d"]
+
+
+def test_the_installed_command_runs(files):
+    path = files("s.3d", sphere(1.0, 8, 4))
+    done = subprocess.run([sys.executable, "-m", "meshgen", "validate", "--format", "json", path],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["issues"]["numErrors"] == 0
