@@ -37,6 +37,7 @@ class Options:
     weld: bool = False
     weld_tolerance: float | None = None
     allow_outside: bool = False
+    generate_missing: bool = False
 
     def check(self) -> Options:
         """Refuse impossible combinations early (a ParameterError: a usage error)."""
@@ -269,16 +270,92 @@ def read_scene(source: Path, options: Options, notes: list[str],
     """Read a scene, applying the mesh operations to each distinct mesh file once."""
     import exporters
     from scenes import read_scene as read
+    from scenes.generators import course_mesh
 
-    def loader(path: Path) -> Mesh:
-        mesh = exporters.read_mesh(path)
+    def processed(mesh: Mesh, path: Path) -> Mesh:
         if options.changes_meshes:
             mesh, more_notes, more_reports = process_mesh(mesh, options, Path(path).name)
             notes.extend(more_notes)
             reports.extend(more_reports)
         return mesh
 
-    return read(source, mesh_loader=loader, allow_outside=options.allow_outside)
+    def loader(path: Path) -> Mesh:
+        return processed(exporters.read_mesh(path), path)
+
+    def generator(args: list[str], path: Path) -> Mesh:
+        return processed(course_mesh(args, path), path)
+
+    return read(source, mesh_loader=loader, allow_outside=options.allow_outside,
+                generate_missing=options.generate_missing, generator=generator)
+
+
+def _unique_name(name: str, taken: set[str]) -> str:
+    stem, suffix = Path(name).stem, Path(name).suffix
+    candidate, n = name, 1
+    while candidate.lower() in taken:
+        n += 1
+        candidate = f"{stem}_{n}{suffix}"
+    taken.add(candidate.lower())
+    return candidate
+
+
+def convert_scene_to_folder(source: str | Path, folder: str | Path,
+                            options: Options | None = None) -> Outcome:
+    """A scene XML to a folder: every distinct mesh as .3d, textures copied, the scene XML.
+
+    The XML keeps the scene's name and is written last, so a folder with the XML in it
+    is complete. Models naming the same file still share one .3d file.
+    """
+    import shutil
+
+    import exporters
+    from meshgen.fileio import atomic_path
+    from scenes import write_scene_xml
+
+    options = (options or Options()).check()
+    start = time.perf_counter()
+    source, folder = Path(source), Path(folder)
+    if not source.is_file():
+        raise MeshgenError("no such file", file=source)
+    folder.mkdir(parents=True, exist_ok=True)
+    xml_target = folder / (source.stem + ".xml")
+    if xml_target.resolve() == source.resolve():
+        raise MeshgenError("refusing to overwrite the input scene", file=xml_target)
+    outcome = Outcome(source, xml_target)
+    scene = read_scene(source, options, outcome.notes, outcome.reports)
+    outcome.warnings.extend(str(w) for w in scene.warnings)
+    taken: set[str] = {xml_target.name.lower()}
+    mesh_files: dict[int, Path] = {}
+    texture_files: dict[Path, Path] = {}
+    for _, model in scene.models():
+        if model.mesh is None:
+            raise MeshgenError(f"model {model.file} has no mesh to write", file=source)
+        if id(model.mesh) not in mesh_files:
+            name = _unique_name(Path(model.file).stem + ".3d", taken)
+            target = folder / name
+            exporters.write_mesh(model.mesh, target, format="3d")
+            mesh_files[id(model.mesh)] = target
+            outcome.written.append(target)
+            outcome.vertices += model.mesh.vertex_count
+            outcome.triangles += model.mesh.triangle_count
+            outcome.meshes += 1
+        model.path = mesh_files[id(model.mesh)]
+        model.file = model.path.name
+        if model.texture is not None and Path(model.texture).is_file():
+            texture = Path(model.texture).resolve()
+            if texture not in texture_files:
+                copy = folder / _unique_name(texture.name, taken)
+                if copy.resolve() != texture:
+                    with atomic_path(copy) as tmp:
+                        shutil.copyfile(texture, tmp)
+                    outcome.written.append(copy)
+                texture_files[texture] = copy
+            model.texture = texture_files[texture]
+    scene.path = xml_target
+    write_scene_xml(scene, xml_target)
+    outcome.written.insert(0, xml_target)
+    outcome.seconds = time.perf_counter() - start
+    return outcome
 
 
 # -- the conversion -----------------------------------------------------------------------------

@@ -73,6 +73,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="let a scene reference model and texture files outside its folder",
     )
+    p.add_argument(
+        "--generate-missing",
+        action="store_true",
+        help="make a scene's missing model files from their <!-- generator ... --> comments",
+    )
     p.set_defaults(func=run)
 
 
@@ -93,6 +98,7 @@ def options_from(args: argparse.Namespace) -> Options:
         weld=args.weld,
         weld_tolerance=args.weld_tolerance,
         allow_outside=args.allow_outside,
+        generate_missing=args.generate_missing,
     ).check()
 
 
