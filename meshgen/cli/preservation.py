@@ -181,6 +181,11 @@ def probe_usd(path: Path) -> set[str]:
                     found.add("materials")
             elif kind == "UsdUVTexture":
                 found.add("textures")
+                # a textured diffuse colour is the texture's scale (UsdUVTexture inputs:scale)
+                scale = shader.GetInput("scale")
+                value = scale.Get() if scale else None
+                if value is not None and _close(value, REFERENCE_DIFFUSE):
+                    found.add("materials")
         if prim.HasAPI(UsdLux.LightAPI):
             found.add("lights")
     return found
