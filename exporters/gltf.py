@@ -12,7 +12,7 @@ from exporters._gltf_write import (
     mesh_document,
     scene_document,
 )
-from exporters.registry import Format, register
+from exporters.registry import ATTRIBUTES, Format, register
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
@@ -114,5 +114,6 @@ FORMAT = register(
         write_mesh=write_mesh,
         write_scene=write_scene,
         description="glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin + images)",
+        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.cli.preservation
     )
 )

@@ -68,7 +68,7 @@ from exporters._usd_write import (
     SceneWriter,
     author_single_mesh,
 )
-from exporters.registry import Format, register
+from exporters.registry import ATTRIBUTES, Format, register
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_path
 from meshgen.mesh import Mesh
@@ -235,5 +235,6 @@ register(
         write_mesh=write_mesh,
         write_scene=write_scene,
         description="OpenUSD stage (.usda text, .usdc crate, .usdz package)",
+        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.cli.preservation
     )
 )

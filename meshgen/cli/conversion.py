@@ -319,8 +319,9 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
         raise MeshgenError("no such file", file=source)
     folder.mkdir(parents=True, exist_ok=True)
     xml_target = folder / (source.stem + ".xml")
-    if xml_target.resolve() == source.resolve():
-        raise MeshgenError("refusing to overwrite the input scene", file=xml_target)
+    if folder.resolve() == source.parent.resolve():
+        raise MeshgenError("refusing to write into the scene's own folder (it would overwrite "
+                           "the scene and its model files)", file=folder)
     outcome = Outcome(source, xml_target)
     scene = read_scene(source, options, outcome.notes, outcome.reports)
     outcome.warnings.extend(str(w) for w in scene.warnings)

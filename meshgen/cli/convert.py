@@ -142,7 +142,9 @@ def run_single(source: Path, output: str, options: Options) -> int:
     from meshgen.cli.conversion import convert_file, is_scene_input
 
     target = Path(output)
-    if _is_folder(output):
+    to_3d = (options.to_format or "").lower().lstrip(".") == "3d"
+    scene_folder = is_scene_input(source, options) and to_3d and not target.suffix
+    if _is_folder(output) or scene_folder:
         if options.to_format is None:
             raise ParameterError("an output folder needs --to FORMAT")
         if is_scene_input(source, options) and options.to_format.lower().lstrip(".") == "3d":

@@ -65,6 +65,15 @@ def reference_mesh() -> Mesh:
     return s.replace(uvs=0.1 + 0.8 * s.uvs, name="ball")
 
 
+def extension_for(name: str) -> str:
+    """The file extension a format name or extension stands for ("glb" -> ".glb")."""
+    import exporters
+
+    fmt = exporters.format_for(Path("x"), name)
+    wanted = "." + name.lower().lstrip(".")
+    return wanted if wanted in fmt.extensions else fmt.extensions[0]
+
+
 def _is_scene_format(name: str) -> bool:
     return name.lower().lstrip(".") in ("xml", "scene")
 
@@ -87,9 +96,8 @@ def write_reference(source: str, folder: Path) -> Path:
         path = folder / "reference.xml"
         path.write_text(REFERENCE_XML.format(ext="ply"))
         return path
-    fmt = exporters.format_for(Path("x"), source)
-    path = folder / f"reference{fmt.extensions[0]}"
-    exporters.write_mesh(reference_mesh(), path, format=fmt.name)
+    path = folder / f"reference{extension_for(source)}"
+    exporters.write_mesh(reference_mesh(), path)
     return path
 
 
@@ -252,8 +260,6 @@ def _reference_for(source_file: Path) -> Mesh:
 
 def measure(source: str, target: str, folder: Path) -> Preservation:
     """Convert the reference from format `source` to `target` in `folder`; what survived."""
-    import exporters
-
     src_dir, dst_dir = folder / "source", folder / "target"
     source_file = write_reference(source, src_dir)
     dst_dir.mkdir(parents=True, exist_ok=True)
@@ -261,8 +267,7 @@ def measure(source: str, target: str, folder: Path) -> Preservation:
         target_file = dst_dir / "reference.xml"
         convert_to_folder = True
     else:
-        fmt = exporters.format_for(Path("x"), target)
-        target_file = dst_dir / f"reference{fmt.extensions[0]}"
+        target_file = dst_dir / f"reference{extension_for(target)}"
         convert_to_folder = False
     reference = _reference_for(source_file)
     held = probe(source_file, reference)

@@ -20,7 +20,7 @@ from meshgen import Mesh, box, cylinder, sphere, torus
 from meshgen.cli import main
 from meshgen.cli.batch import temporary_names
 from meshgen.cli.conversion import Options, convert_file
-from meshgen.cli.preservation import measure
+from meshgen.cli.preservation import extension_for, measure
 from meshgen.fileio import atomic_output
 
 # -- independent helpers ---------------------------------------------------------------------
@@ -422,8 +422,139 @@ def test_measured_preservation_agrees_with_what_formats_declare(source, target, 
         else:
             assert result.kept[attr] is None, (attr, result.kept)
     # and convert warns about exactly the measured losses
-    outcome = convert_file(tmp_path / "source" / f"reference{src.extensions[0]}",
-                           tmp_path / f"again{dst.extensions[0]}", Options())
+    outcome = convert_file(tmp_path / "source" / f"reference{extension_for(source)}",
+                           tmp_path / f"again{extension_for(target)}", Options())
     warned = {a for a in ("positions", "normals", "uvs")
               if any(f"cannot hold {a}" in w for w in outcome.warnings)}
     assert warned == set(result.lost())
+
+
+def all_extensions():
+    return [ext.lstrip(".") for f in exporters.formats() if f.write_mesh or f.write_scene
+            for ext in f.extensions if ext != ".usd"]
+
+
+@pytest.mark.parametrize("target", all_extensions() + ["xml"])
+def test_a_scene_keeps_what_the_target_format_declares(target, tmp_path):
+    result = measure("xml", target, tmp_path)
+    keeps = (registry.ATTRIBUTES if target == "xml"
+             else exporters.format_for("x." + target).keeps)
+    assert {a for a, kept in result.kept.items() if kept} == set(keeps)
+    assert set(result.kept) == set(registry.ATTRIBUTES)
+    assert None not in result.kept.values()  # the reference scene has everything
+
+
+def test_preservation_markdown_table(tmp_path):
+    from meshgen.cli.preservation import markdown_table
+
+    rows = [measure("obj", "stl", tmp_path / "a"), measure("xml", "ply", tmp_path / "b")]
+    table = markdown_table(rows).splitlines()
+    assert table[0].startswith("| from | to | positions | normals | uvs | hierarchy")
+    assert table[2] == "| obj | stl | yes | **no** | **no** | - | - | - | - | - |"
+    assert table[3] == ("| xml | ply | yes | yes | yes | **no** | **no** | **no** | **no** "
+                        "| **no** |")
+
+
+# -- scenes ------------------------------------------------------------------------------------
+
+
+def reference_scene(folder):
+    from meshgen.cli.preservation import write_reference
+
+    return write_reference("xml", folder)
+
+
+def test_scene_to_a_folder_of_3d_files(tmp_path, capsys):
+    from scenes import read_scene
+
+    src = reference_scene(tmp_path / "src")
+    out = tmp_path / "out"
+    assert main(["convert", str(src), str(out) + "/", "--to", "3d"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["ball.3d", "checker.png", "reference.xml"]
+    assert (out / "checker.png").read_bytes() == (tmp_path / "src" / "checker.png").read_bytes()
+    original = read_scene(src, mesh_loader=exporters.read_mesh)
+    copy = read_scene(out / "reference.xml", mesh_loader=exporters.read_mesh)
+    assert [n.name for n in copy.nodes()] == [n.name for n in original.nodes()]
+    for (_, a), (_, b) in zip(original.models(), copy.models()):
+        assert a.material == b.material and b.file == "ball.3d"
+        assert a.mesh == b.mesh  # PLY and .3d both keep float32 exactly
+    assert len(copy.meshes()) == 1  # the two models still share one mesh
+    assert len(copy.lights()) == 1 and len(copy.animations()) == 1
+
+
+def test_scene_to_one_mesh_flattens_and_warns(tmp_path, capsys):
+    src = reference_scene(tmp_path / "src")
+    assert main(["convert", str(src), str(tmp_path / "flat.ply")]) == 0
+    err = capsys.readouterr().err
+    for needle in ("hierarchy is flattened", "written at t = 0", "cannot hold materials",
+                   "cannot hold textures", "cannot hold lights"):
+        assert needle in err
+    ball = exporters.read_mesh(tmp_path / "src" / "ball.ply")
+    flat = exporters.read_mesh(tmp_path / "flat.ply")
+    assert flat.triangle_count == 2 * ball.triangle_count
+    # the first model sits at x = 1, the second at 1 + 3 (its spin is at angle 0 at t = 0)
+    n = ball.vertex_count
+    np.testing.assert_allclose(flat.positions[:n], ball.positions + [1, 0, 0], atol=1e-6)
+    np.testing.assert_allclose(flat.positions[n:], ball.positions + [4, 0, 0], atol=1e-6)
+
+
+def test_scene_to_a_scene_format_has_nothing_to_warn_about(tmp_path, capsys):
+    src = reference_scene(tmp_path / "src")
+    assert main(["convert", str(src), str(tmp_path / "scene.glb")]) == 0
+    assert "warning" not in capsys.readouterr().err
+
+
+def test_mesh_operations_apply_to_every_mesh_of_a_scene(tmp_path, capsys):
+    src = reference_scene(tmp_path / "src")
+    out = tmp_path / "out"
+    argv = ["convert", str(src), str(out), "--to", "3d", "--recompute-normals", "flat"]
+    assert main(argv) == 0
+    ball = exporters.read_mesh(out / "ball.3d")
+    assert ball.vertex_count == 3 * ball.triangle_count
+    assert "ball.ply: normals: flat" in capsys.readouterr().out
+
+
+def course_scene_with_models(folder):
+    """A real course scene with stand-in model files and textures beside it."""
+    import re
+    import shutil
+
+    from PIL import Image
+
+    name = "phase4_joaosg56_solar_system_lights_textures.xml"
+    source = Path(__file__).resolve().parents[1] / "data" / "course-scenes" / name
+    folder.mkdir(parents=True)
+    shutil.copyfile(source, folder / name)
+    text = source.read_text(errors="replace")
+    for model in set(re.findall(r"file\s*=\s*[\"']([^\"']+)", text)):
+        write(sphere(1, 12, 6), folder / model)
+    for texture in set(re.findall(r"texture\s*=\s*[\"']([^\"']+)", text)):
+        Image.new("RGB", (2, 2), (200, 120, 40)).save(folder / texture)
+    models = len(re.findall(r"<model\b", text))
+    return folder / name, models
+
+
+@pytest.mark.parametrize("target", ["folder", "glb", "usdz", "obj"])
+def test_a_course_scene_converts_end_to_end(target, tmp_path, capsys):
+    from scenes import read_scene
+
+    src, models = course_scene_with_models(tmp_path / "course")
+    if target == "folder":
+        out = tmp_path / "out"
+        assert main(["convert", str(src), str(out), "--to", "3d"]) == 0
+        copy = read_scene(out / src.name, mesh_loader=exporters.read_mesh)
+        assert len(copy.models()) == models
+        assert {p.suffix for p in out.iterdir()} >= {".3d", ".xml", ".jpeg"}
+    else:
+        out = tmp_path / f"scene.{target}"
+        assert main(["convert", str(src), str(out)]) == 0
+        mesh = exporters.read_mesh(out)
+        assert mesh.triangle_count == models * sphere(1, 12, 6).triangle_count
+
+
+def test_a_scene_is_not_converted_into_its_own_folder(tmp_path, capsys):
+    src = reference_scene(tmp_path / "src")
+    before = {p.name: p.read_bytes() for p in (tmp_path / "src").iterdir()}
+    assert main(["convert", str(src), str(tmp_path / "src") + "/", "--to", "3d"]) == 1
+    assert "own folder" in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in (tmp_path / "src").iterdir()} == before
