@@ -196,22 +196,27 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
     console = Console() if sys.stdout.isatty() else Console(width=250)
     done: list[JobResult] = []
     progress = None
+    task = None
     if sys.stdout.isatty():
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
         progress = Progress("[progress.description]{task.description}", BarColumn(),
                             MofNCompleteColumn(), TimeElapsedColumn(), console=console,
                             transient=True)
-        task = progress.add_task("converting", total=len(jobs))
 
     def step(result: JobResult) -> None:
+        nonlocal task
         done.append(result)
-        if progress is not None:
-            progress.update(task, advance=1, description=result.job.source.name)
+        if progress is None:
+            return
+        if task is None:
+            # started on the first result, after the worker processes were forked: the
+            # display's refresh thread must not exist when they are
+            progress.start()
+            task = progress.add_task("converting", total=len(jobs))
+        progress.update(task, completed=len(done), description=result.job.source.name)
 
     try:
-        if progress is not None:
-            progress.start()
         results = batch.run_batch(jobs, options, workers=args.jobs, force=args.force,
                                   progress=step)
     except KeyboardInterrupt:
@@ -262,7 +267,7 @@ def summary_table(results: list[JobResult]) -> Table:
     table.add_column("vertices", justify="right")
     table.add_column("triangles", justify="right")
     table.add_column("time", justify="right")
-    with_notes = any(r.outcome is not None and r.outcome.notes for r in results)
+    with_notes = any(r.outcome is not None and _notes(r.outcome) for r in results)
     if with_notes:
         table.add_column("notes", overflow="fold")
     for r in results:
@@ -277,9 +282,19 @@ def summary_table(results: list[JobResult]) -> Table:
         seconds = f"{r.seconds:.2f} s" if r.status != "skipped" else ""
         row = [str(r.job.source), result, vertices, triangles, seconds]
         if with_notes:
-            row.append("; ".join(r.outcome.notes) if r.outcome else "")
+            row.append("; ".join(_notes(r.outcome)) if r.outcome else "")
         table.add_row(*row)
     return table
+
+
+def _notes(outcome: Outcome) -> list[str]:
+    """The op notes of one file, with the validation errors before -> after a repair."""
+    notes = list(outcome.notes)
+    reports = outcome.reports
+    for before, after in zip(reports[::2], reports[1::2]):
+        notes.append(f"validation errors {before.errors} -> {after.errors}, "
+                     f"warnings {before.warnings} -> {after.warnings}")
+    return notes
 
 
 def _print_batch_warnings(results: list[JobResult]) -> None:

@@ -400,6 +400,28 @@ def test_progress_bar_only_on_a_terminal(tmp_path):
     assert done.returncode == 0, done.stderr
     assert "converting" not in done.stdout and "\r" not in done.stdout
     assert "2 converted" in done.stdout
+    # on a terminal (a pseudo-terminal here) the bar is drawn: "n/2" counts appear
+    import pty
+
+    master, slave = pty.openpty()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "meshgen", "convert", str(tmp_path / "in"), "-o",
+         str(tmp_path / "tty"), "--to", "ply"], stdout=slave, stderr=slave,
+    )
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not chunk:
+            break
+        chunks.append(chunk)
+    os.close(master)
+    assert proc.wait(timeout=120) == 0
+    screen = b"".join(chunks).decode("utf-8", errors="replace")
+    assert "2/2" in screen and "2 converted" in screen
 
 
 # -- what survives a conversion --------------------------------------------------------------
