@@ -53,6 +53,12 @@ class Options:
             raise ParameterError(f"--up-axis must be y or z, got {self.up_axis}")
         if self.scale is not None and not (np.isfinite(self.scale) and self.scale > 0):
             raise ParameterError(f"--scale must be a finite number > 0, got {self.scale:g}")
+        if self.weld_tolerance is not None and not (
+            np.isfinite(self.weld_tolerance) and self.weld_tolerance > 0
+        ):
+            raise ParameterError(
+                f"--weld-tolerance must be a finite number > 0, got {self.weld_tolerance:g}"
+            )
         if self.max_hole_edges < 0:
             raise ParameterError(f"--max-hole-edges must be >= 0, got {self.max_hole_edges}")
         return self

@@ -175,6 +175,8 @@ def test_scale_and_up_axis(tmp_path, capsys):
         (["a.obj", "-o", "out"], "needs --to EXT"),
         (["a.obj", "-o", "out", "--to", "ply", "-j", "0"], "--jobs must be at least 1"),
         (["a.obj", "b.ply", "--scale", "-2"], "--scale must be a finite number > 0"),
+        (["a.obj", "-o", "out", "--to", "ply", "--weld", "--weld-tolerance", "0"],
+         "--weld-tolerance must be a finite number > 0"),
         (["a.obj", "-o", "out", "--to", "nope"], "unknown format"),
     ],
 )
@@ -184,7 +186,7 @@ def test_usage_errors_exit_2(argv, needle, tmp_path, capsys, monkeypatch):
     code = main(["convert", *argv])
     err = capsys.readouterr().err
     assert needle in err, err
-    assert code in (1, 2) and (code == 2 or "unknown format" in needle)
+    assert code == 2
 
 
 def test_output_folder_for_one_mesh(tmp_path, capsys):
