@@ -582,3 +582,28 @@ def test_a_scene_is_not_converted_into_its_own_folder(tmp_path, capsys):
     assert main(["convert", str(src), str(tmp_path / "src") + "/", "--to", "3d"]) == 1
     assert "own folder" in capsys.readouterr().err
     assert {p.name: p.read_bytes() for p in (tmp_path / "src").iterdir()} == before
+
+
+@pytest.mark.parametrize("target", ["out", "scene.glb", "scene.usdc"])
+def test_the_official_course_test_file_converts_with_generated_models(target, tmp_path, capsys):
+    import re
+    import shutil
+
+    from scenes import read_scene
+
+    source = Path(__file__).resolve().parents[1] / "data" / "course-scenes" / "test_4_6.xml"
+    shutil.copyfile(source, tmp_path / source.name)
+    text = source.read_text()
+    models = len(re.findall(r"<model\b", text))
+    files = set(re.findall(r"file\s*=\s*\"([^\"]+)\"", text))
+    argv = ["convert", str(tmp_path / source.name), str(tmp_path / target),
+            "--generate-missing"] + (["--to", "3d"] if target == "out" else [])
+    assert main(argv) == 0
+    if target == "out":
+        assert {p.name for p in (tmp_path / "out").glob("*.3d")} == files
+        copy = read_scene(tmp_path / "out" / source.name, mesh_loader=exporters.read_mesh)
+        assert len(copy.models()) == models
+    else:
+        scene = read_scene(tmp_path / source.name, generate_missing=True)
+        drawn = sum(model.mesh.triangle_count for _, model in scene.models())
+        assert exporters.read_mesh(tmp_path / target).triangle_count == drawn
