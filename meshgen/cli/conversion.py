@@ -273,14 +273,23 @@ def is_scene_input(source: Path, options: Options) -> bool:
 
 def read_scene(source: Path, options: Options, notes: list[str],
                reports: list[Validation]) -> Any:
-    """Read a scene, applying the mesh operations to each distinct mesh file once."""
+    """Read a scene, applying the mesh operations to each distinct mesh file once.
+
+    --scale and --up-axis are left out: they move the whole scene (place_scene, which the
+    caller applies after taking stock of what the scene has), since applied to each mesh
+    in its own frame they would scale and turn the models but not where they are.
+    """
+    import dataclasses
+
     import exporters
     from scenes import read_scene as read
     from scenes.generators import course_mesh
 
+    per_mesh = dataclasses.replace(options, scale=None, up_axis=None)
+
     def processed(mesh: Mesh, path: Path) -> Mesh:
-        if options.changes_meshes:
-            mesh, more_notes, more_reports = process_mesh(mesh, options, Path(path).name)
+        if per_mesh.changes_meshes:
+            mesh, more_notes, more_reports = process_mesh(mesh, per_mesh, Path(path).name)
             notes.extend(more_notes)
             reports.extend(more_reports)
         return mesh
@@ -293,6 +302,43 @@ def read_scene(source: Path, options: Options, notes: list[str],
 
     return read(source, mesh_loader=loader, allow_outside=options.allow_outside,
                 generate_missing=options.generate_missing, generator=generator)
+
+
+def place_scene(scene: Any, options: Options) -> None:
+    """Apply --scale and --up-axis to a whole scene, in place.
+
+    Everything under the root moves into one new group whose transforms are the up-axis
+    rotation then the scale (p' = R S p, the order the mesh operations use), so every
+    scene writer keeps it; the camera, in world coordinates, is moved the same way.
+    """
+    from scenes import Node, Rotate, Scale
+
+    transforms: list[Any] = []
+    if options.up_axis:
+        source = "z" if options.up_axis == "y" else "y"
+        angle = -90.0 if (source, options.up_axis) == ("z", "y") else 90.0
+        transforms.append(Rotate(angle, (1.0, 0.0, 0.0)))
+    if options.scale is not None:
+        transforms.append(Scale((options.scale,) * 3))
+    if not transforms:
+        return
+    old = scene.root
+    group = Node(name="convert", transforms=transforms, models=old.models, lights=old.lights,
+                 children=old.children)
+    scene.root = Node(name=old.name, transforms=old.transforms, children=[group])
+    if scene.camera is not None:
+        matrix = group.local_matrix()
+        camera = scene.camera
+
+        def point(p: Any) -> tuple[float, float, float]:
+            return tuple(float(v) for v in matrix[:3, :3] @ np.asarray(p) + matrix[:3, 3])
+
+        def vector(v: Any) -> tuple[float, float, float]:
+            w = matrix[:3, :3] @ np.asarray(v, dtype=np.float64)
+            return tuple(float(x) for x in w / np.linalg.norm(w))
+
+        camera.position, camera.look_at, camera.up = (
+            point(camera.position), point(camera.look_at), vector(camera.up))
 
 
 def _unique_name(name: str, taken: set[str]) -> str:
@@ -331,6 +377,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
     outcome = Outcome(source, xml_target)
     scene = read_scene(source, options, outcome.notes, outcome.reports)
     outcome.warnings.extend(str(w) for w in scene.warnings)
+    place_scene(scene, options)
     taken: set[str] = {xml_target.name.lower()}
     mesh_files: dict[int, Path] = {}
     texture_files: dict[Path, Path] = {}
@@ -394,6 +441,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         scene = read_scene(source, options, outcome.notes, outcome.reports)
         outcome.warnings.extend(str(w) for w in scene.warnings)
         have = scene_attributes(scene)
+        place_scene(scene, options)
         meshes = scene.meshes()
         if fmt.write_scene is not None:
             outcome.warnings.extend(loss_warnings(have, fmt.keeps, fmt.name))

@@ -607,3 +607,43 @@ def test_the_official_course_test_file_converts_with_generated_models(target, tm
         scene = read_scene(tmp_path / source.name, generate_missing=True)
         drawn = sum(model.mesh.triangle_count for _, model in scene.models())
         assert exporters.read_mesh(tmp_path / target).triangle_count == drawn
+
+
+@pytest.mark.parametrize("target", ["flat.ply", "out"])
+def test_scale_and_up_axis_move_a_whole_scene(target, tmp_path, capsys):
+    from meshgen.cli.conversion import flatten_scene
+    from meshgen.ops import change_up_axis
+    from scenes import read_scene
+
+    src = reference_scene(tmp_path / "src")
+    original = flatten_scene(read_scene(src, mesh_loader=exporters.read_mesh))
+    argv = ["convert", str(src), str(tmp_path / target), "--scale", "2", "--up-axis", "z"]
+    assert main(argv + (["--to", "3d"] if target == "out" else [])) == 0
+    if target == "out":
+        moved = flatten_scene(read_scene(tmp_path / "out" / "reference.xml",
+                                         mesh_loader=exporters.read_mesh))
+        # the mesh file itself is untouched: the scene carries the scale and the turn
+        assert exporters.read_mesh(tmp_path / "out" / "ball.3d") == exporters.read_mesh(
+            tmp_path / "src" / "ball.ply")
+    else:
+        moved = exporters.read_mesh(tmp_path / target)
+        assert "hierarchy is flattened" in capsys.readouterr().err
+    x, y, z = (original.positions.astype(np.float64) * 2).T
+    np.testing.assert_allclose(moved.positions, np.stack([x, -z, y], axis=1), atol=1e-5)
+    expected = change_up_axis(original, "z")
+    np.testing.assert_allclose(moved.normals, expected.normals, atol=1e-5)
+
+
+def test_place_scene_moves_the_camera_with_the_scene():
+    from meshgen.cli.conversion import place_scene
+    from scenes import Camera, Node, Scene
+
+    scene = Scene(root=Node(name="scene", children=[Node(name="a")]),
+                  camera=Camera(position=(0.0, 1.0, 5.0), look_at=(0.0, 1.0, 0.0),
+                                up=(0.0, 1.0, 0.0)))
+    place_scene(scene, Options(scale=2.0, up_axis="z"))
+    # Y-up to Z-up: (x, y, z) -> (x, -z, y), after doubling
+    np.testing.assert_allclose(scene.camera.position, (0, -10, 2), atol=1e-12)
+    np.testing.assert_allclose(scene.camera.look_at, (0, 0, 2), atol=1e-12)
+    np.testing.assert_allclose(scene.camera.up, (0, 0, 1), atol=1e-12)
+    assert [n.name for n in scene.nodes()] == ["scene", "convert", "a"]
