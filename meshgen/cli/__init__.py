@@ -22,6 +22,7 @@ COMMANDS = [
     "meshgen.cli.convert",
     "meshgen.cli.validate",
     "meshgen.cli.scene",
+    "meshgen.cli.render",
 ]
 
 
