@@ -454,7 +454,9 @@ def test_measured_preservation_agrees_with_what_formats_declare(source, target, 
 
 
 def all_extensions():
-    return [ext.lstrip(".") for f in exporters.formats() if f.write_mesh or f.write_scene
+    # formats whose files can be read back (pictures and videos cannot be measured)
+    return [ext.lstrip(".") for f in exporters.formats()
+            if f.read_mesh and (f.write_mesh or f.write_scene)
             for ext in f.extensions if ext != ".usd"]
 
 
