@@ -82,8 +82,11 @@ def run() -> list[Result]:
         src = root / "in"
         _generate(src)
         _batch(meshgen, src, root / "warm", 2)  # page cache and bytecode warm for everyone
-        two = _batch(meshgen, src, root / "j2", 2) / FILES
-        one = _batch(meshgen, src, root / "j1", 1) / FILES
+        # interleaved, best of two each: the machine's other load shifts between runs
+        times: dict[int, list[float]] = {1: [], 2: []}
+        for jobs in (2, 1, 2, 1):
+            times[jobs].append(_batch(meshgen, src, root / f"j{jobs}", jobs))
+        two, one = min(times[2]) / FILES, min(times[1]) / FILES
         loop = _loop(meshgen, src, root / "loop", count) / count
         converted = len(list((root / "j2").glob("*.glb")))
         if converted != FILES:
