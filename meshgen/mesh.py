@@ -38,15 +38,18 @@ def _as_float_array(value: Any, name: str, width: int, owned: bool = False) -> n
 
 
 def _first_nonfinite(array: np.ndarray) -> int | None:
-    with np.errstate(over="ignore", invalid="ignore"):
-        if np.isfinite(np.add.reduce(array, axis=None)):  # all finite: one pass, no temp
-            return None
-    if np.isfinite(array).all():  # the sum overflowed, the values are fine
+    """The first row of a 2-D float array holding a NaN or an infinity, or None.
+
+    min and max propagate NaN, so both are finite exactly when every value is: two
+    vectorised read passes and no temporary (a sum would overflow on large finite
+    values). Only a bad array pays for locating the row.
+    """
+    if array.size == 0:
         return None
-    bad = ~np.isfinite(array).all(axis=1)
-    if bad.any():
-        return int(np.flatnonzero(bad)[0])
-    return None
+    with np.errstate(invalid="ignore"):
+        if np.isfinite(array.min()) and np.isfinite(array.max()):
+            return None
+    return int(np.flatnonzero(~np.isfinite(array).all(axis=1))[0])
 
 
 @dataclass(frozen=True)

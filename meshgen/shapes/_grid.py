@@ -53,18 +53,52 @@ def grid_triangles(
     Column index grows to the surface's right, row index grows up (both seen from
     the front), so each quad (r, c) .. (r+1, c+1) gives two counter-clockwise triangles.
     Returns (2*rows*cols, 3) uint32 (int64 if the indices would not fit), written into
-    `out` when given.
+    `out` (C-contiguous) when given.
     """
     stride = cols + 1
-    dtype = np.uint32 if offset + (rows + 1) * stride <= 2**32 else np.int64
-    corner = np.arange(rows, dtype=dtype)[:, None] * dtype(stride) + np.arange(cols, dtype=dtype)
-    corner += dtype(offset)
-    tri = np.empty((2 * rows * cols, 3), dtype=dtype) if out is None else out
-    quads = tri.reshape(rows, cols, 6)
-    # quad (a, a+1, a+stride+1, a+stride) -> triangles (a, a+1, e) and (a, e, a+stride)
+    if out is None:
+        dtype = np.uint32 if offset + (rows + 1) * stride <= 2**32 else np.int64
+        tri = np.empty((2 * rows * cols, 3), dtype=dtype)
+    else:
+        tri = out
+    if rows == 0 or cols == 0:
+        return tri
+    dtype = tri.dtype.type
+    # one row of quads, (a, a+1, a+stride+1, a+stride) -> triangles (a, a+1, e) and
+    # (a, e, a+stride); every other row is the same plus a multiple of the stride, which
+    # is one contiguous broadcast add
+    corner = np.arange(offset, offset + cols, dtype=dtype)
+    first = np.empty((cols, 6), dtype=dtype)
     for k, step in enumerate((0, 1, stride + 1, 0, stride + 1, stride)):
-        np.add(corner, dtype(step), out=quads[:, :, k])
+        np.add(corner, dtype(step), out=first[:, k])
+    row_start = (np.arange(rows, dtype=dtype) * dtype(stride))[:, None]
+    np.add(first.reshape(1, -1), row_start, out=tri.reshape(rows, cols * 6))
     return tri
+
+
+def fill_rows(out: np.ndarray, row: np.ndarray) -> None:
+    """Copy one row pattern into every row of `out` (rows, cols, k), C-contiguous."""
+    out.reshape(out.shape[0], -1)[:] = np.asarray(row, dtype=out.dtype).reshape(1, -1)
+
+
+def scale_rows(out: np.ndarray, scale: np.ndarray, row: np.ndarray) -> None:
+    """out[r] = scale[r] * row for a C-contiguous (rows, cols, k) float32 grid.
+
+    The product is taken in float32 so that NumPy writes the grid in one contiguous
+    pass (a float64 product cast to float32 goes through a buffer and is several times
+    slower); the result differs from the float64 product by float32 rounding only.
+    """
+    flat = out.reshape(out.shape[0], -1)
+    factor = np.asarray(scale, dtype=out.dtype).reshape(-1, 1)
+    np.multiply(factor, np.asarray(row, dtype=out.dtype).reshape(1, -1), out=flat)
+
+
+def uv_grid(out: np.ndarray, u: np.ndarray, v: np.ndarray) -> None:
+    """out[r, c] = (u[c], v[r]) for a C-contiguous (rows, cols, 2) float32 grid."""
+    pattern = np.zeros((len(u), 2))
+    pattern[:, 0] = u
+    fill_rows(out, pattern)
+    out[..., 1] = np.asarray(v, dtype=out.dtype).reshape(-1, 1)
 
 
 def slice_angles(slices: int) -> np.ndarray:

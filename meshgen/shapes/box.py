@@ -6,7 +6,7 @@ import numpy as np
 
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
-from meshgen.shapes.plane import _join, sheet
+from meshgen.shapes.plane import sheet, sheets
 
 #: The 3x2 atlas, one face per cell of a texture image (u right, v up, (0, 0) lower left):
 #:
@@ -61,10 +61,8 @@ def box(
     parts = []
     for key, (centre, right, up) in faces.items():
         col, row = ATLAS[key]
-        parts.append(
-            sheet(centre, right, up, divisions, (col / 3, row / 2), (1 / 3, 1 / 2))
-        )
-    return _join(parts, name="box")
+        parts.append(sheet(centre, right, up, (col / 3, row / 2), (1 / 3, 1 / 2)))
+    return sheets(parts, divisions, name="box")
 
 
 def cube(size: float, divisions: int = 1, *, max_vertices: int | None = None) -> Mesh:

@@ -57,44 +57,47 @@ def cone(
     _grid.budget((slices + 1) * (stacks + 1) + slices, max_vertices)
 
     base = disc(0.0, radius, slices, facing_up=False)
+    cols = slices + 1
+    side_start = len(base[0])
+    apex_start = side_start + stacks * cols
+    last_ring = apex_start - cols
+    count = apex_start + slices
+    positions = np.empty((count, 3), dtype=np.float32)
+    normals = np.empty((count, 3), dtype=np.float32)
+    uvs = np.empty((count, 2), dtype=np.float32)
+    triangles = np.empty((2 * slices * stacks, 3), dtype=np.uint32)
+    for out, part in zip((positions, normals, uvs, triangles), base):
+        out[: len(part)] = part
 
+    # one row pattern per grid (trigonometry once per column), scaled or copied per ring
     angle = _grid.slice_angles(slices)
     level = np.arange(stacks) / stacks  # rows 0 .. stacks-1; the apex row is separate
-    ring_radius = radius * (1.0 - level)[:, None]
-    side = np.empty((stacks, slices + 1, 3))
-    side[..., 0] = ring_radius * np.sin(angle)
-    side[..., 1] = (height * level)[:, None]
-    side[..., 2] = ring_radius * np.cos(angle)
-    _grid.close_seam(side, slices)
+    column = np.zeros((cols, 3))
+    column[:, 0], column[:, 2] = np.sin(angle), np.cos(angle)
+    _grid.close_seam(column[None], slices)
+    side = slice(side_start, apex_start)
+    grid = positions[side].reshape(stacks, cols, 3)
+    _grid.scale_rows(grid, radius * (1.0 - level), column)
+    grid[..., 1] = (height * level).astype(np.float32)[:, None]
 
     def side_normal(a: np.ndarray) -> np.ndarray:
         n = np.stack([height * np.sin(a), np.full_like(a, radius), height * np.cos(a)], axis=-1)
         return n / np.hypot(height, radius)
 
-    ring_normals = np.broadcast_to(side_normal(angle), side.shape).copy()
-    _grid.close_seam(ring_normals, slices)
-    ring_uv = np.empty((stacks, slices + 1, 2))
-    ring_uv[..., 0] = angle / (2 * np.pi)
-    ring_uv[..., 1] = level[:, None]
+    ring_normal = side_normal(angle)
+    _grid.close_seam(ring_normal[None], slices)
+    _grid.fill_rows(normals[side].reshape(stacks, cols, 3), ring_normal)
+    _grid.uv_grid(uvs[side].reshape(stacks, cols, 2), angle / (2 * np.pi), level)
 
     centres = (np.arange(slices) + 0.5) / slices
-    apex = np.tile([0.0, height, 0.0], (slices, 1))
-    apex_normals = side_normal(2 * np.pi * centres)
-    apex_uv = np.stack([centres, np.ones(slices)], axis=1)
+    positions[apex_start:] = (0.0, height, 0.0)
+    normals[apex_start:] = side_normal(2 * np.pi * centres)
+    uvs[apex_start:, 0], uvs[apex_start:, 1] = centres, 1.0
 
-    side_start = len(base[0])
-    last_ring = side_start + (stacks - 1) * (slices + 1)
-    apex_start = side_start + stacks * (slices + 1)
-    j = np.arange(slices)
-    band = _grid.grid_triangles(stacks - 1, slices, offset=side_start)
-    tip = np.stack([last_ring + j, last_ring + j + 1, apex_start + j], axis=1)
-
-    f32, u32 = np.float32, np.uint32
-    return Mesh(
-        np.concatenate([base[0], side.reshape(-1, 3), apex], dtype=f32),
-        np.concatenate([base[3], band, tip], dtype=u32, casting="unsafe"),
-        np.concatenate([base[1], ring_normals.reshape(-1, 3), apex_normals], dtype=f32),
-        np.concatenate([base[2], ring_uv.reshape(-1, 2), apex_uv], dtype=f32),
-        name="cone",
-        _owned=True,
+    j = np.arange(slices, dtype=np.uint32)
+    band = triangles[slices : slices + 2 * slices * (stacks - 1)]
+    _grid.grid_triangles(stacks - 1, slices, offset=side_start, out=band)
+    triangles[slices + len(band) :] = np.stack(
+        [last_ring + j, last_ring + j + 1, apex_start + j], axis=1
     )
+    return Mesh(positions, triangles, normals, uvs, name="cone", _owned=True)

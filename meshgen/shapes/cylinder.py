@@ -33,36 +33,32 @@ def cylinder(
     caps = 0 if open_ended else 2 * (slices + 1)
     _grid.budget((stacks + 1) * (slices + 1) + caps, max_vertices)
 
+    cols = slices + 1
+    side_count = (stacks + 1) * cols
+    positions = np.empty((side_count + caps, 3), dtype=np.float32)
+    normals = np.empty_like(positions)
+    uvs = np.empty((side_count + caps, 2), dtype=np.float32)
+    side_triangles = 2 * slices * stacks
+    triangles = np.empty((side_triangles + (0 if open_ended else 2 * slices), 3), np.uint32)
+
+    # the side: one row pattern per grid (trigonometry once per column) copied per ring
     angle = _grid.slice_angles(slices)
     level = np.arange(stacks + 1) / stacks
     unit = np.stack([np.sin(angle), np.zeros_like(angle), np.cos(angle)], axis=-1)
     unit[slices] = unit[0]
-    normals = np.broadcast_to(unit, (stacks + 1, slices + 1, 3)).copy()
-    positions = radius * normals
-    positions[..., 1] = (height * (level - 0.5))[:, None]
-    uvs = np.empty((stacks + 1, slices + 1, 2))
-    uvs[..., 0] = angle / (2 * np.pi)
-    uvs[..., 1] = level[:, None]
+    _grid.fill_rows(normals[:side_count].reshape(stacks + 1, cols, 3), unit)
+    grid = positions[:side_count].reshape(stacks + 1, cols, 3)
+    _grid.fill_rows(grid, radius * unit)
+    grid[..., 1] = (height * (level - 0.5)).astype(np.float32)[:, None]
+    _grid.uv_grid(uvs[:side_count].reshape(stacks + 1, cols, 2), angle / (2 * np.pi), level)
+    _grid.grid_triangles(stacks, slices, out=triangles[:side_triangles])
 
-    parts = [
-        (
-            positions.reshape(-1, 3),
-            normals.reshape(-1, 3),
-            uvs.reshape(-1, 2),
-            _grid.grid_triangles(stacks, slices),
-        )
-    ]
     if not open_ended:
-        parts.append(disc(height / 2, radius, slices, facing_up=True))
-        parts.append(disc(-height / 2, radius, slices, facing_up=False))
-    offsets = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
-    f32 = np.float32
-    return Mesh(
-        np.concatenate([p[0] for p in parts], dtype=f32),
-        np.concatenate([p[3] + off for p, off in zip(parts, offsets)], dtype=np.uint32,
-                       casting="unsafe"),
-        np.concatenate([p[1] for p in parts], dtype=f32),
-        np.concatenate([p[2] for p in parts], dtype=f32),
-        name="cylinder",
-        _owned=True,
-    )
+        start, first = side_count, side_triangles
+        for y, facing_up in ((height / 2, True), (-height / 2, False)):
+            cap = disc(y, radius, slices, facing_up=facing_up)
+            end = start + len(cap[0])
+            positions[start:end], normals[start:end], uvs[start:end] = cap[:3]
+            triangles[first : first + slices] = cap[3] + start
+            start, first = end, first + slices
+    return Mesh(positions, triangles, normals, uvs, name="cylinder", _owned=True)

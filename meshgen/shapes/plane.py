@@ -7,36 +7,58 @@ import numpy as np
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
 
+Sheet = tuple[np.ndarray, np.ndarray, np.ndarray, tuple[float, float], tuple[float, float]]
+
 
 def sheet(
     center: np.ndarray,
     right: np.ndarray,
     up: np.ndarray,
-    divisions: int,
     uv_origin: tuple[float, float] = (0.0, 0.0),
     uv_size: tuple[float, float] = (1.0, 1.0),
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """A flat rectangle of divisions x divisions quads.
+) -> Sheet:
+    """A flat rectangle to be subdivided into quads by `sheets`.
 
     `right` and `up` are the full edge vectors as seen from the front; the front normal
     is right x up. The image is upright seen from the front: u grows along `right`,
     v along `up`, mapped into the rectangle `uv_origin` + [0, uv_size].
-    Returns positions, normals, uvs (float64) and triangles (int64, offset 0).
     """
-    s = np.linspace(0.0, 1.0, divisions + 1)
-    t_grid, s_grid = np.meshgrid(s, s, indexing="ij")  # rows follow `up`, columns `right`
-    positions = (
-        center
-        + (s_grid[..., None] - 0.5) * right
-        + (t_grid[..., None] - 0.5) * up
-    ).reshape(-1, 3)
-    normal = np.cross(right, up)
-    normal = normal / np.linalg.norm(normal)
-    normals = np.broadcast_to(normal, positions.shape)
-    uvs = np.stack(
-        [uv_origin[0] + s_grid * uv_size[0], uv_origin[1] + t_grid * uv_size[1]], axis=-1
-    ).reshape(-1, 2)
-    return positions, normals, uvs, _grid.grid_triangles(divisions, divisions)
+    return (np.asarray(center, float), np.asarray(right, float), np.asarray(up, float),
+            uv_origin, uv_size)
+
+
+def sheets(parts: list[Sheet], divisions: int, name: str) -> Mesh:
+    """One mesh of several sheets, each divisions x divisions quads with its own vertices.
+
+    Each sheet's arrays are written straight into the mesh's float32/uint32 arrays:
+    per grid one row pattern (a row of the sheet) copied or offset per row.
+    """
+    side = divisions + 1
+    per_sheet = side * side
+    count = per_sheet * len(parts)
+    positions = np.empty((count, 3), dtype=np.float32)
+    normals = np.empty((count, 3), dtype=np.float32)
+    uvs = np.empty((count, 2), dtype=np.float32)
+    per_tris = 2 * divisions * divisions
+    triangles = np.empty((per_tris * len(parts), 3), dtype=np.uint32)
+    s = np.linspace(0.0, 1.0, side)  # rows follow `up`, columns `right`
+    for k, (center, right, up, uv_origin, uv_size) in enumerate(parts):
+        rows = slice(k * per_sheet, (k + 1) * per_sheet)
+        grid = positions[rows].reshape(side, side, 3)
+        # point (row t, column s) = center + (s - 1/2) right + (t - 1/2) up: the row
+        # pattern, plus the up offset on the axes `up` moves along
+        _grid.fill_rows(grid, center + (s[:, None] - 0.5) * right)
+        lift = (s[:, None] - 0.5) * up
+        for axis in np.flatnonzero(up):
+            grid[..., axis] += lift[:, axis].astype(np.float32)[:, None]
+        normal = np.cross(right, up)
+        _grid.fill_rows(normals[rows].reshape(side, side, 3),
+                        np.tile(normal / np.linalg.norm(normal), (side, 1)))
+        _grid.uv_grid(uvs[rows].reshape(side, side, 2), uv_origin[0] + s * uv_size[0],
+                      uv_origin[1] + s * uv_size[1])
+        _grid.grid_triangles(divisions, divisions, offset=k * per_sheet,
+                             out=triangles[k * per_tris : (k + 1) * per_tris])
+    return Mesh(positions, triangles, normals, uvs, name=name, _owned=True)
 
 
 def plane(
@@ -57,24 +79,7 @@ def plane(
     per_side = (divisions + 1) ** 2
     _grid.budget(per_side * (2 if two_sided else 1), max_vertices)
     origin = np.zeros(3)
-    parts = [sheet(origin, np.array([size, 0, 0.0]), np.array([0, 0, -size]), divisions)]
+    parts = [sheet(origin, np.array([size, 0, 0.0]), np.array([0, 0, -size]))]
     if two_sided:
-        parts.append(sheet(origin, np.array([-size, 0, 0.0]), np.array([0, 0, -size]), divisions))
-    return _join(parts, name="plane")
-
-
-def _join(
-    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]], name: str
-) -> Mesh:
-    """One mesh from several (positions, normals, uvs, triangles) pieces."""
-    offsets = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
-    f32 = np.float32
-    return Mesh(
-        np.concatenate([p[0] for p in parts], dtype=f32),
-        np.concatenate([p[3] + off for p, off in zip(parts, offsets)], dtype=np.uint32,
-                       casting="unsafe"),
-        np.concatenate([p[1] for p in parts], dtype=f32),
-        np.concatenate([p[2] for p in parts], dtype=f32),
-        name=name,
-        _owned=True,
-    )
+        parts.append(sheet(origin, np.array([-size, 0, 0.0]), np.array([0, 0, -size])))
+    return sheets(parts, divisions, name="plane")

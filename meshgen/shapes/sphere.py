@@ -27,29 +27,28 @@ def sphere(
     count = 2 * slices + rings * cols
     _grid.budget(count, max_vertices)
 
-    # the trigonometry is done once per column and once per ring, in float64; the grids
-    # are outer products written straight into the float32 arrays of the mesh
+    # the trigonometry is done once per column and once per ring; each grid is one row
+    # pattern scaled or copied per ring, written straight into the mesh's float32 arrays
     theta = _grid.slice_angles(slices)
-    sin_t, cos_t = np.sin(theta), np.cos(theta)
-    sin_t[slices], cos_t[slices] = sin_t[0], cos_t[0]  # the seam: identical points
+    column = np.zeros((cols, 3))
+    column[:, 0], column[:, 2] = np.sin(theta), np.cos(theta)
+    column[slices] = column[0]  # the seam: identical points
     phi = -np.pi / 2 + np.pi * np.arange(1, stacks) / stacks  # latitudes of inner rings
-    cos_p, sin_p = np.cos(phi)[:, None], np.sin(phi)[:, None]
 
     positions = np.empty((count, 3), dtype=np.float32)
     normals = np.empty((count, 3), dtype=np.float32)
     uvs = np.empty((count, 2), dtype=np.float32)
     ring = slice(slices, slices + rings * cols)
-    for out, scale in ((normals, 1.0), (positions, radius)):
-        grid = out[ring].reshape(rings, cols, 3)
-        np.multiply(cos_p * scale, sin_t, out=grid[..., 0], casting="same_kind")
-        grid[..., 1] = sin_p * scale
-        np.multiply(cos_p * scale, cos_t, out=grid[..., 2], casting="same_kind")
-        out[:slices] = (0.0, -scale, 0.0)
-        out[ring.stop :] = (0.0, scale, 0.0)
-    grid_uv = uvs[ring].reshape(rings, cols, 2)
-    grid_uv[..., 0] = theta / (2 * np.pi)
-    grid_uv[..., 1] = (np.arange(1, stacks) / stacks)[:, None]
+    grid = normals[ring].reshape(rings, cols, 3)
+    _grid.scale_rows(grid, np.cos(phi), column)
+    grid[..., 1] = np.sin(phi).astype(np.float32)[:, None]
+    normals[:slices] = (0.0, -1.0, 0.0)
+    normals[ring.stop :] = (0.0, 1.0, 0.0)
+    np.multiply(normals, np.float32(radius), out=positions)  # a unit sphere's normals
+
     centres = (np.arange(slices) + 0.5) / slices
+    _grid.uv_grid(uvs[ring].reshape(rings, cols, 2), theta / (2 * np.pi),
+                  np.arange(1, stacks) / stacks)
     uvs[:slices, 0], uvs[:slices, 1] = centres, 0.0
     uvs[ring.stop :, 0], uvs[ring.stop :, 1] = centres, 1.0
 

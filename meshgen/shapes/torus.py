@@ -35,13 +35,14 @@ def torus(
     stacks = _grid.count("stacks", stacks, 3)
     _grid.budget((slices + 1) * (stacks + 1), max_vertices)
 
-    # trigonometry once per column and per row (float64), seams copied so they are
-    # identical; the grids are outer products written straight into float32
+    # trigonometry once per column and per row, seams copied so they are identical; each
+    # grid is one row pattern scaled or copied per row, written straight into float32
     theta = _grid.slice_angles(slices)
     phi = _grid.slice_angles(stacks)
-    sin_t, cos_t = np.sin(theta), np.cos(theta)
-    sin_t[slices], cos_t[slices] = sin_t[0], cos_t[0]
-    sin_p, cos_p = np.sin(phi)[:, None], np.cos(phi)[:, None]
+    column = np.zeros((slices + 1, 3))
+    column[:, 0], column[:, 2] = np.sin(theta), np.cos(theta)
+    column[slices] = column[0]
+    sin_p, cos_p = np.sin(phi), np.cos(phi)
     sin_p[stacks], cos_p[stacks] = sin_p[0], cos_p[0]
     shape = (stacks + 1, slices + 1)
     count = shape[0] * shape[1]
@@ -49,17 +50,12 @@ def torus(
     positions = np.empty((count, 3), dtype=np.float32)
     uvs = np.empty((count, 2), dtype=np.float32)
     n = normals.reshape(*shape, 3)
+    _grid.scale_rows(n, cos_p, column)
+    n[..., 1] = sin_p.astype(np.float32)[:, None]
     p = positions.reshape(*shape, 3)
-    np.multiply(cos_p, sin_t, out=n[..., 0], casting="same_kind")
-    n[..., 1] = sin_p
-    np.multiply(cos_p, cos_t, out=n[..., 2], casting="same_kind")
-    tube = major + minor * cos_p  # distance from the Y axis, per row
-    np.multiply(tube, sin_t, out=p[..., 0], casting="same_kind")
-    p[..., 1] = minor * sin_p
-    np.multiply(tube, cos_t, out=p[..., 2], casting="same_kind")
-    t = uvs.reshape(*shape, 2)
-    t[..., 0] = theta / (2 * np.pi)
-    t[..., 1] = phi[:, None] / (2 * np.pi)
+    _grid.scale_rows(p, major + minor * cos_p, column)  # distance from the Y axis, per row
+    p[..., 1] = (minor * sin_p).astype(np.float32)[:, None]
+    _grid.uv_grid(uvs.reshape(*shape, 2), theta / (2 * np.pi), phi / (2 * np.pi))
     return Mesh(
         positions, _grid.grid_triangles(stacks, slices), normals, uvs, name="torus", _owned=True
     )
