@@ -65,15 +65,51 @@ def grid_triangles(
         return tri
     dtype = tri.dtype.type
     # one row of quads, (a, a+1, a+stride+1, a+stride) -> triangles (a, a+1, e) and
-    # (a, e, a+stride); every other row is the same plus a multiple of the stride, which
-    # is one contiguous broadcast add
+    # (a, e, a+stride); every other row is the same plus a multiple of the stride. Rows
+    # are taken `group` at a time so that each broadcast add runs over a few thousand
+    # indices (NumPy's broadcast loops are several times slower on short rows)
+    group = min(rows, -(-4096 // (6 * cols)))
     corner = np.arange(offset, offset + cols, dtype=dtype)
-    first = np.empty((cols, 6), dtype=dtype)
+    first = np.empty((group, cols, 6), dtype=dtype)
     for k, step in enumerate((0, 1, stride + 1, 0, stride + 1, stride)):
-        np.add(corner, dtype(step), out=first[:, k])
-    row_start = (np.arange(rows, dtype=dtype) * dtype(stride))[:, None]
-    np.add(first.reshape(1, -1), row_start, out=tri.reshape(rows, cols * 6))
+        np.add(corner, dtype(step), out=first[0, :, k])
+    np.add(first[:1], (np.arange(group, dtype=dtype) * dtype(stride))[:, None, None],
+           out=first)
+    blocks, tail = divmod(rows, group)
+    per_block = group * cols * 6
+    flat = tri.reshape(-1)
+    block_start = (np.arange(blocks, dtype=dtype) * dtype(group * stride))[:, None]
+    np.add(first.reshape(1, -1), block_start, out=flat[: blocks * per_block].reshape(blocks, -1))
+    if tail:
+        np.add(first.reshape(-1)[: tail * cols * 6], dtype(blocks * group * stride),
+               out=flat[blocks * per_block :])
     return tri
+
+
+def mesh_arrays(
+    vertices: int, triangles: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Uninitialised positions, normals (N, 3) and uvs (N, 2) float32, triangles (M, 3) uint32.
+
+    The four are views of one allocation (each 64-byte aligned): one request to the
+    allocator instead of four, so a big mesh pays for fresh pages once.
+    """
+    sizes = [vertices * 12, vertices * 12, vertices * 8, triangles * 12]
+    starts = [0]
+    for size in sizes[:-1]:
+        starts.append(starts[-1] + -(-size // 64) * 64)
+    buffer = np.empty(starts[-1] + sizes[-1] + 64, dtype=np.uint8)
+    skip = -buffer.ctypes.data % 64
+    views = [
+        buffer[skip + start : skip + start + size]
+        for start, size in zip(starts, sizes)
+    ]
+    return (
+        views[0].view(np.float32).reshape(vertices, 3),
+        views[1].view(np.float32).reshape(vertices, 3),
+        views[2].view(np.float32).reshape(vertices, 2),
+        views[3].view(np.uint32).reshape(triangles, 3),
+    )
 
 
 def fill_rows(out: np.ndarray, row: np.ndarray) -> None:

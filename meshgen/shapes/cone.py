@@ -62,10 +62,7 @@ def cone(
     apex_start = side_start + stacks * cols
     last_ring = apex_start - cols
     count = apex_start + slices
-    positions = np.empty((count, 3), dtype=np.float32)
-    normals = np.empty((count, 3), dtype=np.float32)
-    uvs = np.empty((count, 2), dtype=np.float32)
-    triangles = np.empty((2 * slices * stacks, 3), dtype=np.uint32)
+    positions, normals, uvs, triangles = _grid.mesh_arrays(count, 2 * slices * stacks)
     for out, part in zip((positions, normals, uvs, triangles), base):
         out[: len(part)] = part
 

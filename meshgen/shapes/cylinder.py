@@ -35,11 +35,10 @@ def cylinder(
 
     cols = slices + 1
     side_count = (stacks + 1) * cols
-    positions = np.empty((side_count + caps, 3), dtype=np.float32)
-    normals = np.empty_like(positions)
-    uvs = np.empty((side_count + caps, 2), dtype=np.float32)
     side_triangles = 2 * slices * stacks
-    triangles = np.empty((side_triangles + (0 if open_ended else 2 * slices), 3), np.uint32)
+    positions, normals, uvs, triangles = _grid.mesh_arrays(
+        side_count + caps, side_triangles + (0 if open_ended else 2 * slices)
+    )
 
     # the side: one row pattern per grid (trigonometry once per column) copied per ring
     angle = _grid.slice_angles(slices)

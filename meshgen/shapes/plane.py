@@ -36,21 +36,22 @@ def sheets(parts: list[Sheet], divisions: int, name: str) -> Mesh:
     side = divisions + 1
     per_sheet = side * side
     count = per_sheet * len(parts)
-    positions = np.empty((count, 3), dtype=np.float32)
-    normals = np.empty((count, 3), dtype=np.float32)
-    uvs = np.empty((count, 2), dtype=np.float32)
     per_tris = 2 * divisions * divisions
-    triangles = np.empty((per_tris * len(parts), 3), dtype=np.uint32)
+    positions, normals, uvs, triangles = _grid.mesh_arrays(count, per_tris * len(parts))
     s = np.linspace(0.0, 1.0, side)  # rows follow `up`, columns `right`
     for k, (center, right, up, uv_origin, uv_size) in enumerate(parts):
         rows = slice(k * per_sheet, (k + 1) * per_sheet)
         grid = positions[rows].reshape(side, side, 3)
         # point (row t, column s) = center + (s - 1/2) right + (t - 1/2) up: the row
         # pattern, plus the up offset on the axes `up` moves along
-        _grid.fill_rows(grid, center + (s[:, None] - 0.5) * right)
+        row = center + (s[:, None] - 0.5) * right
+        _grid.fill_rows(grid, row)
         lift = (s[:, None] - 0.5) * up
         for axis in np.flatnonzero(up):
-            grid[..., axis] += lift[:, axis].astype(np.float32)[:, None]
+            if np.all(row[:, axis] == row[0, axis]):  # `right` does not move along it
+                grid[..., axis] = (row[0, axis] + lift[:, axis]).astype(np.float32)[:, None]
+            else:
+                grid[..., axis] += lift[:, axis].astype(np.float32)[:, None]
         normal = np.cross(right, up)
         _grid.fill_rows(normals[rows].reshape(side, side, 3),
                         np.tile(normal / np.linalg.norm(normal), (side, 1)))

@@ -35,9 +35,7 @@ def sphere(
     column[slices] = column[0]  # the seam: identical points
     phi = -np.pi / 2 + np.pi * np.arange(1, stacks) / stacks  # latitudes of inner rings
 
-    positions = np.empty((count, 3), dtype=np.float32)
-    normals = np.empty((count, 3), dtype=np.float32)
-    uvs = np.empty((count, 2), dtype=np.float32)
+    positions, normals, uvs, triangles = _grid.mesh_arrays(count, 2 * slices * rings)
     ring = slice(slices, slices + rings * cols)
     grid = normals[ring].reshape(rings, cols, 3)
     _grid.scale_rows(grid, np.cos(phi), column)
@@ -56,7 +54,6 @@ def sphere(
     last_ring = slices + (rings - 1) * cols
     top_start = ring.stop
     j = np.arange(slices, dtype=np.uint32)
-    triangles = np.empty((2 * slices * rings, 3), dtype=np.uint32)
     triangles[:slices] = np.stack([j, first_ring + j + 1, first_ring + j], axis=1)
     _grid.grid_triangles(rings - 1, slices, offset=first_ring, out=triangles[slices:-slices])
     triangles[-slices:] = np.stack([last_ring + j, last_ring + j + 1, top_start + j], axis=1)

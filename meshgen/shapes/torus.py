@@ -46,9 +46,7 @@ def torus(
     sin_p[stacks], cos_p[stacks] = sin_p[0], cos_p[0]
     shape = (stacks + 1, slices + 1)
     count = shape[0] * shape[1]
-    normals = np.empty((count, 3), dtype=np.float32)
-    positions = np.empty((count, 3), dtype=np.float32)
-    uvs = np.empty((count, 2), dtype=np.float32)
+    positions, normals, uvs, triangles = _grid.mesh_arrays(count, 2 * slices * stacks)
     n = normals.reshape(*shape, 3)
     _grid.scale_rows(n, cos_p, column)
     n[..., 1] = sin_p.astype(np.float32)[:, None]
@@ -56,6 +54,5 @@ def torus(
     _grid.scale_rows(p, major + minor * cos_p, column)  # distance from the Y axis, per row
     p[..., 1] = (minor * sin_p).astype(np.float32)[:, None]
     _grid.uv_grid(uvs.reshape(*shape, 2), theta / (2 * np.pi), phi / (2 * np.pi))
-    return Mesh(
-        positions, _grid.grid_triangles(stacks, slices), normals, uvs, name="torus", _owned=True
-    )
+    _grid.grid_triangles(stacks, slices, out=triangles)
+    return Mesh(positions, triangles, normals, uvs, name="torus", _owned=True)
