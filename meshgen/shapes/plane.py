@@ -52,13 +52,19 @@ def sheets(parts: list[Sheet], divisions: int, name: str) -> Mesh:
                 grid[..., axis] = (row[0, axis] + lift[:, axis]).astype(np.float32)[:, None]
             else:
                 grid[..., axis] += lift[:, axis].astype(np.float32)[:, None]
-        normal = np.cross(right, up)
+        normal = np.array([right[1] * up[2] - right[2] * up[1],  # right x up; np.cross
+                           right[2] * up[0] - right[0] * up[2],  # costs more than the
+                           right[0] * up[1] - right[1] * up[0]])  # face's own fill
         _grid.fill_rows(normals[rows].reshape(side, side, 3),
                         np.tile(normal / np.linalg.norm(normal), (side, 1)))
         _grid.uv_grid(uvs[rows].reshape(side, side, 2), uv_origin[0] + s * uv_size[0],
                       uv_origin[1] + s * uv_size[1])
-        _grid.grid_triangles(divisions, divisions, offset=k * per_sheet,
-                             out=triangles[k * per_tris : (k + 1) * per_tris])
+    # every sheet's triangles are the first sheet's, shifted by the sheet's first vertex
+    _grid.grid_triangles(divisions, divisions, out=triangles[:per_tris])
+    if len(parts) > 1:
+        shift = np.arange(1, len(parts), dtype=np.uint32) * np.uint32(per_sheet)
+        np.add(triangles[:per_tris].reshape(1, -1), shift[:, None],
+               out=triangles[per_tris:].reshape(len(parts) - 1, -1))
     return Mesh(positions, triangles, normals, uvs, name=name, _owned=True)
 
 
