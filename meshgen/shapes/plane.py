@@ -52,9 +52,10 @@ def sheets(parts: list[Sheet], divisions: int, name: str) -> Mesh:
                 grid[..., axis] = (row[0, axis] + lift[:, axis]).astype(np.float32)[:, None]
             else:
                 grid[..., axis] += lift[:, axis].astype(np.float32)[:, None]
-        normal = np.array([right[1] * up[2] - right[2] * up[1],  # right x up; np.cross
-                           right[2] * up[0] - right[0] * up[2],  # costs more than the
-                           right[0] * up[1] - right[1] * up[0]])  # face's own fill
+        # the front normal right x up, written out: np.cross costs more than the fill
+        normal = np.array([right[1] * up[2] - right[2] * up[1],
+                           right[2] * up[0] - right[0] * up[2],
+                           right[0] * up[1] - right[1] * up[0]])
         _grid.fill_rows(normals[rows].reshape(side, side, 3),
                         np.tile(normal / np.linalg.norm(normal), (side, 1)))
         _grid.uv_grid(uvs[rows].reshape(side, side, 2), uv_origin[0] + s * uv_size[0],
