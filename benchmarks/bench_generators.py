@@ -46,33 +46,20 @@ def _nbytes(mesh) -> int:
     return sum(a.nbytes for a in (mesh.positions, mesh.normals, mesh.uvs, mesh.triangles))
 
 
-def _interleaved(make, floor, repeat: int) -> tuple[float, float]:
-    """Best times of `make` and `floor`, called in turns after one warm-up call each.
-
-    Whether a large block comes from fresh pages or reused ones depends on what the
-    process allocated before (a big baseline changes it), and the machine may be busy
-    for a while: timing the two in turns gives both the same conditions.
-    """
-    make(), floor()
-    pairs = [(best_time(make, repeat=1, warmup=0), best_time(floor, repeat=1, warmup=0))
-             for _ in range(repeat)]
-    return min(p[0] for p in pairs), min(p[1] for p in pairs)
-
-
 def run() -> list[Result]:
     results = []
     for subject, make, baseline, make_baseline, target in CASES:
         mesh = make()
         size = _nbytes(mesh)
         label = f"{subject} ({mesh.vertex_count:,} vertices, {size / 2**20:.0f} MiB)"
-        del mesh
+        ours = best_time(make, repeat=5)
+        theirs = best_time(make_baseline, repeat=1, warmup=0)
+        results.append(Result("generators", label, ours, baseline, theirs, target=target))
 
         def floor(size=size):
             return np.ones(size, dtype=np.uint8)
 
-        theirs = best_time(make_baseline, repeat=1, warmup=0)
-        ours, floor_time = _interleaved(make, floor, repeat=5)
-        results.append(Result("generators", label, ours, baseline, theirs, target=target))
+        floor_time = best_time(floor, repeat=5)
         results.append(Result("generators", subject, ours,
                               "memory floor: allocate+fill the same bytes", floor_time,
                               target=0.1))
