@@ -721,8 +721,7 @@ def align_keys(path: CatmullRomPath, duration: float) -> tuple[np.ndarray, np.nd
     """Key times and (K, 4) quaternions of an aligned path's frame, sampled in time order."""
     step = path.time / len(path.points) / ALIGN_SAMPLES_PER_SEGMENT
     times = _key_times(step, duration, f"a {path.time:g} s aligned path")
-    state = FrameState()
-    frames = np.stack([path.frame(float(t), state) for t in times])
+    frames = path.frames(times, FrameState())
     return times, _continuous(Rotation.from_matrix(frames).as_quat())
 
 

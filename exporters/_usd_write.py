@@ -15,6 +15,7 @@ from scenes.model import Camera, Light, Material, Model, Node, Scene
 from scenes.transforms import (
     CATMULL_ROM,
     CatmullRomPath,
+    FrameState,
     Rotate,
     Scale,
     Spin,
@@ -202,33 +203,6 @@ def _repeat_loop(tr: CatmullRomPath, times: np.ndarray, loop: float) -> np.ndarr
     return np.append(full, repeats * period)
 
 
-def align_frames(path: CatmullRomPath, times: np.ndarray) -> np.ndarray:
-    """(K, 3, 3) align-rule frames at increasing times, the up vector carried from one to the next.
-
-    The same rule, step for step, as CatmullRomPath.frame with one FrameState (FORMATS.md
-    3.1), with the tangents evaluated at once and the carried recurrence in plain floats.
-    """
-    tangents = path.tangent(times)
-    lengths = np.linalg.norm(tangents, axis=1)
-    xs = np.where(lengths[:, None] < 1e-12, [1.0, 0.0, 0.0],
-                  tangents / np.where(lengths < 1e-12, 1.0, lengths)[:, None])
-    frames = np.empty((len(times), 3, 3))
-    ux, uy, uz = 0.0, 1.0, 0.0
-    for k, (x0, x1, x2) in enumerate(xs.tolist()):
-        z0, z1, z2 = x1 * uz - x2 * uy, x2 * ux - x0 * uz, x0 * uy - x1 * ux
-        zl = math.sqrt(z0 * z0 + z1 * z1 + z2 * z2)
-        if zl < 1e-12:  # tangent along the carried up vector: any perpendicular Z
-            h0, h1, h2 = (0.0, 0.0, 1.0) if abs(x2) < 0.9 else (1.0, 0.0, 0.0)
-            z0, z1, z2 = x1 * h2 - x2 * h1, x2 * h0 - x0 * h2, x0 * h1 - x1 * h0
-            zl = math.sqrt(z0 * z0 + z1 * z1 + z2 * z2)
-        z0, z1, z2 = z0 / zl, z1 / zl, z2 / zl
-        y0, y1, y2 = z1 * x2 - z2 * x1, z2 * x0 - z0 * x2, z0 * x1 - z1 * x0
-        yl = math.sqrt(y0 * y0 + y1 * y1 + y2 * y2)
-        ux, uy, uz = y0 / yl, y1 / yl, y2 / yl
-        frames[k] = ((x0, ux, z0), (x1, uy, z1), (x2, uz, z2))
-    return frames
-
-
 def _quaternions(frames: np.ndarray) -> np.ndarray:
     """(K, 4) sign-continuous quaternions (w, x, y, z) of (K, 3, 3) rotation matrices."""
     from scipy.spatial.transform import Rotation
@@ -316,7 +290,7 @@ def author_transforms(
             op = ops.add(UsdGeom.XformOp.TypeTranslate, "path")
             _set_samples(op.GetAttr(), times * tcps, Vt.Vec3dArray.FromNumpy(tr.position(times)))
             if tr.align:
-                quats = _quaternions(align_frames(tr, times))
+                quats = _quaternions(tr.frames(times, FrameState()))
                 rot = ops.add(UsdGeom.XformOp.TypeOrient, "align")
                 # Gf quaternions are (real, imaginary); Vt.QuatdArray.FromNumpy takes (i, j, k, w)
                 _set_samples(rot.GetAttr(), times * tcps,

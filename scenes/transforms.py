@@ -244,33 +244,41 @@ class CatmullRomPath:
         """Derivative with respect to time (units per second)."""
         return self.tangent(t) * (len(self.points) / self.time)
 
-    def frame(self, t: float, state: FrameState | None = None) -> np.ndarray:
-        """3x3 rotation with columns X, Y, Z of the course's align rule at time t.
+    def frames(self, times: np.ndarray, state: FrameState | None = None) -> np.ndarray:
+        """(K, 3, 3) rotations (columns X, Y, Z) of the course's align rule at `times`.
 
-        X = normalize(tangent), Z = normalize(X x Y_prev), Y = normalize(Z x X); the new
-        Y is stored in `state` for the next evaluation. Where the tangent is parallel to
-        Y_prev (or zero) the previous frame's axes are kept as far as possible.
+        X = normalize(tangent), Z = normalize(X x Y_prev), Y = normalize(Z x X), each
+        frame's Y carried to the next, starting from `state`'s (or +Y); the last Y is
+        stored back in `state`. Evaluate in increasing time order to follow the engine.
+        Where the tangent vanishes X is +X; where it is parallel to Y_prev, Z is taken
+        perpendicular to X and a fixed helper axis. The recurrence is sequential, so it
+        runs in plain floats over tangents computed all at once.
         """
-        up = np.array([0.0, 1.0, 0.0]) if state is None else state.up(self)
-        x = self.tangent(t)
-        x_len = np.linalg.norm(x)
-        if x_len < 1e-12:
-            x = np.array([1.0, 0.0, 0.0])
-        else:
-            x = x / x_len
-        z = np.cross(x, up)
-        z_len = np.linalg.norm(z)
-        if z_len < 1e-12:
-            # tangent along the carried up vector: pick any perpendicular Z
-            helper = np.array([0.0, 0.0, 1.0]) if abs(x[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-            z = np.cross(x, helper)
-            z_len = np.linalg.norm(z)
-        z = z / z_len
-        y = np.cross(z, x)
-        y = y / np.linalg.norm(y)
+        times = np.atleast_1d(np.asarray(times, dtype=np.float64))
+        tangents = self.tangent(times).reshape(-1, 3)
+        ux, uy, uz = (0.0, 1.0, 0.0) if state is None else state.up(self).tolist()
+        out = np.empty((len(times), 3, 3))
+        for k, (x0, x1, x2) in enumerate(tangents.tolist()):
+            xl = math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
+            x0, x1, x2 = (1.0, 0.0, 0.0) if xl < 1e-12 else (x0 / xl, x1 / xl, x2 / xl)
+            z0, z1, z2 = x1 * uz - x2 * uy, x2 * ux - x0 * uz, x0 * uy - x1 * ux
+            zl = math.sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+            if zl < 1e-12:
+                h0, h1, h2 = (0.0, 0.0, 1.0) if abs(x2) < 0.9 else (1.0, 0.0, 0.0)
+                z0, z1, z2 = x1 * h2 - x2 * h1, x2 * h0 - x0 * h2, x0 * h1 - x1 * h0
+                zl = math.sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+            z0, z1, z2 = z0 / zl, z1 / zl, z2 / zl
+            y0, y1, y2 = z1 * x2 - z2 * x1, z2 * x0 - z0 * x2, z0 * x1 - z1 * x0
+            yl = math.sqrt(y0 * y0 + y1 * y1 + y2 * y2)
+            ux, uy, uz = y0 / yl, y1 / yl, y2 / yl
+            out[k] = ((x0, ux, z0), (x1, uy, z1), (x2, uz, z2))
         if state is not None:
-            state.set_up(self, y)
-        return np.stack([x, y, z], axis=1)
+            state.set_up(self, np.array([ux, uy, uz]))
+        return out
+
+    def frame(self, t: float, state: FrameState | None = None) -> np.ndarray:
+        """The align-rule rotation at one time t (see frames), carrying `state` on."""
+        return self.frames(np.array([t]), state)[0]
 
     def matrix_at(self, t: float = 0.0, state: FrameState | None = None) -> np.ndarray:
         """Translation to the curve point at t, then (with align) the curve frame."""

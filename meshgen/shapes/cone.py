@@ -76,6 +76,8 @@ def cone(
     grid = positions[side].reshape(stacks, cols, 3)
     _grid.scale_rows(grid, radius * (1.0 - level), column)
     grid[..., 1] = (height * level).astype(np.float32)[:, None]
+    # the base rim is the side's first ring, bit for bit, so welding joins them exactly
+    positions[1 : slices + 1] = grid[0, :slices]
 
     def side_normal(a: np.ndarray) -> np.ndarray:
         n = np.stack([height * np.sin(a), np.full_like(a, radius), height * np.cos(a)], axis=-1)

@@ -58,6 +58,10 @@ def cylinder(
             cap = disc(y, radius, slices, facing_up=facing_up)
             end = start + len(cap[0])
             positions[start:end], normals[start:end], uvs[start:end] = cap[:3]
+            # the rim is the side's own edge row, bit for bit, so welding joins them exactly
+            rim_row = stacks if facing_up else 0
+            positions[start + 1 : end] = grid[rim_row, :slices]
+            positions[start, 1] = grid[rim_row, 0, 1]
             triangles[first : first + slices] = cap[3] + start
             start, first = end, first + slices
     return Mesh(positions, triangles, normals, uvs, name="cylinder", _owned=True)

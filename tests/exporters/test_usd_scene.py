@@ -335,19 +335,6 @@ def test_any_path_is_sampled_within_the_requested_tolerance(tmp_path_factory, po
     assert err <= tolerance * diagonal + 1e-9
 
 
-@settings(max_examples=15, deadline=None)
-@given(points=hnp.arrays(np.float64, st.tuples(st.integers(4, 7), st.just(3)),
-                         elements=st.floats(-10, 10, allow_nan=False)))
-def test_sampled_align_frames_follow_the_course_rule_step_by_step(points):
-    from exporters._usd_write import align_frames
-
-    path = CatmullRomPath(points, 3.0, align=True)
-    times = np.linspace(0.0, 6.0, 97)
-    state = FrameState()
-    expected = np.stack([path.frame(float(t), state) for t in times])
-    assert np.allclose(align_frames(path, times), expected, atol=1e-9)
-
-
 def test_spins_are_exact_at_their_keys(written):
     scene, files = written
     stage = Usd.Stage.Open(str(files[".usda"]))

@@ -339,3 +339,27 @@ def test_impossible_parameters_are_refused_by_name(make, name, value):
 
 def test_vertex_cap_is_adjustable():
     assert sphere(1, 100, 100, max_vertices=20_000).vertex_count <= 20_000
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    radius=st.floats(0.01, 1000.0),
+    height=st.floats(0.01, 1000.0),
+    slices=st.integers(3, 40),
+    stacks=st.integers(1, 12),
+)
+def test_shared_points_are_bit_identical(radius, height, slices, stacks):
+    """Where two surfaces of a primitive meet, the points are the same floats.
+
+    Welding snaps positions to a grid, so points that differ by one rounding step can
+    straddle a cell border; exact copies never do.
+    """
+    for mesh in (
+        cone(radius, height, slices, stacks),
+        cylinder(radius, height, slices, stacks),
+        sphere(radius, slices, stacks + 1),
+        torus(radius + height, radius, slices, stacks + 2),
+        box(radius, height, radius + height, stacks),
+    ):
+        exact = len(np.unique(mesh.positions, axis=0))
+        assert len(mesh.welded().positions) == exact, mesh
