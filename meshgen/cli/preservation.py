@@ -292,3 +292,26 @@ def markdown_table(results: Iterable[Preservation]) -> str:
         rows.append(f"| {r.source} | {r.target} | "
                     + " | ".join(mark[r.kept[a]] for a in ALL_ATTRIBUTES) + " |")
     return "\n".join(rows) + "\n"
+
+
+#: The pairs the README's table shows: a mesh (.3d) and a scene (.xml) into every format
+#: meshgen can read back, and the two scene formats into each other.
+README_PAIRS = [
+    *(("3d", t) for t in ("3d", "obj", "stl", "ply", "off", "glb", "gltf", "usda", "usdc", "usdz")),
+    *(("xml", t) for t in ("xml", "3d", "obj", "ply", "stl", "glb", "gltf", "usda", "usdc",
+                           "usdz")),
+    ("glb", "usdc"),
+    ("usdc", "glb"),
+]
+
+
+def readme_table(folder: Path) -> str:
+    """The README's preservation table, measured now in `folder`."""
+    return markdown_table(measure(s, t, folder / f"{s}-{t}") for s, t in README_PAIRS)
+
+
+if __name__ == "__main__":  # `python -m meshgen.cli.preservation`: print the table
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        print(readme_table(Path(tmp)), end="")

@@ -649,3 +649,16 @@ def test_place_scene_moves_the_camera_with_the_scene():
     np.testing.assert_allclose(scene.camera.look_at, (0, 0, 2), atol=1e-12)
     np.testing.assert_allclose(scene.camera.up, (0, 0, 1), atol=1e-12)
     assert [n.name for n in scene.nodes()] == ["scene", "convert", "a"]
+
+
+def test_readme_preservation_table_is_what_is_measured(tmp_path):
+    from pathlib import Path
+
+    from meshgen.cli.preservation import readme_table
+
+    readme = (Path(__file__).parents[2] / "README.md").read_text()
+    start = readme.index("<!-- preservation:start -->\n") + len("<!-- preservation:start -->\n")
+    end = readme.index("<!-- preservation:end -->")
+    assert readme[start:end] == readme_table(tmp_path), (
+        "README's table is stale: run `python -m meshgen.cli.preservation`"
+    )
