@@ -7,7 +7,7 @@ from functools import cached_property
 import numpy as np
 
 from meshgen.mesh import Mesh
-from validation.topology import Topology, next_half
+from validation.topology import Topology, rotate_corners
 
 
 class MeshAnalysis:
@@ -24,60 +24,88 @@ class MeshAnalysis:
         self.tolerance = float(self.welded.tolerance)
 
     # -- geometry ------------------------------------------------------------------------
+    # Per-triangle geometry is kept as structure-of-arrays, (3, M) with one row per axis:
+    # gathers and arithmetic on contiguous 1-D rows are several times faster than on
+    # (M, 3) rows of three.
     @cached_property
     def corner_columns(self) -> np.ndarray:
         """(3, M) int64: the render vertex of corner 0, 1, 2 of every triangle."""
         return self.mesh.triangles.T.astype(np.int64)
 
     @cached_property
+    def render_use(self) -> np.ndarray:
+        """(N,) how many triangle corners use each render vertex."""
+        return np.bincount(self.corner_columns.reshape(-1), minlength=self.mesh.vertex_count)
+
+    @cached_property
     def finite_positions(self) -> np.ndarray:
         """(N,) whether each position is finite."""
-        return _finite_rows(self.mesh.positions)
+        return finite_rows(self.mesh.positions)
+
+    @cached_property
+    def all_finite(self) -> bool:
+        """Whether every position is finite."""
+        return bool(self.finite_positions.all())
 
     @cached_property
     def finite_triangles(self) -> np.ndarray:
         """(M,) whether all three corners of each triangle have finite positions."""
-        if self.finite_positions.all():
+        if self.all_finite:
             return np.ones(self.mesh.triangle_count, dtype=bool)
         cols = self.corner_columns
         ok = self.finite_positions
         return np.take(ok, cols[0]) & np.take(ok, cols[1]) & np.take(ok, cols[2])
 
     @cached_property
-    def centre(self) -> np.ndarray:
-        """The bounding-box centre of the finite positions (float64)."""
+    def bounds(self) -> np.ndarray | None:
+        """(2, 3) float64 lowest and highest finite position, or None when there is none."""
         pos = self.mesh.positions
-        if not self.finite_positions.all():
+        if not self.all_finite:
             pos = pos[self.finite_positions]
         if len(pos) == 0:
-            return np.zeros(3)
-        return (pos.min(axis=0).astype(np.float64) + pos.max(axis=0)) / 2
+            return None
+        axes = np.ascontiguousarray(pos.T)
+        return np.array([axes.min(axis=1), axes.max(axis=1)], dtype=np.float64)
 
     @cached_property
-    def _corners(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        pos = self.mesh.positions - self.centre.astype(np.float32)
-        if not self.finite_positions.all():
-            pos[~self.finite_positions] = 0
+    def diagonal(self) -> float:
+        """Length of the bounding-box diagonal of the finite positions."""
+        if self.bounds is None:
+            return 0.0
+        return float(np.linalg.norm(self.bounds[1] - self.bounds[0]))
+
+    @cached_property
+    def _corner_axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Three (3, M) float32 arrays: corner 0, 1, 2 of each triangle, around the centre."""
+        centre = 0 if self.bounds is None else self.bounds.mean(axis=0)
+        axes = self.mesh.positions.T - np.asarray(centre, dtype=np.float32)[:, None]
+        if not self.all_finite:
+            axes[:, ~self.finite_positions] = 0
         cols = self.corner_columns
-        return tuple(np.take(pos, cols[k], axis=0) for k in range(3))
+        return tuple(
+            np.stack([np.take(axes[i], cols[k]) for i in range(3)]) for k in range(3)
+        )
 
     @cached_property
     def face_normals(self) -> np.ndarray:
-        """(M, 3) float32 unnormalised face normals (length twice the area; 0 if not finite)."""
-        a, b, c = self._corners
-        return np.cross(b - a, c - a)
+        """(3, M) float32 unnormalised face normals (length twice the area; 0 if not finite)."""
+        a, b, c = self._corner_axes
+        u, v = b - a, c - a
+        return np.stack([u[1] * v[2] - u[2] * v[1],
+                         u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]])
 
     @cached_property
     def double_areas(self) -> np.ndarray:
         """(M,) float32 twice each triangle's area."""
         f = self.face_normals
-        return np.sqrt(np.einsum("ij,ij->i", f, f))
+        return np.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
 
     @cached_property
     def collapsed(self) -> np.ndarray:
         """(M,) triangles with two corners on one welded vertex."""
-        t = self.welded.triangles
-        return (t[:, 0] == t[:, 1]) | (t[:, 1] == t[:, 2]) | (t[:, 2] == t[:, 0])
+        t = self.welded.triangles.T
+        return (t[0] == t[1]) | (t[1] == t[2]) | (t[2] == t[0])
 
     @cached_property
     def degenerate(self) -> np.ndarray:
@@ -87,20 +115,18 @@ class MeshAnalysis:
         area under tolerance * diagonal need their longest edge measured.
         """
         tol = np.float32(self.tolerance)
-        diagonal = np.float32(self.mesh.diagonal()) if self.finite_positions.all() else None
         areas = self.double_areas
-        if diagonal is not None and np.isfinite(diagonal):
-            candidates = np.flatnonzero(areas <= tol * diagonal)
-        else:
-            candidates = np.arange(len(areas))
+        candidates = np.flatnonzero(areas <= tol * np.float32(self.diagonal))
         flat = np.zeros(len(areas), dtype=bool)
         if len(candidates):
-            a, b, c = (np.take(p, candidates, axis=0) for p in self._corners)
+            a, b, c = (np.take(p, candidates, axis=1) for p in self._corner_axes)
             longest = np.sqrt(np.maximum.reduce(
-                [np.einsum("ij,ij->i", d, d) for d in (b - a, c - b, a - c)]
+                [(d * d).sum(axis=0) for d in (b - a, c - b, a - c)]
             ))
             flat[candidates] = np.take(areas, candidates) <= tol * longest
-        return (flat & self.finite_triangles) | self.collapsed
+        if not self.all_finite:
+            flat &= self.finite_triangles
+        return flat | self.collapsed
 
     @cached_property
     def volume_terms(self) -> np.ndarray:
@@ -108,8 +134,8 @@ class MeshAnalysis:
 
         Divided by 6 only after summing, so that exact terms stay exact.
         """
-        a = self._corners[0]
-        return np.einsum("ij,ij->i", a, self.face_normals)
+        a, f = self._corner_axes[0], self.face_normals
+        return a[0] * f[0] + a[1] * f[1] + a[2] * f[2]
 
     # -- welded topology -----------------------------------------------------------------
     @cached_property
@@ -118,8 +144,12 @@ class MeshAnalysis:
         vertex_count = len(self.welded.positions)
         wtri = self.welded.triangles
         kept = np.flatnonzero(~self.collapsed)
-        topo = Topology(wtri if len(kept) == len(wtri) else np.take(wtri, kept, axis=0),
-                        vertex_count)
+        if len(kept) == len(wtri):
+            # every render vertex used means every welded vertex is used
+            everything = vertex_count if self.render_use.all() else None
+            topo = Topology(wtri, vertex_count, referenced=everything)
+        else:
+            topo = Topology(np.take(wtri, kept, axis=0), vertex_count)
         candidates = topo.duplicate_candidates()
         none = np.zeros(0, dtype=np.int64)
         if len(candidates) == 0:
@@ -156,23 +186,33 @@ class MeshAnalysis:
         return self._topology_build[3]
 
     @cached_property
-    def _render_corners(self) -> np.ndarray:
-        """(H,) render vertex of each topology corner."""
+    def _render_triangles(self) -> np.ndarray:
+        """(F, 3) uint32 render triangles of the topology (the mesh's own array if all)."""
         kept = self.topology_triangles
         tri = self.mesh.triangles
         if len(kept) != len(tri):
             tri = np.take(tri, kept, axis=0)
-        return tri.reshape(-1).astype(np.int64)
+        return tri
+
+    @cached_property
+    def render_src(self) -> np.ndarray:
+        """(H,) render vertex at the start of each topology half-edge."""
+        return self._render_triangles.reshape(-1)
+
+    @cached_property
+    def render_dst(self) -> np.ndarray:
+        """(H,) render vertex at the end of each topology half-edge."""
+        return rotate_corners(self._render_triangles).reshape(-1)
 
     def render_edges(self, halves: np.ndarray) -> np.ndarray:
         """(k, 2) render vertex pairs of topology half-edges (for reports)."""
-        corners = self._render_corners
         halves = np.asarray(halves, dtype=np.int64)
-        return np.stack([np.take(corners, halves), np.take(corners, next_half(halves))], axis=1)
+        return np.stack([np.take(self.render_src, halves), np.take(self.render_dst, halves)],
+                        axis=1)
 
     def render_corner(self, halves: np.ndarray) -> np.ndarray:
         """Render vertex at the start of each topology half-edge."""
-        return self._render_corners[np.asarray(halves, dtype=np.int64)]
+        return np.take(self.render_src, np.asarray(halves, dtype=np.int64))
 
     def render_triangle(self, halves: np.ndarray) -> np.ndarray:
         """Mesh triangle number of each topology half-edge."""
@@ -188,24 +228,38 @@ class MeshAnalysis:
         """
         topo = self.topology
         count = topo.component_count
-        faces = np.bincount(topo.component_of_triangle, minlength=count)
-        open_ = topo.per_component(topo.boundary_halves // 3) > 0
-        nm_edges = topo.per_component(topo.non_manifold_halves // 3) > 0
+        single = count == 1
+
+        def tally(triangles: np.ndarray) -> np.ndarray:
+            if single:
+                return np.array([len(triangles)])
+            return topo.per_component(triangles)
+
+        faces = tally(np.arange(topo.face_count))
+        open_ = tally(topo.boundary_halves // 3) > 0
+        nm_edges = tally(topo.non_manifold_halves // 3) > 0
         nm_vertices = np.zeros(count, dtype=bool)
         if len(topo.non_manifold_vertices):
             on_vertex = np.zeros(topo.vertex_count, dtype=bool)
             on_vertex[topo.non_manifold_vertices] = True
             corners = np.flatnonzero(on_vertex[topo.src])
             nm_vertices[topo.component_of_triangle[corners // 3]] = True
-        inconsistent = topo.per_component(topo.inconsistent_halves // 3) > 0
+        inconsistent = tally(topo.inconsistent_halves // 3) > 0
+        terms = self.volume_terms
+        if not self.all_finite:
+            terms = np.where(self.finite_triangles, terms, 0)
         kept = self.topology_triangles
-        weights = np.where(self.finite_triangles, self.volume_terms, 0)
         if len(kept) != self.mesh.triangle_count:
-            weights = np.take(weights, kept)
-        volume = np.bincount(topo.component_of_triangle, weights=weights, minlength=count) / 6
-        edges = topo.per_component(topo.edge_half // 3)
-        vertices = topo.fans_per_component()
-        euler = vertices - edges + faces
+            terms = np.take(terms, kept)
+        if single:
+            volume = np.array([terms.sum(dtype=np.float64) / 6])
+        else:
+            volume = np.bincount(topo.component_of_triangle, weights=terms, minlength=count) / 6
+        edges = np.array([topo.edge_total]) if single else topo.per_component(topo.edge_half // 3)
+        if topo.one_fan_each_by_euler:
+            euler = np.full(count, 2)  # proved so: see Topology.one_fan_each_by_euler
+        else:
+            euler = topo.fans_per_component() - edges + faces
         loops = topo.loops_per_component()
         # genus of the surface with each vertex split into its fans: defined when every
         # edge has at most two triangles and they agree on the winding (chi = 2 - 2g - b)
@@ -220,7 +274,7 @@ class MeshAnalysis:
         }
 
 
-def _finite_rows(array: np.ndarray) -> np.ndarray:
+def finite_rows(array: np.ndarray) -> np.ndarray:
     """(N,) whether every value of each row is finite (fast when all are)."""
     if np.isfinite(array).all():
         return np.ones(len(array), dtype=bool)

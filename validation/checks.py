@@ -8,9 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from validation.analysis import MeshAnalysis, _finite_rows
+from validation.analysis import MeshAnalysis, finite_rows
 from validation.findings import Finding, Severity, make
-from validation.topology import next_half
 
 #: a normal whose length is further than this from 1 is not unit length
 UNIT_TOLERANCE = 1e-3
@@ -69,7 +68,7 @@ def check_non_finite(a: MeshAnalysis, o: Options) -> list[Finding]:
     ):
         if array is None:
             continue
-        finite = a.finite_positions if code == "NON_FINITE_POSITIONS" else _finite_rows(array)
+        finite = a.finite_positions if code == "NON_FINITE_POSITIONS" else finite_rows(array)
         bad = np.flatnonzero(~finite)
         if len(bad):
             found.append(make(
@@ -83,9 +82,7 @@ def check_non_finite(a: MeshAnalysis, o: Options) -> list[Finding]:
 
 def check_unreferenced(a: MeshAnalysis, o: Options) -> list[Finding]:
     """UNREFERENCED_VERTICES: vertices no triangle uses."""
-    used = np.zeros(a.mesh.vertex_count, dtype=bool)
-    used[a.mesh.triangles.reshape(-1)] = True
-    unused = np.flatnonzero(~used)
+    unused = np.flatnonzero(a.render_use == 0)
     if len(unused) == 0 or a.mesh.triangle_count == 0:
         return []
     return [make(
@@ -164,11 +161,14 @@ def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
     faces = ~a.degenerate & a.finite_triangles
     all_faces = bool(faces.all())
     areas = a.double_areas if all_faces else np.where(faces, a.double_areas, np.float32(1))
-    face_unit = a.face_normals / areas[:, None]
+    inverse = np.float32(1) / areas
+    f = a.face_normals
+    axes = np.ascontiguousarray(unit.T)
     cols = a.corner_columns
-    cosine = np.empty((3, len(face_unit)), dtype=np.float32)
+    cosine = np.empty((3, len(areas)), dtype=np.float32)
     for k in range(3):
-        cosine[k] = np.einsum("ij,ij->i", np.take(unit, cols[k], axis=0), face_unit)
+        n = [np.take(axes[i], cols[k]) for i in range(3)]
+        np.multiply(n[0] * f[0] + n[1] * f[1] + n[2] * f[2], inverse, out=cosine[k])
     if not all_faces:
         cosine[:, ~faces] = 1
     if not all_usable:
@@ -202,7 +202,7 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
     if uvs is None:
         return [make("NO_UVS", "the mesh has no texture coordinates")]
     found = []
-    finite = _finite_rows(uvs)
+    finite = finite_rows(uvs)
     out = np.zeros(0, dtype=np.int64)
     if not (uvs[finite].min(initial=0) >= -UV_RANGE_TOLERANCE
             and uvs[finite].max(initial=1) <= 1 + UV_RANGE_TOLERANCE):
@@ -220,10 +220,17 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
         ))
     if a.mesh.triangle_count == 0:
         return found
-    t0, t1, t2 = (np.take(uvs, col, axis=0) for col in a.corner_columns)
-    d1, d2 = t1 - t0, t2 - t0
-    signed = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
-    considered = ~a.degenerate & a.finite_triangles & np.isfinite(signed)
+    u, v = np.ascontiguousarray(uvs.T)
+    cols = a.corner_columns
+    u0, v0 = np.take(u, cols[0]), np.take(v, cols[0])
+    du1, dv1 = np.take(u, cols[1]) - u0, np.take(v, cols[1]) - v0
+    du2, dv2 = np.take(u, cols[2]) - u0, np.take(v, cols[2]) - v0
+    signed = du1 * dv2 - dv1 * du2
+    considered = ~a.degenerate
+    if not a.all_finite:
+        considered &= a.finite_triangles
+    if not finite.all():
+        considered &= np.isfinite(signed)
     positive = considered & (signed > 0)
     negative = considered & (signed < 0)
     n_pos, n_neg = int(positive.sum()), int(negative.sum())
@@ -347,17 +354,22 @@ def check_seams(a: MeshAnalysis, o: Options) -> list[Finding]:
     if a.mesh.triangle_count == 0:
         return []
     topo = a.topology
-    first, second = topo.interior_pairs
-    if len(first) == 0:
+    per_point = np.bincount(a.welded.vertex_map, minlength=len(a.welded.positions))
+    copies = per_point > 1
+    if topo.face_count == 0 or not copies.any():
         return []
-    corners = a._render_corners
+    # only an edge with an end on a point of several render vertices can be split
+    near = np.flatnonzero(np.take(copies, topo.src) | np.take(copies, topo.dst))
+    other = np.take(topo.partner, near)
+    pair = (np.take(topo.partner, other) == near) & (other != near) & (near < other)
+    first, second = near[pair], other[pair]  # two-triangle edges, each once
+    src, dst = a.render_src, a.render_dst
     # the render vertices at the two ends of the edge, seen from each triangle; an edge
     # wound the usual way runs a -> b in the first triangle and b -> a in the second
-    a1, b1 = np.take(corners, first), np.take(corners, next_half(first))
-    b2, a2 = np.take(corners, second), np.take(corners, next_half(second))
-    same_way = topo._same_direction
-    if same_way.any():
-        a2, b2 = np.where(same_way, b2, a2), np.where(same_way, a2, b2)
+    a1, b1 = np.take(src, first), np.take(dst, first)
+    b2, a2 = np.take(src, second), np.take(dst, second)
+    same_way = np.take(topo.src, first) == np.take(topo.src, second)
+    a2, b2 = np.where(same_way, b2, a2), np.where(same_way, a2, b2)
     split = np.flatnonzero((a1 != a2) | (b1 != b2))
     seams = len(split)
     if seams == 0:
@@ -370,7 +382,6 @@ def check_seams(a: MeshAnalysis, o: Options) -> list[Finding]:
         differ = (np.take(array, a1, axis=0) != np.take(array, a2, axis=0)).any(axis=1)
         differ |= (np.take(array, b1, axis=0) != np.take(array, b2, axis=0)).any(axis=1)
         details[label] = int(np.count_nonzero(differ))
-    per_point = np.bincount(a.welded.vertex_map, minlength=len(a.welded.positions))
     details["render_vertices_per_point_max"] = int(per_point.max())
     details["render_vertices_per_point_mean"] = float(
         a.mesh.vertex_count / max(1, np.count_nonzero(per_point))

@@ -174,14 +174,13 @@ def statistics(analysis: MeshAnalysis) -> dict:
         "has_normals": mesh.normals is not None,
         "has_uvs": mesh.uvs is not None,
     }
-    finite = analysis.finite_positions
-    if finite.any():
-        pos = mesh.positions[finite]
-        stats["bounds"] = {"min": pos.min(axis=0).tolist(), "max": pos.max(axis=0).tolist()}
-    else:
-        stats["bounds"] = None
-    ok = analysis.finite_triangles
-    stats["area"] = float(analysis.double_areas[ok].sum(dtype=np.float64) / 2)
+    bounds = analysis.bounds
+    stats["bounds"] = None if bounds is None else {"min": bounds[0].tolist(),
+                                                   "max": bounds[1].tolist()}
+    areas = analysis.double_areas
+    if not analysis.all_finite:
+        areas = areas[analysis.finite_triangles]
+    stats["area"] = float(areas.sum(dtype=np.float64) / 2)
     if mesh.triangle_count == 0:
         stats.update(edges=0, boundary_edges=0, non_manifold_edges=0, holes=0, components=0,
                      closed=False, volume=None, euler_characteristic=None, genus=None,

@@ -32,14 +32,30 @@ def prev_half(h: np.ndarray) -> np.ndarray:
     return h - 1 + 3 * (corner_of(h) == 0)
 
 
-def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
-    """Connected components of a graph given as the same number of `targets` per row."""
+def rotate_corners(per_corner: np.ndarray) -> np.ndarray:
+    """(F, 3) -> (F, 3): each triangle's value at the next corner (k + 1 mod 3)."""
+    flat = np.ascontiguousarray(per_corner).reshape(-1)
+    out = np.empty_like(flat)
+    out[:-1] = flat[1:]
+    out[2::3] = flat[0::3]
+    return out.reshape(-1, 3)
+
+
+def _label_graph(
+    targets: np.ndarray, rows: int, ones: np.ndarray | None = None
+) -> tuple[int, np.ndarray]:
+    """Connected components of a graph given as the same number of `targets` per row.
+
+    targets: int32 (anything else is converted); ones: float64 link weights to reuse.
+    """
     if rows == 0:
         return 0, np.zeros(0, dtype=np.int32)
     per_row = len(targets) // rows
     indptr = np.arange(0, rows * per_row + 1, per_row, dtype=np.int32)
+    if ones is None or len(ones) != len(targets):
+        ones = np.ones(len(targets))
     graph = csr_matrix(
-        (np.ones(len(targets)), targets.astype(np.int32), indptr), shape=(rows, rows)
+        (ones, targets.astype(np.int32, copy=False), indptr), shape=(rows, rows)
     )
     count, labels = connected_components(graph, directed=False)
     return int(count), labels
@@ -53,7 +69,10 @@ class Topology:
     use and kept.
     """
 
-    def __init__(self, triangles: np.ndarray, vertex_count: int) -> None:
+    def __init__(
+        self, triangles: np.ndarray, vertex_count: int, referenced: int | None = None
+    ) -> None:
+        """`referenced`: the number of vertices the triangles use, when the caller knows it."""
         self.triangles = np.asarray(triangles).astype(np.int64).reshape(-1, 3)
         self.vertex_count = int(vertex_count)
         self.face_count = len(self.triangles)
@@ -61,7 +80,9 @@ class Topology:
         #: (H,) the vertex each half-edge starts from (= the vertex of corner h)
         self.src = self.triangles.reshape(-1)
         #: (H,) the vertex each half-edge ends at
-        self.dst = np.roll(self.triangles, -1, axis=1).reshape(-1)
+        self.dst = rotate_corners(self.triangles).reshape(-1)
+        if referenced is not None:
+            self.referenced_vertex_count = int(referenced)
         self._sort_half_edges()
 
     # -- the edge table ------------------------------------------------------------------
@@ -74,24 +95,34 @@ class Topology:
         (timsort profits from the runs a generated mesh's keys have, and no gather by
         an argsort is needed); otherwise the keys are arg-sorted.
         """
+        # (fresh big arrays cost page faults: the steps below work in place where they can)
         src, dst, count = self.src, self.dst, self.half_edge_count
         key = np.minimum(src, dst)
-        gap = np.abs(src - dst)
+        gap = np.subtract(src, dst)
+        backwards = gap > 0  # the half-edge runs from the higher vertex to the lower
+        np.abs(gap, out=gap)
         span = int(gap.max()) + 1 if count else 1
         key *= span
         key += gap
         del gap
+        # one more bit, below the edge key: the direction, so that a sorted edge's
+        # half-edges tell their directions without a gather
+        key <<= 1
+        key |= backwards
         index_bits = max(count - 1, 1).bit_length()
-        key_bits = max(self.vertex_count * span - 1, 1).bit_length()
+        key_bits = max(self.vertex_count * span - 1, 1).bit_length() + 1
         if index_bits + key_bits <= PACKED_BITS:
             key <<= index_bits
-            key |= np.arange(count, dtype=np.int64)
+            key |= self.ids
             key.sort(kind="stable")
             order = key & ((1 << index_bits) - 1)
             key >>= index_bits
         else:
             order = np.argsort(key, kind="stable")
             key = np.take(key, order)
+        #: (H,) in `order`: whether each half-edge runs from its higher vertex to the lower
+        self._backwards_sorted = (key & 1).astype(bool)
+        key >>= 1
         new_edge = np.empty(count, dtype=bool)
         if count:
             new_edge[0] = True
@@ -106,14 +137,33 @@ class Topology:
         self.edge_count = np.diff(np.append(starts, count))
         #: (E,) one half-edge of each edge
         self.edge_half = np.take(order, starts)
-        # partner: the next half-edge of the same edge, cyclically (itself on a boundary)
-        following = np.arange(1, count + 1, dtype=np.int64)
-        if count:
-            following[np.append(starts[1:], count) - 1] = starts
+        # partner: the next half-edge of the same edge, cyclically (itself on a boundary):
+        # each one's follower in `order`, except that the last of a group wraps to the first
         partner = np.empty(count, dtype=np.int64)
-        partner[order] = np.take(order, following)
+        if count:
+            partner[order[:-1]] = order[1:]
+            last = np.append(starts[1:], count) - 1
+            partner[np.take(order, last)] = self.edge_half
         #: (H,) the next half-edge on the same edge (cyclic); a boundary half-edge's is itself
         self.partner = partner
+
+    @cached_property
+    def ids(self) -> np.ndarray:
+        """(H,) 0, 1, ..., H - 1 (read-only, shared)."""
+        ids = np.arange(self.half_edge_count, dtype=np.int64)
+        ids.flags.writeable = False
+        return ids
+
+    @cached_property
+    def _ones(self) -> np.ndarray:
+        """(H,) float64 ones: the edge weights of both graphs (each has H links)."""
+        return np.ones(self.half_edge_count)
+
+    @cached_property
+    def next_of(self) -> np.ndarray:
+        """(H,) int32 the half-edge after each one in its triangle (take from it to step)."""
+        ids = np.arange(self.half_edge_count, dtype=np.int32).reshape(-1, 3)
+        return rotate_corners(ids).reshape(-1)
 
     @property
     def edge_total(self) -> int:
@@ -131,15 +181,21 @@ class Topology:
         return self.edge_half[self.edge_count >= 3]
 
     @cached_property
+    def _pair_starts(self) -> np.ndarray:
+        return self.edge_start[self.edge_count == 2]
+
+    @cached_property
     def interior_pairs(self) -> tuple[np.ndarray, np.ndarray]:
         """The two half-edges of every edge used by exactly two triangles."""
-        starts = self.edge_start[self.edge_count == 2]
+        starts = self._pair_starts
         return np.take(self.order, starts), np.take(self.order, starts + 1)
 
     @cached_property
     def _same_direction(self) -> np.ndarray:
-        first, second = self.interior_pairs
-        return np.take(self.src, first) == np.take(self.src, second)
+        """For each two-triangle edge: whether both half-edges run the same way."""
+        starts = self._pair_starts
+        way = self._backwards_sorted
+        return np.take(way, starts) == np.take(way, starts + 1)
 
     @cached_property
     def inconsistent_halves(self) -> np.ndarray:
@@ -155,7 +211,8 @@ class Topology:
         on an edge of three or more every triangle is a candidate.
         """
         first, second = self.interior_pairs
-        corner_sum = self.triangles.sum(axis=1)
+        tri = self.triangles
+        corner_sum = tri[:, 0] + tri[:, 1] + tri[:, 2]
         t1, t2 = first // 3, second // 3
         same = np.take(corner_sum, t1) == np.take(corner_sum, t2)
         parts = [t1[same], t2[same]]
@@ -170,7 +227,10 @@ class Topology:
     # -- components ----------------------------------------------------------------------
     @cached_property
     def _components(self) -> tuple[int, np.ndarray]:
-        return _label_graph(self.partner // 3, self.face_count)
+        # triangle t links to the triangles of its three half-edges' partners
+        neighbour = np.empty(self.half_edge_count, dtype=np.int32)
+        np.floor_divide(self.partner, 3, out=neighbour, casting="unsafe")
+        return _label_graph(neighbour, self.face_count, self._ones)
 
     @property
     def component_count(self) -> int:
@@ -191,36 +251,61 @@ class Topology:
     @cached_property
     def _fans(self) -> tuple[int, np.ndarray]:
         """Label the corners: two corners of one vertex are linked across a shared edge."""
-        src, partner = self.src, self.partner
+        src, partner, next_of = self.src, self.partner, self.next_of
+        if len(self.non_manifold_halves) == 0 and len(self.inconsistent_halves) == 0:
+            # consistently wound and manifold: across its outgoing edge v -> w a corner on
+            # v meets the partner w -> v, whose next corner is on v again. These links form
+            # the permutation "next triangle around the vertex" and chain every fan (a
+            # boundary corner links to itself).
+            out_link = np.take(next_of, partner)
+            boundary = self.boundary_halves
+            out_link[boundary] = boundary
+            return _label_graph(out_link, self.half_edge_count, self._ones)
 
         def corner_on_vertex(h: np.ndarray) -> np.ndarray:
             # the corner of half-edge h's triangle that sits on the vertex of each corner
-            return np.where(np.take(src, h) == src, h, next_half(h))
+            return np.where(np.take(src, h) == src, h, np.take(next_of, h))
 
         out_link = corner_on_vertex(partner)
-        if len(self.non_manifold_halves) == 0 and len(self.inconsistent_halves) == 0:
-            # consistently wound and manifold: the links through the outgoing edges form
-            # the permutation "next triangle around the vertex" and already chain each fan
-            return _label_graph(out_link, self.half_edge_count)
-        corners = np.arange(self.half_edge_count, dtype=np.int64)
-        in_link = corner_on_vertex(np.take(partner, prev_half(corners)))
-        return _label_graph(np.stack([out_link, in_link], axis=1).reshape(-1), len(corners))
+        in_link = corner_on_vertex(np.take(partner, prev_half(self.ids)))
+        links = np.stack([out_link, in_link], axis=1).reshape(-1)
+        return _label_graph(links, self.half_edge_count)
+
+    @cached_property
+    def one_fan_each_by_euler(self) -> bool:
+        """Whether the Euler characteristic alone proves that every vertex has one fan.
+
+        Split every vertex into its fans. When no edge is a boundary and none has more
+        than two triangles, that gives closed surfaces, one per component, each with
+        Euler characteristic at most 2: fans - E + F <= 2 c. Every used vertex has at
+        least one fan, so fans >= V; hence V - E + F >= 2 c forces fans == V (and every
+        component a sphere). The common closed genus-0 mesh needs no corner labelling.
+        """
+        return (
+            self.face_count > 0
+            and len(self.boundary_halves) == 0
+            and len(self.non_manifold_halves) == 0
+            and self.referenced_vertex_count - self.edge_total + self.face_count
+            >= 2 * self.component_count
+        )
 
     @cached_property
     def referenced_vertex_count(self) -> int:
         """Number of welded vertices some triangle uses."""
-        used = np.zeros(self.vertex_count, dtype=bool)
-        used[self.src] = True
-        return int(np.count_nonzero(used))
+        return int(np.count_nonzero(np.bincount(self.src, minlength=self.vertex_count)))
 
     @property
     def fan_count(self) -> int:
         """Number of fans (a vertex on k separate fans counts k times)."""
+        if self.one_fan_each_by_euler:
+            return self.referenced_vertex_count
         return self._fans[0]
 
     @cached_property
     def fans_per_vertex(self) -> np.ndarray | None:
         """(V,) fans around each vertex, or None when every used vertex has exactly one."""
+        if self.one_fan_each_by_euler:
+            return None
         count, labels = self._fans
         if count == self.referenced_vertex_count:
             return None
@@ -242,9 +327,14 @@ class Topology:
 
     def fans_per_component(self) -> np.ndarray:
         """Fans (vertices counted once per fan) in each component."""
-        count, labels = self._fans
         if self.component_count <= 1:
-            return np.array([count] * self.component_count, dtype=np.int64)
+            return np.array([self.fan_count] * self.component_count, dtype=np.int64)
+        if self.one_fan_each_by_euler:
+            # every component is a sphere: V = 2 + E - F for each
+            edges = self.per_component(self.edge_half // 3)
+            faces = np.bincount(self.component_of_triangle, minlength=self.component_count)
+            return 2 + edges - faces
+        count, labels = self._fans
         fan_component = np.empty(count, dtype=np.int64)
         fan_component[labels] = np.repeat(self.component_of_triangle, 3)
         return np.bincount(fan_component, minlength=self.component_count)
