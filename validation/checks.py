@@ -203,13 +203,14 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
         return [make("NO_UVS", "the mesh has no texture coordinates")]
     found = []
     finite = finite_rows(uvs)
-    out = np.zeros(0, dtype=np.int64)
-    if not (uvs[finite].min(initial=0) >= -UV_RANGE_TOLERANCE
-            and uvs[finite].max(initial=1) <= 1 + UV_RANGE_TOLERANCE):
+    all_finite = bool(finite.all())
+    u, v = np.ascontiguousarray(uvs.T)
+    shown = (u, v) if all_finite else (u[finite], v[finite])
+    low = np.array([x.min() if len(x) else 0.0 for x in shown])
+    high = np.array([x.max() if len(x) else 1.0 for x in shown])
+    if (low < -UV_RANGE_TOLERANCE).any() or (high > 1 + UV_RANGE_TOLERANCE).any():
         beyond = (uvs < -UV_RANGE_TOLERANCE) | (uvs > 1 + UV_RANGE_TOLERANCE)
         out = np.flatnonzero(finite & beyond.any(axis=1))
-    if len(out):
-        low, high = uvs[finite].min(axis=0), uvs[finite].max(axis=0)
         found.append(make(
             "UVS_OUT_OF_RANGE",
             f"{_plural(len(out), 'vertex', 'vertices')} with texture coordinates outside "
@@ -220,7 +221,6 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
         ))
     if a.mesh.triangle_count == 0:
         return found
-    u, v = np.ascontiguousarray(uvs.T)
     cols = a.corner_columns
     u0, v0 = np.take(u, cols[0]), np.take(v, cols[0])
     du1, dv1 = np.take(u, cols[1]) - u0, np.take(v, cols[1]) - v0
@@ -229,11 +229,11 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
     considered = ~a.degenerate
     if not a.all_finite:
         considered &= a.finite_triangles
-    if not finite.all():
+    if not all_finite:
         considered &= np.isfinite(signed)
     positive = considered & (signed > 0)
     negative = considered & (signed < 0)
-    n_pos, n_neg = int(positive.sum()), int(negative.sum())
+    n_pos, n_neg = int(np.count_nonzero(positive)), int(np.count_nonzero(negative))
     mirrored = n_neg > n_pos
     minority = np.flatnonzero(positive if mirrored else negative)
     if mirrored:

@@ -11,6 +11,7 @@ import numpy as np
 
 from meshgen import __version__
 from meshgen.mesh import Mesh
+from validation._memory import reuse_freed_memory
 from validation.analysis import MeshAnalysis
 from validation.checks import Options, run_checks
 from validation.findings import Finding, Severity
@@ -251,12 +252,14 @@ def validate_mesh(
 ) -> MeshReport:
     """The section of a report for one mesh."""
     options = _options(expect, thresholds)
-    analysis = MeshAnalysis(mesh, tolerance)
-    findings = run_checks(analysis, options)
+    with reuse_freed_memory():
+        analysis = MeshAnalysis(mesh, tolerance)
+        findings = run_checks(analysis, options)
+        stats = statistics(analysis)
     return MeshReport(
         name=name or mesh.name or "mesh",
         findings=findings,
-        statistics=statistics(analysis),
+        statistics=stats,
         expect=expect,
         source=source,
         image=image,
@@ -285,11 +288,12 @@ def validate_meshes(
     if not len(expects) == len(sources) == len(images) == len(items):
         raise ValueError("expect, sources and images must have one entry per mesh")
     sections = []
-    for i, (name, mesh) in enumerate(items):
-        if progress is not None:
-            progress(i, len(items), name)
-        sections.append(validate_mesh(
-            mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
-            image=images[i], **thresholds,
-        ))
+    with reuse_freed_memory():
+        for i, (name, mesh) in enumerate(items):
+            if progress is not None:
+                progress(i, len(items), name)
+            sections.append(validate_mesh(
+                mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
+                image=images[i], **thresholds,
+            ))
     return Report(sections)

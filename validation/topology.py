@@ -108,7 +108,7 @@ class Topology:
         # one more bit, below the edge key: the direction, so that a sorted edge's
         # half-edges tell their directions without a gather
         key <<= 1
-        key |= backwards
+        np.add(key, backwards, out=key)
         index_bits = max(count - 1, 1).bit_length()
         key_bits = max(self.vertex_count * span - 1, 1).bit_length() + 1
         if index_bits + key_bits <= PACKED_BITS:
@@ -121,7 +121,8 @@ class Topology:
             order = np.argsort(key, kind="stable")
             key = np.take(key, order)
         #: (H,) in `order`: whether each half-edge runs from its higher vertex to the lower
-        self._backwards_sorted = (key & 1).astype(bool)
+        self._backwards_sorted = np.empty(count, dtype=bool)
+        np.bitwise_and(key, 1, out=self._backwards_sorted, casting="unsafe")
         key >>= 1
         new_edge = np.empty(count, dtype=bool)
         if count:
@@ -206,22 +207,25 @@ class Topology:
     def duplicate_candidates(self) -> np.ndarray:
         """Triangles that may repeat another's corners: sorted, unique triangle numbers.
 
-        Two triangles with the same corners share all three edges. On a two-triangle edge
-        the triangles then have the same third corner, which shows as equal corner sums;
-        on an edge of three or more every triangle is a candidate.
+        Two triangles with the same corners share all three edges. If one of those edges
+        has three or more triangles, all of that edge's triangles are candidates;
+        otherwise each of the two only touches the other, and they make a component of
+        their own: the triangles of two-triangle components are candidates too.
         """
-        first, second = self.interior_pairs
-        tri = self.triangles
-        corner_sum = tri[:, 0] + tri[:, 1] + tri[:, 2]
-        t1, t2 = first // 3, second // 3
-        same = np.take(corner_sum, t1) == np.take(corner_sum, t2)
-        parts = [t1[same], t2[same]]
+        parts = []
         many = np.flatnonzero(self.edge_count >= 3)
         if len(many):
             lengths = self.edge_count[many]
             offsets = np.repeat(self.edge_start[many], lengths)
             within = np.arange(lengths.sum()) - np.repeat(np.cumsum(lengths) - lengths, lengths)
             parts.append(self.order[offsets + within] // 3)
+        labels = self.component_of_triangle
+        sizes = np.bincount(labels, minlength=self.component_count)
+        pairs = np.flatnonzero(sizes == 2)
+        if len(pairs):
+            parts.append(np.flatnonzero(np.isin(labels, pairs)))
+        if not parts:
+            return np.zeros(0, dtype=np.int64)
         return np.unique(np.concatenate(parts))
 
     # -- components ----------------------------------------------------------------------

@@ -149,3 +149,13 @@ def test_findings_are_ordered_by_severity():
     severities = [f.severity for f in section.findings]
     assert severities == sorted(severities)
     assert severities[0] == Severity.ERROR
+
+
+def test_memory_reuse_is_reentrant_and_can_be_switched_off(monkeypatch):
+    from validation import _memory
+
+    with _memory.reuse_freed_memory(), _memory.reuse_freed_memory():
+        inner = validate(sphere(1.0, 8, 4))
+    assert _memory._depth == 0
+    monkeypatch.setattr(_memory, "ENABLED", False)
+    assert validate(sphere(1.0, 8, 4)).to_dict()["issues"] == inner.to_dict()["issues"]
