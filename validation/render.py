@@ -132,18 +132,21 @@ table { border-collapse: collapse; width: 100%; background: #fff; }
 th, td { text-align: left; padding: 7px 10px; border-bottom: 1px solid var(--line);
          vertical-align: top; }
 th { font-size: 12px; text-transform: uppercase; letter-spacing: .04em; color: var(--muted); }
-td.num { text-align: right; font-variant-numeric: tabular-nums; }
+td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; }
 section.mesh { background: #fff; border: 1px solid var(--line); border-radius: 12px;
                margin: 24px 0; overflow: hidden; }
 section.mesh > h2 { margin: 0; padding: 14px 20px; font-size: 18px;
-                    border-bottom: 1px solid var(--line); display: flex; gap: 12px;
-                    align-items: center; }
+                    border-bottom: 1px solid var(--line); }
+section.mesh > p.facts { margin: 0; padding: 8px 20px; color: var(--muted);
+                         border-bottom: 1px solid var(--line); }
 .badge { font-size: 12px; font-weight: 600; border-radius: 99px; padding: 2px 10px;
-         color: #fff; }
+         color: #fff; margin: 0 8px; vertical-align: middle; }
 .badge.errors { background: var(--err); } .badge.warnings { background: var(--warn); }
 .badge.clean { background: var(--ok); }
-.body { display: grid; grid-template-columns: minmax(240px, 340px) 1fr; gap: 0; }
+.body { display: flex; flex-wrap: wrap; }
 .body > div { padding: 16px 20px; }
+.body > .numbers { flex: 1 1 280px; max-width: 380px; }
+.body > .pictures { flex: 2 1 360px; }
 .stats td:first-child { color: var(--muted); }
 .pictures img { max-width: 100%; border-radius: 8px; border: 1px solid var(--line); }
 .pictures .none { color: var(--muted); font-style: italic; }
@@ -154,7 +157,6 @@ code { font: 13px ui-monospace, SFMono-Regular, Menlo, monospace; }
 .sample { color: var(--muted); font: 12px ui-monospace, monospace; word-break: break-all; }
 .source { color: var(--muted); font-weight: 400; font-size: 13px; }
 p.clean { color: var(--ok); font-weight: 600; padding: 0 20px 16px; margin: 0; }
-@media (max-width: 760px) { .body { grid-template-columns: 1fr; } }
 """
 
 
@@ -169,6 +171,22 @@ def _image(mesh: MeshReport) -> str:
     return f'<img alt="preview of {_e(mesh.name)}" src="data:image/png;base64,{data}">'
 
 
+def _facts(mesh: MeshReport) -> str:
+    """One line: what kind of surface this is."""
+    s = mesh.statistics
+    parts = [f"expected {mesh.expect}", f"{s['triangles']:,} triangles"]
+    if s.get("components") is not None and s["triangles"]:
+        holes = s.get("holes") or 0
+        parts.append("closed" if s.get("closed")
+                     else f"open ({holes:,} hole{'s' if holes != 1 else ''})")
+        parts.append(f"{s['components']:,} component{'s' if s['components'] != 1 else ''}")
+        if s.get("genus") is not None:
+            parts.append(f"genus {s['genus']}")
+        if s.get("volume") is not None:
+            parts.append(f"volume {s['volume']:.6g}")
+    return " · ".join(parts)
+
+
 def _mesh_section(index: int, mesh: MeshReport) -> str:
     status = _status(mesh)
     stats = "".join(
@@ -178,11 +196,8 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
     source = f' <span class="source">{_e(mesh.source)}</span>' if mesh.source else ""
     parts = [
         f'<section class="mesh" id="mesh-{index}">',
-        f'<h2>{_e(mesh.name)} <span class="badge {status}">{status}</span>{source}</h2>',
-        '<div class="body">',
-        f'<div><table class="stats"><tbody>{stats}</tbody></table></div>',
-        f'<div class="pictures">{_image(mesh)}</div>',
-        "</div>",
+        f'<h2>{_e(mesh.name)}<span class="badge {status}">{status}</span>{source}</h2>',
+        f'<p class="facts">{_e(_facts(mesh))}</p>',
     ]
     if mesh.findings:
         rows = "".join(
@@ -192,12 +207,18 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
             for f in mesh.findings
         )
         parts.append(
-            "<table><thead><tr><th>severity</th><th>code</th><th>count</th>"
+            "<table><thead><tr><th>severity</th><th>code</th><th class=num>count</th>"
             f"<th>message and first elements</th></tr></thead><tbody>{rows}</tbody></table>"
         )
     else:
         parts.append('<p class="clean">No findings: the mesh is clean.</p>')
-    parts.append("</section>")
+    parts += [
+        '<div class="body">',
+        f'<div class="numbers"><table class="stats"><tbody>{stats}</tbody></table></div>',
+        f'<div class="pictures">{_image(mesh)}</div>',
+        "</div>",
+        "</section>",
+    ]
     return "\n".join(parts)
 
 
@@ -236,8 +257,9 @@ def html_page(report: Report) -> str:
 {_e(report.validated_at)} · meshgen</p></header>
 <main>
 <div class="cards">{card_html}</div>
-<table><thead><tr><th>mesh</th><th>expected</th><th>triangles</th><th>errors</th>
-<th>warnings</th><th>notes</th></tr></thead><tbody>{overview}</tbody></table>
+<table><thead><tr><th>mesh</th><th>expected</th><th class=num>triangles</th>
+<th class=num>errors</th><th class=num>warnings</th><th class=num>notes</th></tr></thead>
+<tbody>{overview}</tbody></table>
 {sections}
 </main>
 </body>

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
+import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -15,6 +16,9 @@ from validation._memory import reuse_freed_memory
 from validation.analysis import MeshAnalysis
 from validation.checks import Options, run_checks
 from validation.findings import Finding, Severity
+
+_VALUE = r"(?:-?[0-9][0-9.eE+-]*|null|true|false)"
+_FLAT_LIST = re.compile(rf"\[\s*({_VALUE}(?:,\s*{_VALUE})*)\s*\]")
 
 #: how many components the statistics list one by one
 COMPONENT_LIMIT = 100
@@ -144,8 +148,13 @@ class Report:
         }
 
     def to_json(self, indent: int | None = 2) -> str:
-        """The glTF-Validator-shaped report as JSON text."""
-        return json.dumps(self.to_dict(), indent=indent, allow_nan=False) + "\n"
+        """The glTF-Validator-shaped report as JSON text (short number lists on one line)."""
+        text = json.dumps(self.to_dict(), indent=indent, allow_nan=False)
+        if indent is not None:
+            # a pretty-printed list of plain values spans lines; a JSON string never does
+            text = _FLAT_LIST.sub(lambda m: "[" + " ".join(m.group(1).split()) + "]"
+                                  if "\n" in m.group(0) else m.group(0), text)
+        return text + "\n"
 
     def to_markdown(self) -> str:
         """The report as Markdown for people (a summary table, then a section per mesh)."""

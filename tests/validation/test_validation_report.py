@@ -159,3 +159,9 @@ def test_memory_reuse_is_reentrant_and_can_be_switched_off(monkeypatch):
     assert _memory._depth == 0
     monkeypatch.setattr(_memory, "ENABLED", False)
     assert validate(sphere(1.0, 8, 4)).to_dict()["issues"] == inner.to_dict()["issues"]
+
+
+def test_json_text_is_the_dict_exactly():
+    report = validate_meshes([(c.name, c.mesh) for c in corpus.all_cases()])
+    assert json.loads(report.to_json()) == json.loads(json.dumps(report.to_dict()))
+    assert json.loads(report.to_json(indent=None)) == json.loads(report.to_json())
