@@ -224,7 +224,8 @@ class MeshAnalysis:
 
         "oriented" marks the components whose signed volume means something: closed, every
         edge on two triangles, wound consistently (a vertex where fans touch does not
-        matter for the volume).
+        matter for the volume), and not flat: volume over area, the shell's mean
+        thickness, above the weld tolerance.
         """
         topo = self.topology
         count = topo.component_count
@@ -251,10 +252,18 @@ class MeshAnalysis:
         kept = self.topology_triangles
         if len(kept) != self.mesh.triangle_count:
             terms = np.take(terms, kept)
+        areas = self.double_areas
+        if not self.all_finite:
+            areas = np.where(self.finite_triangles, areas, 0)
+        if len(kept) != self.mesh.triangle_count:
+            areas = np.take(areas, kept)
         if single:
             volume = np.array([terms.sum(dtype=np.float64) / 6])
+            area = np.array([areas.sum(dtype=np.float64) / 2])
         else:
-            volume = np.bincount(topo.component_of_triangle, weights=terms, minlength=count) / 6
+            labels = topo.component_of_triangle
+            volume = np.bincount(labels, weights=terms, minlength=count) / 6
+            area = np.bincount(labels, weights=areas, minlength=count) / 2
         edges = np.array([topo.edge_total]) if single else topo.per_component(topo.edge_half // 3)
         if topo.one_fan_each_by_euler:
             euler = np.full(count, 2)  # proved so: see Topology.one_fan_each_by_euler
@@ -268,9 +277,10 @@ class MeshAnalysis:
         return {
             "triangles": faces, "closed": ~open_, "manifold": ~nm_edges & ~nm_vertices,
             "manifold_edges": ~nm_edges,
-            "consistent": ~inconsistent, "volume": volume, "euler": euler,
+            "consistent": ~inconsistent, "volume": volume, "area": area, "euler": euler,
             "holes": loops, "genus": genus,
-            "oriented": ~open_ & ~nm_edges & ~inconsistent,
+            "oriented": ~open_ & ~nm_edges & ~inconsistent
+            & (np.abs(volume) > self.tolerance * area),
         }
 
 

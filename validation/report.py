@@ -198,7 +198,7 @@ def statistics(analysis: MeshAnalysis) -> dict:
         return stats
     topo = analysis.topology
     table = analysis.components
-    closed = bool(table["closed"].all())
+    closed = bool(topo.face_count and table["closed"].all())
     judged = table["oriented"]
     stats.update(
         edges=topo.edge_total,
