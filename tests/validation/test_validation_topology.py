@@ -186,3 +186,24 @@ def test_normal_angle_thresholds_are_options():
         validate(mesh, normal_warning_angle=100.0)
     with pytest.raises(ValueError):
         validate(mesh, "maybe")
+
+
+def test_flattened_box_is_degenerate_but_not_inward():
+    # squashed to y = 0, the side faces collapse and top and bottom close a flat pillow:
+    # its signed volume is rounding noise, so orientation is not judged
+    from meshgen.shapes import box
+
+    cube = box(1.0)
+    pos = cube.positions.copy()
+    pos[:, 1] = 0
+    section, codes = above_info(Mesh(pos, cube.triangles))
+    assert codes == {"DEGENERATE_TRIANGLES": 8}  # four side faces of two triangles
+    assert section.statistics["volume"] is None
+
+
+def test_only_collapsed_triangles():
+    section, codes = above_info(Mesh([[0, 0, 0], [0, 0, 0], [1, 0, 0]], [[0, 1, 2]]))
+    assert codes == {"DEGENERATE_TRIANGLES": 1}
+    stats = section.statistics
+    assert (stats["closed"], stats["components"], stats["edges"]) == (False, 0, 0)
+    json.dumps(stats, allow_nan=False)
