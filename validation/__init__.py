@@ -3,6 +3,7 @@
 from validation.checks import CHECKS, Options
 from validation.findings import CODES, Finding, Severity
 from validation.report import MeshReport, Report, validate, validate_mesh, validate_meshes
+from validation.scene import validate_scene
 
 __all__ = [
     "CHECKS",
@@ -15,4 +16,5 @@ __all__ = [
     "validate",
     "validate_mesh",
     "validate_meshes",
+    "validate_scene",
 ]

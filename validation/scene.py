@@ -1,0 +1,62 @@
+"""`validate_scene`: every distinct mesh of a scene checked into one report, a section each."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from validation.report import Progress, Report, validate_meshes
+
+#: course generator calls whose surfaces are open (boundary edges expected)
+OPEN_GENERATORS = {"plane", "patch", "bezier"}
+
+
+def expectation(model: Any) -> str:
+    """"open" for a model made by an open primitive (plane, Bezier patches), else "closed"."""
+    call = getattr(model, "generator", None) or ()
+    if call and (call[0].lower() in OPEN_GENERATORS
+                 or any("open" in str(token).lower() for token in call[1:])):
+        return "open"
+    return "closed"
+
+
+def validate_scene(
+    scene: Any,
+    expect: str | Mapping[str, str] | Callable[[Any], str] | None = None,
+    *,
+    images: Mapping[str, bytes] | None = None,
+    tolerance: float | None = None,
+    progress: Progress | None = None,
+    **thresholds: float,
+) -> Report:
+    """Check each distinct loaded mesh of `scene` (a scenes.Scene); models share sections.
+
+    A section is named by the model's file as the scene writes it. expect: one
+    expectation for all, a {file: expectation} mapping, or a function of the Model;
+    by default `expectation(model)`. images: {file: PNG bytes} for the HTML page.
+    Models whose mesh was not loaded are left out.
+    """
+    chosen: dict[int, Any] = {}
+    for _, model in scene.models():
+        if model.mesh is not None and id(model.mesh) not in chosen:
+            chosen[id(model.mesh)] = model
+    models = list(chosen.values())
+
+    def expected(model: Any) -> str:
+        if expect is None:
+            return expectation(model)
+        if isinstance(expect, str):
+            return expect
+        if isinstance(expect, Mapping):
+            return expect.get(model.file, expectation(model))
+        return expect(model)
+
+    return validate_meshes(
+        [(model.file, model.mesh) for model in models],
+        [expected(model) for model in models],
+        sources=[str(model.path) if model.path else model.file for model in models],
+        images=[(images or {}).get(model.file) for model in models],
+        tolerance=tolerance,
+        progress=progress,
+        **thresholds,
+    )
