@@ -20,6 +20,15 @@ def expectation(model: Any) -> str:
     return "closed"
 
 
+def scene_models(scene: Any) -> list[Any]:
+    """The models of `scene` with a loaded mesh, the first of each distinct mesh."""
+    chosen: dict[int, Any] = {}
+    for _, model in scene.models():
+        if model.mesh is not None and id(model.mesh) not in chosen:
+            chosen[id(model.mesh)] = model
+    return list(chosen.values())
+
+
 def validate_scene(
     scene: Any,
     expect: str | Mapping[str, str] | Callable[[Any], str] | None = None,
@@ -36,11 +45,7 @@ def validate_scene(
     by default `expectation(model)`. images: {file: PNG bytes} for the HTML page.
     Models whose mesh was not loaded are left out.
     """
-    chosen: dict[int, Any] = {}
-    for _, model in scene.models():
-        if model.mesh is not None and id(model.mesh) not in chosen:
-            chosen[id(model.mesh)] = model
-    models = list(chosen.values())
+    models = scene_models(scene)
 
     def expected(model: Any) -> str:
         if expect is None:

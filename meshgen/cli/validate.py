@@ -10,6 +10,7 @@ from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import atomic_output
 
 FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
+SCENE_SUFFIXES = (".xml",)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -21,14 +22,22 @@ def register(sub: argparse._SubParsersAction) -> None:
         "one report with a section per file. Exit status: 0 clean, 1 errors (or warnings "
         "with --strict), 2 usage errors.",
     )
-    p.add_argument("files", nargs="+", metavar="FILE", help="mesh files (any readable format)")
+    p.add_argument("files", nargs="+", metavar="FILE",
+                   help="mesh files (any readable format), or scene .xml files: each of a "
+                   "scene's distinct meshes gets a section")
     p.add_argument("--format", choices=sorted(FORMATS), default=None,
                    help="report format (default: from the -o suffix, else md)")
     p.add_argument("-o", "--output", metavar="REPORT",
                    help="write the report here instead of to standard output")
     p.add_argument("--strict", action="store_true", help="fail on warnings too")
-    p.add_argument("--expect", choices=["closed", "open"], default="closed",
-                   help="closed: boundary edges are errors (default); open: they are notes")
+    p.add_argument("--expect", choices=["closed", "open"], default=None,
+                   help="closed: boundary edges are errors (the default for mesh files); "
+                   "open: they are notes. A scene's planes and Bezier patches are "
+                   "expected open unless this is given")
+    p.add_argument("--generate-missing", action="store_true",
+                   help="make a scene's missing .3d models from their generator comments")
+    p.add_argument("--allow-outside", action="store_true",
+                   help="let a scene reference model files outside its folder")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
                    help="weld distance (default: 1e-6 of each mesh's bounding-box diagonal)")
     p.set_defaults(func=run)
@@ -53,17 +62,32 @@ def run(args: argparse.Namespace) -> int:
     if args.tolerance is not None and not args.tolerance > 0:
         raise ParameterError(f"--tolerance must be > 0, got {args.tolerance}")
     paths = [Path(name) for name in args.files]
-    meshes = []
     for path in paths:
         if not path.is_file():
             raise MeshgenError("no such file", file=path)
-        meshes.append(exporters.read_mesh(path))
-    names = [p.name for p in paths]
-    if len(set(names)) != len(names):
-        names = [str(p) for p in paths]
+    short = len({p.name for p in paths}) == len(paths)
+    names, meshes, expects, sources = [], [], [], []
+    for path in paths:
+        label = path.name if short else str(path)
+        if path.suffix.lower() in SCENE_SUFFIXES:
+            from scenes import read_scene
+            from validation.scene import expectation, scene_models
+
+            scene = read_scene(path, mesh_loader=exporters.read_mesh,
+                               allow_outside=args.allow_outside,
+                               generate_missing=args.generate_missing)
+            for model in scene_models(scene):
+                names.append(f"{label}: {model.file}")
+                meshes.append(model.mesh)
+                expects.append(args.expect or expectation(model))
+                sources.append(str(model.path) if model.path else model.file)
+        else:
+            names.append(label)
+            meshes.append(exporters.read_mesh(path))
+            expects.append(args.expect or "closed")
+            sources.append(str(path))
     report = validate_meshes(
-        list(zip(names, meshes)), args.expect, sources=[str(p) for p in paths],
-        tolerance=args.tolerance,
+        list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
     )
     fmt = _format(args)
     text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()

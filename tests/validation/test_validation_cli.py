@@ -167,3 +167,19 @@ def test_the_installed_command_runs(files):
                           capture_output=True, text=True, check=False)
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["issues"]["numErrors"] == 0
+
+
+def test_scene_files_get_a_section_per_distinct_mesh(capsys, tmp_path):
+    from scenes import demos
+
+    code, out, _ = run(["--format", "json", "--generate-missing", str(demos.path("solar_system"))],
+                       capsys)
+    report = json.loads(out)
+    names = [m["name"] for m in report["info"]["meshes"]]
+    assert all(name.startswith("solar_system.xml: ") for name in names)
+    assert "solar_system.xml: sphere.3d" in names and len(names) == len(set(names))
+    # the teapot comet is expected open; its handle touching the body is an error
+    assert code == 1
+    errors = {(report["info"]["meshes"][int(m["pointer"].split("/")[2])]["name"], m["code"])
+              for m in report["issues"]["messages"] if m["severity"] == 0}
+    assert errors == {("solar_system.xml: teapot.3d", "NON_MANIFOLD_VERTICES")}
