@@ -74,7 +74,6 @@ class MeshAnalysis:
             return 0.0
         return float(np.linalg.norm(self.bounds[1] - self.bounds[0]))
 
-    @cached_property
     def _corner_axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Three (3, M) float32 arrays: corner 0, 1, 2 of each triangle, around the centre."""
         centre = 0 if self.bounds is None else self.bounds.mean(axis=0)
@@ -87,19 +86,49 @@ class MeshAnalysis:
         )
 
     @cached_property
+    def _geometry(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Face normals, double areas, volume terms and zero-area flags in one pass.
+
+        The gathered corners are big and needed by nothing else, so they live only here.
+        """
+        a, b, c = self._corner_axes()
+        u, v = b - a, c - a
+        normals = np.stack([u[1] * v[2] - u[2] * v[1],
+                            u[2] * v[0] - u[0] * v[2],
+                            u[0] * v[1] - u[1] * v[0]])
+        del u, v
+        areas = np.sqrt((normals * normals).sum(axis=0))
+        volume = (a * normals).sum(axis=0)
+        # zero area: no edge is longer than the bounding-box diagonal, so only triangles
+        # with twice the area under tolerance * diagonal need their longest edge measured
+        tol = np.float32(self.tolerance)
+        candidates = np.flatnonzero(areas <= tol * np.float32(self.diagonal))
+        flat = np.zeros(len(areas), dtype=bool)
+        if len(candidates):
+            a, b, c = (np.take(p, candidates, axis=1) for p in (a, b, c))
+            longest = np.sqrt(np.maximum.reduce(
+                [(d * d).sum(axis=0) for d in (b - a, c - b, a - c)]
+            ))
+            flat[candidates] = np.take(areas, candidates) <= tol * longest
+        return normals, areas, volume, flat
+
+    @property
     def face_normals(self) -> np.ndarray:
         """(3, M) float32 unnormalised face normals (length twice the area; 0 if not finite)."""
-        a, b, c = self._corner_axes
-        u, v = b - a, c - a
-        return np.stack([u[1] * v[2] - u[2] * v[1],
-                         u[2] * v[0] - u[0] * v[2],
-                         u[0] * v[1] - u[1] * v[0]])
+        return self._geometry[0]
 
-    @cached_property
+    @property
     def double_areas(self) -> np.ndarray:
         """(M,) float32 twice each triangle's area."""
-        f = self.face_normals
-        return np.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
+        return self._geometry[1]
+
+    @property
+    def volume_terms(self) -> np.ndarray:
+        """(M,) float32 six times the signed volume of each triangle's tetrahedron with the centre.
+
+        Divided by 6 only after summing, so that exact terms stay exact.
+        """
+        return self._geometry[2]
 
     @cached_property
     def collapsed(self) -> np.ndarray:
@@ -109,33 +138,11 @@ class MeshAnalysis:
 
     @cached_property
     def degenerate(self) -> np.ndarray:
-        """(M,) zero-area triangles: height over the longest edge at most the weld tolerance.
-
-        No edge is longer than the bounding-box diagonal, so only triangles with twice the
-        area under tolerance * diagonal need their longest edge measured.
-        """
-        tol = np.float32(self.tolerance)
-        areas = self.double_areas
-        candidates = np.flatnonzero(areas <= tol * np.float32(self.diagonal))
-        flat = np.zeros(len(areas), dtype=bool)
-        if len(candidates):
-            a, b, c = (np.take(p, candidates, axis=1) for p in self._corner_axes)
-            longest = np.sqrt(np.maximum.reduce(
-                [(d * d).sum(axis=0) for d in (b - a, c - b, a - c)]
-            ))
-            flat[candidates] = np.take(areas, candidates) <= tol * longest
+        """(M,) zero-area triangles: height over the longest edge at most the weld tolerance."""
+        flat = self._geometry[3]
         if not self.all_finite:
-            flat &= self.finite_triangles
+            flat = flat & self.finite_triangles
         return flat | self.collapsed
-
-    @cached_property
-    def volume_terms(self) -> np.ndarray:
-        """(M,) float32 six times the signed volume of each triangle's tetrahedron with the centre.
-
-        Divided by 6 only after summing, so that exact terms stay exact.
-        """
-        a, f = self._corner_axes[0], self.face_normals
-        return a[0] * f[0] + a[1] * f[1] + a[2] * f[2]
 
     # -- welded topology -----------------------------------------------------------------
     @cached_property

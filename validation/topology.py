@@ -41,21 +41,18 @@ def rotate_corners(per_corner: np.ndarray) -> np.ndarray:
     return out.reshape(-1, 3)
 
 
-def _label_graph(
-    targets: np.ndarray, rows: int, ones: np.ndarray | None = None
-) -> tuple[int, np.ndarray]:
+def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
     """Connected components of a graph given as the same number of `targets` per row.
 
-    targets: int32 (anything else is converted); ones: float64 link weights to reuse.
+    targets: int32 (anything else is converted).
     """
     if rows == 0:
         return 0, np.zeros(0, dtype=np.int32)
     per_row = len(targets) // rows
     indptr = np.arange(0, rows * per_row + 1, per_row, dtype=np.int32)
-    if ones is None or len(ones) != len(targets):
-        ones = np.ones(len(targets))
     graph = csr_matrix(
-        (ones, targets.astype(np.int32, copy=False), indptr), shape=(rows, rows)
+        (np.ones(len(targets)), targets.astype(np.int32, copy=False), indptr),
+        shape=(rows, rows),
     )
     count, labels = connected_components(graph, directed=False)
     return int(count), labels
@@ -113,7 +110,7 @@ class Topology:
         key_bits = max(self.vertex_count * span - 1, 1).bit_length() + 1
         if index_bits + key_bits <= PACKED_BITS:
             key <<= index_bits
-            key |= self.ids
+            key |= np.arange(count, dtype=np.int64)
             key.sort(kind="stable")
             order = key & ((1 << index_bits) - 1)
             key >>= index_bits
@@ -148,21 +145,8 @@ class Topology:
         #: (H,) the next half-edge on the same edge (cyclic); a boundary half-edge's is itself
         self.partner = partner
 
-    @cached_property
-    def ids(self) -> np.ndarray:
-        """(H,) 0, 1, ..., H - 1 (read-only, shared)."""
-        ids = np.arange(self.half_edge_count, dtype=np.int64)
-        ids.flags.writeable = False
-        return ids
-
-    @cached_property
-    def _ones(self) -> np.ndarray:
-        """(H,) float64 ones: the edge weights of both graphs (each has H links)."""
-        return np.ones(self.half_edge_count)
-
-    @cached_property
     def next_of(self) -> np.ndarray:
-        """(H,) int32 the half-edge after each one in its triangle (take from it to step)."""
+        """(H,) int32: the half-edge after each one in its triangle (take from it to step)."""
         ids = np.arange(self.half_edge_count, dtype=np.int32).reshape(-1, 3)
         return rotate_corners(ids).reshape(-1)
 
@@ -182,26 +166,16 @@ class Topology:
         return self.edge_half[self.edge_count >= 3]
 
     @cached_property
-    def _pair_starts(self) -> np.ndarray:
-        return self.edge_start[self.edge_count == 2]
-
-    @cached_property
-    def interior_pairs(self) -> tuple[np.ndarray, np.ndarray]:
-        """The two half-edges of every edge used by exactly two triangles."""
-        starts = self._pair_starts
-        return np.take(self.order, starts), np.take(self.order, starts + 1)
-
-    @cached_property
-    def _same_direction(self) -> np.ndarray:
-        """For each two-triangle edge: whether both half-edges run the same way."""
-        starts = self._pair_starts
-        way = self._backwards_sorted
-        return np.take(way, starts) == np.take(way, starts + 1)
-
-    @cached_property
     def inconsistent_halves(self) -> np.ndarray:
-        """One half-edge of each two-triangle edge whose triangles run through it the same way."""
-        return self.interior_pairs[0][self._same_direction]
+        """One half-edge of each two-triangle edge whose triangles run through it the same way.
+
+        The direction bit sorts below the edge key, so the two half-edges of an edge sit
+        side by side in `order` and their bits compare without a gather.
+        """
+        starts = self.edge_start[self.edge_count == 2]
+        way = self._backwards_sorted
+        same = np.take(way, starts) == np.take(way, starts + 1)
+        return np.take(self.order, starts[same])
 
     # -- duplicates ----------------------------------------------------------------------
     def duplicate_candidates(self) -> np.ndarray:
@@ -234,7 +208,7 @@ class Topology:
         # triangle t links to the triangles of its three half-edges' partners
         neighbour = np.empty(self.half_edge_count, dtype=np.int32)
         np.floor_divide(self.partner, 3, out=neighbour, casting="unsafe")
-        return _label_graph(neighbour, self.face_count, self._ones)
+        return _label_graph(neighbour, self.face_count)
 
     @property
     def component_count(self) -> int:
@@ -255,7 +229,7 @@ class Topology:
     @cached_property
     def _fans(self) -> tuple[int, np.ndarray]:
         """Label the corners: two corners of one vertex are linked across a shared edge."""
-        src, partner, next_of = self.src, self.partner, self.next_of
+        src, partner, next_of = self.src, self.partner, self.next_of()
         if len(self.non_manifold_halves) == 0 and len(self.inconsistent_halves) == 0:
             # consistently wound and manifold: across its outgoing edge v -> w a corner on
             # v meets the partner w -> v, whose next corner is on v again. These links form
@@ -264,14 +238,17 @@ class Topology:
             out_link = np.take(next_of, partner)
             boundary = self.boundary_halves
             out_link[boundary] = boundary
-            return _label_graph(out_link, self.half_edge_count, self._ones)
+            del next_of
+            return _label_graph(out_link, self.half_edge_count)
 
         def corner_on_vertex(h: np.ndarray) -> np.ndarray:
             # the corner of half-edge h's triangle that sits on the vertex of each corner
             return np.where(np.take(src, h) == src, h, np.take(next_of, h))
 
         out_link = corner_on_vertex(partner)
-        in_link = corner_on_vertex(np.take(partner, prev_half(self.ids)))
+        in_link = corner_on_vertex(
+            np.take(partner, prev_half(np.arange(self.half_edge_count, dtype=np.int64)))
+        )
         links = np.stack([out_link, in_link], axis=1).reshape(-1)
         return _label_graph(links, self.half_edge_count)
 
