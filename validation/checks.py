@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from meshgen.errors import ParameterError
 from validation.analysis import MeshAnalysis, finite_rows
 from validation.findings import Finding, Severity, make
 
@@ -35,9 +36,9 @@ class Options:
 
     def __post_init__(self) -> None:
         if self.expect not in ("closed", "open"):
-            raise ValueError(f"expect must be 'closed' or 'open', got {self.expect!r}")
+            raise ParameterError(f"expect must be 'closed' or 'open', got {self.expect!r}")
         if not 0 < self.normal_warning_angle <= self.normal_error_angle <= 180:
-            raise ValueError(
+            raise ParameterError(
                 "normal angles must satisfy 0 < warning <= error <= 180, got "
                 f"{self.normal_warning_angle} and {self.normal_error_angle}"
             )

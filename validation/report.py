@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from meshgen import __version__
+from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 from validation._memory import reuse_freed_memory
 from validation.analysis import MeshAnalysis
@@ -295,7 +296,7 @@ def validate_meshes(
     sources = list(sources) if sources is not None else [None] * len(items)
     images = list(images) if images is not None else [None] * len(items)
     if not len(expects) == len(sources) == len(images) == len(items):
-        raise ValueError("expect, sources and images must have one entry per mesh")
+        raise ParameterError("expect, sources and images must have one entry per mesh")
     sections = []
     with reuse_freed_memory():
         for i, (name, mesh) in enumerate(items):

@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 from meshgen.shapes import sphere
 from validation import Severity, topology, validate
@@ -182,9 +183,9 @@ def test_normal_angle_thresholds_are_options():
     assert set(codes) == {"NORMALS_DEVIATE"}
     _, codes = above_info(mesh, normal_warning_angle=45.0, normal_error_angle=60.0)
     assert set(codes) == {"NORMALS_DISAGREE"}
-    with pytest.raises(ValueError):
+    with pytest.raises(ParameterError):
         validate(mesh, normal_warning_angle=100.0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ParameterError):
         validate(mesh, "maybe")
 
 
