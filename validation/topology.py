@@ -22,11 +22,6 @@ def corner_of(h: np.ndarray) -> np.ndarray:
     return h - 3 * (h // 3)
 
 
-def next_half(h: np.ndarray) -> np.ndarray:
-    """The half-edge after h in its triangle (corner k + 1 mod 3)."""
-    return h + 1 - 3 * (corner_of(h) == 2)
-
-
 def prev_half(h: np.ndarray) -> np.ndarray:
     """The half-edge before h in its triangle (corner k - 1 mod 3)."""
     return h - 1 + 3 * (corner_of(h) == 0)
