@@ -4,16 +4,22 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
+import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from meshgen import __version__
+from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
+from validation._memory import reuse_freed_memory
 from validation.analysis import MeshAnalysis
 from validation.checks import Options, run_checks
 from validation.findings import Finding, Severity
+
+_VALUE = r"(?:-?[0-9][0-9.eE+-]*|null|true|false)"
+_FLAT_LIST = re.compile(rf"\[\s*({_VALUE}(?:,\s*{_VALUE})*)\s*\]")
 
 #: how many components the statistics list one by one
 COMPONENT_LIMIT = 100
@@ -143,8 +149,13 @@ class Report:
         }
 
     def to_json(self, indent: int | None = 2) -> str:
-        """The glTF-Validator-shaped report as JSON text."""
-        return json.dumps(self.to_dict(), indent=indent, allow_nan=False) + "\n"
+        """The glTF-Validator-shaped report as JSON text (short number lists on one line)."""
+        text = json.dumps(self.to_dict(), indent=indent, allow_nan=False)
+        if indent is not None:
+            # a pretty-printed list of plain values spans lines; a JSON string never does
+            text = _FLAT_LIST.sub(lambda m: "[" + " ".join(m.group(1).split()) + "]"
+                                  if "\n" in m.group(0) else m.group(0), text)
+        return text + "\n"
 
     def to_markdown(self) -> str:
         """The report as Markdown for people (a summary table, then a section per mesh)."""
@@ -174,14 +185,13 @@ def statistics(analysis: MeshAnalysis) -> dict:
         "has_normals": mesh.normals is not None,
         "has_uvs": mesh.uvs is not None,
     }
-    finite = analysis.finite_positions
-    if finite.any():
-        pos = mesh.positions[finite]
-        stats["bounds"] = {"min": pos.min(axis=0).tolist(), "max": pos.max(axis=0).tolist()}
-    else:
-        stats["bounds"] = None
-    ok = analysis.finite_triangles
-    stats["area"] = float(analysis.double_areas[ok].sum(dtype=np.float64) / 2)
+    bounds = analysis.bounds
+    stats["bounds"] = None if bounds is None else {"min": bounds[0].tolist(),
+                                                   "max": bounds[1].tolist()}
+    areas = analysis.double_areas
+    if not analysis.all_finite:
+        areas = areas[analysis.finite_triangles]
+    stats["area"] = float(areas.sum(dtype=np.float64) / 2)
     if mesh.triangle_count == 0:
         stats.update(edges=0, boundary_edges=0, non_manifold_edges=0, holes=0, components=0,
                      closed=False, volume=None, euler_characteristic=None, genus=None,
@@ -189,7 +199,7 @@ def statistics(analysis: MeshAnalysis) -> dict:
         return stats
     topo = analysis.topology
     table = analysis.components
-    closed = bool(table["closed"].all())
+    closed = bool(topo.face_count and table["closed"].all())
     judged = table["oriented"]
     stats.update(
         edges=topo.edge_total,
@@ -252,12 +262,14 @@ def validate_mesh(
 ) -> MeshReport:
     """The section of a report for one mesh."""
     options = _options(expect, thresholds)
-    analysis = MeshAnalysis(mesh, tolerance)
-    findings = run_checks(analysis, options)
+    with reuse_freed_memory():
+        analysis = MeshAnalysis(mesh, tolerance)
+        findings = run_checks(analysis, options)
+        stats = statistics(analysis)
     return MeshReport(
         name=name or mesh.name or "mesh",
         findings=findings,
-        statistics=statistics(analysis),
+        statistics=stats,
         expect=expect,
         source=source,
         image=image,
@@ -284,13 +296,14 @@ def validate_meshes(
     sources = list(sources) if sources is not None else [None] * len(items)
     images = list(images) if images is not None else [None] * len(items)
     if not len(expects) == len(sources) == len(images) == len(items):
-        raise ValueError("expect, sources and images must have one entry per mesh")
+        raise ParameterError("expect, sources and images must have one entry per mesh")
     sections = []
-    for i, (name, mesh) in enumerate(items):
-        if progress is not None:
-            progress(i, len(items), name)
-        sections.append(validate_mesh(
-            mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
-            image=images[i], **thresholds,
-        ))
+    with reuse_freed_memory():
+        for i, (name, mesh) in enumerate(items):
+            if progress is not None:
+                progress(i, len(items), name)
+            sections.append(validate_mesh(
+                mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
+                image=images[i], **thresholds,
+            ))
     return Report(sections)

@@ -22,24 +22,32 @@ def corner_of(h: np.ndarray) -> np.ndarray:
     return h - 3 * (h // 3)
 
 
-def next_half(h: np.ndarray) -> np.ndarray:
-    """The half-edge after h in its triangle (corner k + 1 mod 3)."""
-    return h + 1 - 3 * (corner_of(h) == 2)
-
-
 def prev_half(h: np.ndarray) -> np.ndarray:
     """The half-edge before h in its triangle (corner k - 1 mod 3)."""
     return h - 1 + 3 * (corner_of(h) == 0)
 
 
+def rotate_corners(per_corner: np.ndarray) -> np.ndarray:
+    """(F, 3) -> (F, 3): each triangle's value at the next corner (k + 1 mod 3)."""
+    flat = np.ascontiguousarray(per_corner).reshape(-1)
+    out = np.empty_like(flat)
+    out[:-1] = flat[1:]
+    out[2::3] = flat[0::3]
+    return out.reshape(-1, 3)
+
+
 def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
-    """Connected components of a graph given as the same number of `targets` per row."""
+    """Connected components of a graph given as the same number of `targets` per row.
+
+    targets: int32 (anything else is converted).
+    """
     if rows == 0:
         return 0, np.zeros(0, dtype=np.int32)
     per_row = len(targets) // rows
     indptr = np.arange(0, rows * per_row + 1, per_row, dtype=np.int32)
     graph = csr_matrix(
-        (np.ones(len(targets)), targets.astype(np.int32), indptr), shape=(rows, rows)
+        (np.ones(len(targets)), targets.astype(np.int32, copy=False), indptr),
+        shape=(rows, rows),
     )
     count, labels = connected_components(graph, directed=False)
     return int(count), labels
@@ -53,7 +61,10 @@ class Topology:
     use and kept.
     """
 
-    def __init__(self, triangles: np.ndarray, vertex_count: int) -> None:
+    def __init__(
+        self, triangles: np.ndarray, vertex_count: int, referenced: int | None = None
+    ) -> None:
+        """`referenced`: the number of vertices the triangles use, when the caller knows it."""
         self.triangles = np.asarray(triangles).astype(np.int64).reshape(-1, 3)
         self.vertex_count = int(vertex_count)
         self.face_count = len(self.triangles)
@@ -61,7 +72,9 @@ class Topology:
         #: (H,) the vertex each half-edge starts from (= the vertex of corner h)
         self.src = self.triangles.reshape(-1)
         #: (H,) the vertex each half-edge ends at
-        self.dst = np.roll(self.triangles, -1, axis=1).reshape(-1)
+        self.dst = rotate_corners(self.triangles).reshape(-1)
+        if referenced is not None:
+            self.referenced_vertex_count = int(referenced)
         self._sort_half_edges()
 
     # -- the edge table ------------------------------------------------------------------
@@ -74,15 +87,22 @@ class Topology:
         (timsort profits from the runs a generated mesh's keys have, and no gather by
         an argsort is needed); otherwise the keys are arg-sorted.
         """
+        # (fresh big arrays cost page faults: the steps below work in place where they can)
         src, dst, count = self.src, self.dst, self.half_edge_count
         key = np.minimum(src, dst)
-        gap = np.abs(src - dst)
+        gap = np.subtract(src, dst)
+        backwards = gap > 0  # the half-edge runs from the higher vertex to the lower
+        np.abs(gap, out=gap)
         span = int(gap.max()) + 1 if count else 1
         key *= span
         key += gap
         del gap
+        # one more bit, below the edge key: the direction, so that a sorted edge's
+        # half-edges tell their directions without a gather
+        key <<= 1
+        np.add(key, backwards, out=key)
         index_bits = max(count - 1, 1).bit_length()
-        key_bits = max(self.vertex_count * span - 1, 1).bit_length()
+        key_bits = max(self.vertex_count * span - 1, 1).bit_length() + 1
         if index_bits + key_bits <= PACKED_BITS:
             key <<= index_bits
             key |= np.arange(count, dtype=np.int64)
@@ -92,6 +112,10 @@ class Topology:
         else:
             order = np.argsort(key, kind="stable")
             key = np.take(key, order)
+        #: (H,) in `order`: whether each half-edge runs from its higher vertex to the lower
+        self._backwards_sorted = np.empty(count, dtype=bool)
+        np.bitwise_and(key, 1, out=self._backwards_sorted, casting="unsafe")
+        key >>= 1
         new_edge = np.empty(count, dtype=bool)
         if count:
             new_edge[0] = True
@@ -106,14 +130,20 @@ class Topology:
         self.edge_count = np.diff(np.append(starts, count))
         #: (E,) one half-edge of each edge
         self.edge_half = np.take(order, starts)
-        # partner: the next half-edge of the same edge, cyclically (itself on a boundary)
-        following = np.arange(1, count + 1, dtype=np.int64)
-        if count:
-            following[np.append(starts[1:], count) - 1] = starts
+        # partner: the next half-edge of the same edge, cyclically (itself on a boundary):
+        # each one's follower in `order`, except that the last of a group wraps to the first
         partner = np.empty(count, dtype=np.int64)
-        partner[order] = np.take(order, following)
+        if count:
+            partner[order[:-1]] = order[1:]
+            last = np.append(starts[1:], count) - 1
+            partner[np.take(order, last)] = self.edge_half
         #: (H,) the next half-edge on the same edge (cyclic); a boundary half-edge's is itself
         self.partner = partner
+
+    def next_of(self) -> np.ndarray:
+        """(H,) int32: the half-edge after each one in its triangle (take from it to step)."""
+        ids = np.arange(self.half_edge_count, dtype=np.int32).reshape(-1, 3)
+        return rotate_corners(ids).reshape(-1)
 
     @property
     def edge_total(self) -> int:
@@ -131,46 +161,49 @@ class Topology:
         return self.edge_half[self.edge_count >= 3]
 
     @cached_property
-    def interior_pairs(self) -> tuple[np.ndarray, np.ndarray]:
-        """The two half-edges of every edge used by exactly two triangles."""
-        starts = self.edge_start[self.edge_count == 2]
-        return np.take(self.order, starts), np.take(self.order, starts + 1)
-
-    @cached_property
-    def _same_direction(self) -> np.ndarray:
-        first, second = self.interior_pairs
-        return np.take(self.src, first) == np.take(self.src, second)
-
-    @cached_property
     def inconsistent_halves(self) -> np.ndarray:
-        """One half-edge of each two-triangle edge whose triangles run through it the same way."""
-        return self.interior_pairs[0][self._same_direction]
+        """One half-edge of each two-triangle edge whose triangles run through it the same way.
+
+        The direction bit sorts below the edge key, so the two half-edges of an edge sit
+        side by side in `order` and their bits compare without a gather.
+        """
+        starts = self.edge_start[self.edge_count == 2]
+        way = self._backwards_sorted
+        same = np.take(way, starts) == np.take(way, starts + 1)
+        return np.take(self.order, starts[same])
 
     # -- duplicates ----------------------------------------------------------------------
     def duplicate_candidates(self) -> np.ndarray:
         """Triangles that may repeat another's corners: sorted, unique triangle numbers.
 
-        Two triangles with the same corners share all three edges. On a two-triangle edge
-        the triangles then have the same third corner, which shows as equal corner sums;
-        on an edge of three or more every triangle is a candidate.
+        Two triangles with the same corners share all three edges. If one of those edges
+        has three or more triangles, all of that edge's triangles are candidates;
+        otherwise each of the two only touches the other, and they make a component of
+        their own: the triangles of two-triangle components are candidates too.
         """
-        first, second = self.interior_pairs
-        corner_sum = self.triangles.sum(axis=1)
-        t1, t2 = first // 3, second // 3
-        same = np.take(corner_sum, t1) == np.take(corner_sum, t2)
-        parts = [t1[same], t2[same]]
+        parts = []
         many = np.flatnonzero(self.edge_count >= 3)
         if len(many):
             lengths = self.edge_count[many]
             offsets = np.repeat(self.edge_start[many], lengths)
             within = np.arange(lengths.sum()) - np.repeat(np.cumsum(lengths) - lengths, lengths)
             parts.append(self.order[offsets + within] // 3)
+        labels = self.component_of_triangle
+        sizes = np.bincount(labels, minlength=self.component_count)
+        pairs = np.flatnonzero(sizes == 2)
+        if len(pairs):
+            parts.append(np.flatnonzero(np.isin(labels, pairs)))
+        if not parts:
+            return np.zeros(0, dtype=np.int64)
         return np.unique(np.concatenate(parts))
 
     # -- components ----------------------------------------------------------------------
     @cached_property
     def _components(self) -> tuple[int, np.ndarray]:
-        return _label_graph(self.partner // 3, self.face_count)
+        # triangle t links to the triangles of its three half-edges' partners
+        neighbour = np.empty(self.half_edge_count, dtype=np.int32)
+        np.floor_divide(self.partner, 3, out=neighbour, casting="unsafe")
+        return _label_graph(neighbour, self.face_count)
 
     @property
     def component_count(self) -> int:
@@ -191,36 +224,64 @@ class Topology:
     @cached_property
     def _fans(self) -> tuple[int, np.ndarray]:
         """Label the corners: two corners of one vertex are linked across a shared edge."""
-        src, partner = self.src, self.partner
+        src, partner, next_of = self.src, self.partner, self.next_of()
+        if len(self.non_manifold_halves) == 0 and len(self.inconsistent_halves) == 0:
+            # consistently wound and manifold: across its outgoing edge v -> w a corner on
+            # v meets the partner w -> v, whose next corner is on v again. These links form
+            # the permutation "next triangle around the vertex" and chain every fan (a
+            # boundary corner links to itself).
+            out_link = np.take(next_of, partner)
+            boundary = self.boundary_halves
+            out_link[boundary] = boundary
+            del next_of
+            return _label_graph(out_link, self.half_edge_count)
 
         def corner_on_vertex(h: np.ndarray) -> np.ndarray:
             # the corner of half-edge h's triangle that sits on the vertex of each corner
-            return np.where(np.take(src, h) == src, h, next_half(h))
+            return np.where(np.take(src, h) == src, h, np.take(next_of, h))
 
         out_link = corner_on_vertex(partner)
-        if len(self.non_manifold_halves) == 0 and len(self.inconsistent_halves) == 0:
-            # consistently wound and manifold: the links through the outgoing edges form
-            # the permutation "next triangle around the vertex" and already chain each fan
-            return _label_graph(out_link, self.half_edge_count)
-        corners = np.arange(self.half_edge_count, dtype=np.int64)
-        in_link = corner_on_vertex(np.take(partner, prev_half(corners)))
-        return _label_graph(np.stack([out_link, in_link], axis=1).reshape(-1), len(corners))
+        in_link = corner_on_vertex(
+            np.take(partner, prev_half(np.arange(self.half_edge_count, dtype=np.int64)))
+        )
+        links = np.stack([out_link, in_link], axis=1).reshape(-1)
+        return _label_graph(links, self.half_edge_count)
+
+    @cached_property
+    def one_fan_each_by_euler(self) -> bool:
+        """Whether the Euler characteristic alone proves that every vertex has one fan.
+
+        Split every vertex into its fans. When no edge is a boundary and none has more
+        than two triangles, that gives closed surfaces, one per component, each with
+        Euler characteristic at most 2: fans - E + F <= 2 c. Every used vertex has at
+        least one fan, so fans >= V; hence V - E + F >= 2 c forces fans == V (and every
+        component a sphere). The common closed genus-0 mesh needs no corner labelling.
+        """
+        return (
+            self.face_count > 0
+            and len(self.boundary_halves) == 0
+            and len(self.non_manifold_halves) == 0
+            and self.referenced_vertex_count - self.edge_total + self.face_count
+            >= 2 * self.component_count
+        )
 
     @cached_property
     def referenced_vertex_count(self) -> int:
         """Number of welded vertices some triangle uses."""
-        used = np.zeros(self.vertex_count, dtype=bool)
-        used[self.src] = True
-        return int(np.count_nonzero(used))
+        return int(np.count_nonzero(np.bincount(self.src, minlength=self.vertex_count)))
 
     @property
     def fan_count(self) -> int:
         """Number of fans (a vertex on k separate fans counts k times)."""
+        if self.one_fan_each_by_euler:
+            return self.referenced_vertex_count
         return self._fans[0]
 
     @cached_property
     def fans_per_vertex(self) -> np.ndarray | None:
         """(V,) fans around each vertex, or None when every used vertex has exactly one."""
+        if self.one_fan_each_by_euler:
+            return None
         count, labels = self._fans
         if count == self.referenced_vertex_count:
             return None
@@ -242,9 +303,14 @@ class Topology:
 
     def fans_per_component(self) -> np.ndarray:
         """Fans (vertices counted once per fan) in each component."""
-        count, labels = self._fans
         if self.component_count <= 1:
-            return np.array([count] * self.component_count, dtype=np.int64)
+            return np.array([self.fan_count] * self.component_count, dtype=np.int64)
+        if self.one_fan_each_by_euler:
+            # every component is a sphere: V = 2 + E - F for each
+            edges = self.per_component(self.edge_half // 3)
+            faces = np.bincount(self.component_of_triangle, minlength=self.component_count)
+            return 2 + edges - faces
+        count, labels = self._fans
         fan_component = np.empty(count, dtype=np.int64)
         fan_component[labels] = np.repeat(self.component_of_triangle, 3)
         return np.bincount(fan_component, minlength=self.component_count)

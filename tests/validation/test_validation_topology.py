@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 from meshgen.shapes import sphere
 from validation import Severity, topology, validate
@@ -182,7 +183,28 @@ def test_normal_angle_thresholds_are_options():
     assert set(codes) == {"NORMALS_DEVIATE"}
     _, codes = above_info(mesh, normal_warning_angle=45.0, normal_error_angle=60.0)
     assert set(codes) == {"NORMALS_DISAGREE"}
-    with pytest.raises(ValueError):
+    with pytest.raises(ParameterError):
         validate(mesh, normal_warning_angle=100.0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ParameterError):
         validate(mesh, "maybe")
+
+
+def test_flattened_box_is_degenerate_but_not_inward():
+    # squashed to y = 0, the side faces collapse and top and bottom close a flat pillow:
+    # its signed volume is rounding noise, so orientation is not judged
+    from meshgen.shapes import box
+
+    cube = box(1.0)
+    pos = cube.positions.copy()
+    pos[:, 1] = 0
+    section, codes = above_info(Mesh(pos, cube.triangles))
+    assert codes == {"DEGENERATE_TRIANGLES": 8}  # four side faces of two triangles
+    assert section.statistics["volume"] is None
+
+
+def test_only_collapsed_triangles():
+    section, codes = above_info(Mesh([[0, 0, 0], [0, 0, 0], [1, 0, 0]], [[0, 1, 2]]))
+    assert codes == {"DEGENERATE_TRIANGLES": 1}
+    stats = section.statistics
+    assert (stats["closed"], stats["components"], stats["edges"]) == (False, 0, 0)
+    json.dumps(stats, allow_nan=False)
