@@ -86,8 +86,21 @@ def plane(
     divisions = _grid.count("divisions", divisions, 1)
     per_side = (divisions + 1) ** 2
     _grid.budget(per_side * (2 if two_sided else 1), max_vertices)
-    origin = np.zeros(3)
-    parts = [sheet(origin, np.array([size, 0, 0.0]), np.array([0, 0, -size]))]
-    if two_sided:
-        parts.append(sheet(origin, np.array([-size, 0, 0.0]), np.array([0, 0, -size])))
-    return sheets(parts, divisions, name="plane")
+    front = sheets([sheet(np.zeros(3), np.array([size, 0, 0.0]), np.array([0, 0, -size]))],
+                   divisions, name="plane")
+    if not two_sided:
+        return front
+    # the back is the front's exact twin: the same points and the same diagonals, each
+    # triangle reversed, the normal -Y and u mirrored so the image is upright from below
+    n = front.vertex_count
+    positions, normals, uvs, triangles = _grid.mesh_arrays(2 * n, 2 * front.triangle_count)
+    positions[:n] = positions[n:] = front.positions
+    normals[:n] = front.normals
+    normals[n:] = (0.0, -1.0, 0.0)
+    uvs[:n] = front.uvs
+    uvs[n:, 0] = 1.0 - front.uvs[:, 0]
+    uvs[n:, 1] = front.uvs[:, 1]
+    m = front.triangle_count
+    triangles[:m] = front.triangles
+    triangles[m:] = front.triangles[:, [0, 2, 1]] + np.uint32(n)
+    return Mesh(positions, triangles, normals, uvs, name="plane", _owned=True)

@@ -27,7 +27,7 @@ import validation_corpus as corpus
 from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
 from validation import validate
 
-LEFT_OUT = {"duplicated triangle", "back-to-back sheet", "collapsed triangle"}
+LEFT_OUT = {"duplicated triangle", "back-to-back sheet", "two-sided plane", "collapsed triangle"}
 
 MESHES = [(c.name, c.mesh, c.expect) for c in corpus.all_cases()] + [
     ("plane", plane(2.0, 4), "open"),

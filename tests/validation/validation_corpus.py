@@ -119,16 +119,17 @@ def back_to_back_sheet() -> Case:
 
 
 def two_sided_plane() -> Case:
-    """The generator's two-sided plane: the back sheet's diagonals cross the front's.
+    """The generator's two-sided plane: the back sheet is the front's exact twin.
 
-    So the two coincident sheets are not twins triangle by triangle; welded, they are
-    glued along every interior grid line, each then used by four triangles.
+    Every back triangle lies on a front one with the opposite winding, so welded they are
+    back-to-back pairs (left out of the topology checks), and the sheet is open along its
+    outer border only.
     """
     divisions = 3
     mesh = plane(2.0, divisions, two_sided=True)
-    return Case("two-sided plane", mesh, "open",
-                {"NON_MANIFOLD_EDGES": 2 * divisions * (divisions - 1)},
-                facts={"non_manifold_edges": 2 * divisions * (divisions - 1)})
+    return Case("two-sided plane", mesh, "open", {},
+                infos={"DOUBLE_SIDED_TRIANGLES": 2 * divisions**2,
+                       "BOUNDARY_EDGES": 4 * divisions})
 
 
 def fin() -> Case:
