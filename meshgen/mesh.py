@@ -210,8 +210,10 @@ class Mesh:
         """(2, 3) float64: the minimum and maximum corner; zeros for an empty mesh."""
         if self.vertex_count == 0:
             return np.zeros((2, 3))
-        pos = self._positions.astype(np.float64)
-        return np.stack([pos.min(axis=0), pos.max(axis=0)])
+        # per column: a reduction along axis 0 of an (N, 3) array is many times slower
+        columns = [self._positions[:, k] for k in range(3)]
+        return np.array([[c.min() for c in columns], [c.max() for c in columns]],
+                        dtype=np.float64)
 
     def diagonal(self) -> float:
         """Length of the bounding box diagonal."""
@@ -266,18 +268,27 @@ class Mesh:
             result = WeldedTopology(pos.astype(np.float32), self._triangles, empty, tol)
             self._welded_cache[tolerance] = result
             return result
-        finite = np.isfinite(pos).all(axis=1)
-        low = np.where(finite[:, None], pos, np.inf).min(axis=0)
-        low = np.where(np.isfinite(low), low, 0.0)
-        cells = np.rint((np.where(finite[:, None], pos, 0.0) - low) / tol).astype(np.int64)
-        span = cells.max(axis=0) + 1
+        # per column: a reduction along axis 0 of an (N, 3) array is many times slower
+        low = np.array([self._positions[:, k].min() for k in range(3)], dtype=np.float64)
+        high = np.array([self._positions[:, k].max() for k in range(3)], dtype=np.float64)
+        all_finite = bool(np.isfinite(low).all() and np.isfinite(high).all())
+        if all_finite:  # NaN and inf carry through min/max, so this is the common fast path
+            finite = None
+            cells = np.rint((pos - low) / tol).astype(np.int64)
+        else:
+            finite = np.isfinite(pos).all(axis=1)
+            low = np.where(finite[:, None], pos, np.inf).min(axis=0)
+            low = np.where(np.isfinite(low), low, 0.0)
+            cells = np.rint((np.where(finite[:, None], pos, 0.0) - low) / tol).astype(np.int64)
+        span = np.array([cells[:, k].max() for k in range(3)]) + 1
         if np.prod(span.astype(np.float64)) < 2**62:
             keys = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
-            # a non-finite position never merges: give it a key of its own
-            keys = np.where(finite, keys, -1 - np.arange(len(keys)))
-            _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+            if finite is not None:  # a non-finite position never merges: a key of its own
+                keys = np.where(finite, keys, -1 - np.arange(len(keys)))
+            first, inverse = _group(keys)
         else:
-            cells[~finite] = -1 - np.arange(int((~finite).sum()))[:, None]
+            if finite is not None:
+                cells[~finite] = -1 - np.arange(int((~finite).sum()))[:, None]
             _, first, inverse = np.unique(
                 cells, axis=0, return_index=True, return_inverse=True
             )
@@ -318,6 +329,25 @@ class Mesh:
     def with_vertex_normals(self) -> Mesh:
         """This mesh with area-weighted smooth vertex normals (replacing any it has)."""
         return self.replace(normals=vertex_normals(self._positions, self._triangles))
+
+
+def _group(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(first index of each distinct key in key order, group of every element).
+
+    What np.unique(keys, return_index=True, return_inverse=True) gives, without its extra
+    passes; a stable sort keeps each group's first occurrence first (and is the fastest
+    here: generated meshes' keys come nearly sorted).
+    """
+    order = np.argsort(keys, kind="stable")
+    ordered = keys[order]
+    starts = np.empty(len(keys), dtype=bool)
+    starts[0] = True
+    np.not_equal(ordered[1:], ordered[:-1], out=starts[1:])
+    group_of_sorted = np.cumsum(starts, dtype=np.int64) - 1
+    inverse = np.empty(len(keys), dtype=np.int64)
+    inverse[order] = group_of_sorted
+    first = order[starts]
+    return first, inverse
 
 
 def vertex_normals(positions: Any, triangles: Any) -> FloatArray:
