@@ -38,6 +38,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="make a scene's missing .3d models from their generator comments")
     p.add_argument("--allow-outside", action="store_true",
                    help="let a scene reference model files outside its folder")
+    p.add_argument("--no-pictures", dest="pictures", action="store_false",
+                   help="html: leave out the preview picture of each mesh (rendered headless)")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
                    help="weld distance (default: 1e-6 of each mesh's bounding-box diagonal)")
     p.set_defaults(func=run)
@@ -52,6 +54,10 @@ def _format(args: argparse.Namespace) -> str:
             if suffix == ext or (name == "md" and suffix == ".markdown"):
                 return name
     return "md"
+
+
+#: pixel size of the pictures in an HTML report
+PICTURE_SIZE = (360, 270)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -86,10 +92,18 @@ def run(args: argparse.Namespace) -> int:
             meshes.append(exporters.read_mesh(path))
             expects.append(args.expect or "closed")
             sources.append(str(path))
+    fmt = _format(args)
+    images = None
+    if fmt == "html" and args.pictures:
+        from exporters.preview import render_png_bytes
+
+        # a wireframe over the lit surface shows the tessellation the findings talk about
+        images = [render_png_bytes(mesh, size=PICTURE_SIZE, wireframe=True, background="#20252d")
+                  for mesh in meshes]
     report = validate_meshes(
         list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
+        images=images,
     )
-    fmt = _format(args)
     text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
     if args.output:
         with atomic_output(args.output, "w", encoding="utf-8") as handle:

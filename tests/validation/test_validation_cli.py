@@ -183,3 +183,26 @@ def test_scene_files_get_a_section_per_distinct_mesh(capsys, tmp_path):
     errors = {(report["info"]["meshes"][int(m["pointer"].split("/")[2])]["name"], m["code"])
               for m in report["issues"]["messages"] if m["severity"] == 0}
     assert errors == {("solar_system.xml: teapot.3d", "NON_MANIFOLD_VERTICES")}
+
+
+def test_html_report_embeds_a_rendered_picture_of_each_mesh(files, tmp_path):
+    import base64
+    import io
+    import re
+
+    import numpy as np
+    from PIL import Image
+
+    a, b = files("a.3d", sphere(1.0, 16, 8)), files("b.3d", cylinder(1.0, 2.0, 12))
+    out = tmp_path / "report.html"
+    assert main(["validate", str(a), str(b), "--format", "html", "-o", str(out)]) == 0
+    pictures = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)", out.read_text())
+    assert len(pictures) == 2
+    for data in pictures:
+        image = np.asarray(Image.open(io.BytesIO(base64.b64decode(data))).convert("RGB"))
+        background = image[0, 0]
+        foreground = np.any(np.abs(image.astype(int) - background) > 30, axis=2).mean()
+        assert 0.02 < foreground < 0.6  # a mesh is drawn, framed inside the picture
+    plain = tmp_path / "plain.html"
+    assert main(["validate", str(a), "--format", "html", "--no-pictures", "-o", str(plain)]) == 0
+    assert "data:image/png" not in plain.read_text()
