@@ -17,6 +17,16 @@ echo "== generating every primitive and the teapot into $OUT/meshes"
 echo "== meshgen info"
 "$MESHGEN" info "$OUT"/meshes/*.3d
 
+echo "== validating (report for people: $OUT/validation.html; for machines: $OUT/validation.json)"
+CLOSED=("$OUT"/meshes/{box,sphere,cone,cylinder,torus}.3d)
+"$MESHGEN" validate "${CLOSED[@]}" --format html -o "$OUT/validation.html"
+"$MESHGEN" validate "${CLOSED[@]}" --format json -o "$OUT/validation.json"
+"$MESHGEN" validate "$OUT/meshes/plane.3d" --expect open --format md -o "$OUT/validation-plane.md"
+# the course's teapot is an open surface whose handle meets the body at single points: the
+# report shows it (exit 1 is its verdict, not a failure of the demo)
+"$MESHGEN" validate "$OUT/meshes/teapot.3d" --expect open --format html \
+  -o "$OUT/validation-teapot.html" || echo "   see $OUT/validation-teapot.html"
+
 echo "== building the solar system demo into $OUT/solar_system"
 SOLAR=$("$MESHGEN" scene demos --path solar_system)
 "$MESHGEN" build "$SOLAR" -o "$OUT/solar_system" --generate-missing
@@ -30,6 +40,8 @@ done
 
 echo "== rendering the solar system"
 "$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.png" --time 3 --size 960x540
+"$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.gif" --size 480x270 \
+  --frames 48 --duration 4
 
 echo "== done: $OUT"
 ls -l "$OUT"
