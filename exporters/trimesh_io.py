@@ -74,7 +74,11 @@ def read_trimesh_file(path: Path) -> Mesh:
             raise MeshgenError("the file is empty", file=path)
         stream = io.BytesIO(data)
         if file_type in ("obj", "off"):
-            stream = io.StringIO(data.decode("utf-8", errors="strict"))
+            try:
+                text = data.decode("utf-8")
+            except UnicodeDecodeError:  # comments and names in an older 8-bit encoding
+                text = data.decode("latin-1")
+            stream = io.StringIO(text)
         loaded = loader(stream, file_type=file_type)
     except MeshgenError:
         raise
@@ -125,8 +129,30 @@ def write_trimesh_file(mesh: Mesh, path: Path) -> None:
     else:
         payload = trimesh.exchange.stl.export_stl(tm)
     data = payload.encode() if isinstance(payload, str) else payload
+    if file_type == "obj":
+        data = _checked_obj(data, mesh, visual is not None, path)
     with atomic_output(path, "wb") as handle:
         handle.write(data)
+
+
+def _checked_obj(data: bytes, mesh: Mesh, with_uvs: bool, path: Path) -> bytes:
+    """trimesh's OBJ text without its material lines (no .mtl is written), checked whole.
+
+    The counts of `v`, `vn` and `vt` lines must be the mesh's: trimesh leaves attributes
+    out quietly when something inside it fails, and such a file must never be written.
+    """
+    lines = [ln for ln in data.split(b"\n") if not ln.startswith((b"mtllib ", b"usemtl "))]
+    expected = {b"v ": mesh.vertex_count,
+                b"vn ": mesh.vertex_count if mesh.normals is not None else 0,
+                b"vt ": mesh.vertex_count if with_uvs else 0}
+    for tag, count in expected.items():
+        found = sum(1 for ln in lines if ln.startswith(tag))
+        if found != count:
+            raise MeshgenError(
+                f"OBJ export wrote {found} '{tag.decode().strip()}' lines for {count} vertices",
+                file=path,
+            )
+    return b"\n".join(lines)
 
 
 for _name, _ext, _text, _keeps in (

@@ -171,31 +171,22 @@ def _one_line(text: str) -> str:
     return " ".join(text.split())
 
 
-_BUSY = False
 
 
 def _worker_start() -> None:
-    """Worker set-up: the parent handles Ctrl-C; SIGTERM unwinds a running job (so its
-    temporary file is removed by fileio) or ends an idle worker at once."""
+    """Worker set-up: the parent handles Ctrl-C; SIGTERM ends a worker at once.
+
+    Raising KeyboardInterrupt inside a running job is not safe: a library may catch it in
+    a broad `except` and carry on with less (trimesh's OBJ export then leaves out the
+    normals), writing a complete-looking but degraded file. Killed outright, a worker
+    leaves at most a temporary file, which the parent sweeps away.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, _worker_terminated)
-
-
-def _worker_terminated(signum: int, frame: object) -> None:
-    if _BUSY:
-        raise KeyboardInterrupt
-    os._exit(128 + signum)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _worker_job(job: Job, options: Options) -> JobResult:
-    global _BUSY
-    _BUSY = True
-    try:
-        return run_job(job, options)
-    except KeyboardInterrupt:
-        os._exit(128 + signal.SIGTERM)  # the write was unwound; nothing half-written is left
-    finally:
-        _BUSY = False
+    return run_job(job, options)
 
 
 def _context() -> multiprocessing.context.BaseContext:
