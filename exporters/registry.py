@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from meshgen.errors import MeshgenError, ParameterError
+from meshgen.fileio import require_file
 from meshgen.mesh import Mesh
 
 MeshReader = Callable[[Path], Mesh]
@@ -88,12 +89,12 @@ def format_for(path: str | Path, name: str | None = None) -> Format:
 def read_mesh(path: str | Path, format: str | None = None) -> Mesh:
     """Read a mesh with the format chosen by extension (or by `format`)."""
     path = Path(path)
+    if path.is_dir():
+        raise MeshgenError("is a folder, not a file", file=path)
     fmt = format_for(path, format)
     if fmt.read_mesh is None:
         raise MeshgenError(f"meshgen cannot read {fmt.name} files", file=path)
-    if not path.is_file():
-        raise MeshgenError("no such file", file=path)
-    return fmt.read_mesh(path)
+    return fmt.read_mesh(require_file(path))
 
 
 def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:

@@ -23,6 +23,16 @@ def _usual_mode(path: Path) -> None:
     os.chmod(path, 0o666 & ~_umask())
 
 
+def require_file(path: str | Path) -> Path:
+    """`path` as a Path if it is an existing file; else the error a user should see."""
+    path = Path(path)
+    if path.is_dir():
+        raise MeshgenError("is a folder, not a file", file=path)
+    if not path.is_file():
+        raise MeshgenError("no such file", file=path)
+    return path
+
+
 @contextlib.contextmanager
 def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterator[IO]:
     """Open a temporary file next to `path`; on success it replaces `path`, on error it is removed.

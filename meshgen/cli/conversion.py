@@ -13,6 +13,7 @@ import numpy as np
 
 from meshgen import ops
 from meshgen.errors import MeshgenError, ParameterError
+from meshgen.fileio import require_file
 from meshgen.mesh import Mesh
 from meshgen.ops.normals import MODES as NORMAL_MODES
 from meshgen.ops.repair import MAX_HOLE_EDGES
@@ -367,8 +368,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
     options = (options or Options()).check()
     start = time.perf_counter()
     source, folder = Path(source), Path(folder)
-    if not source.is_file():
-        raise MeshgenError("no such file", file=source)
+    require_file(source)
     folder.mkdir(parents=True, exist_ok=True)
     xml_target = folder / (source.stem + ".xml")
     if folder.resolve() == source.parent.resolve():
@@ -431,8 +431,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
     options = (options or Options()).check()
     start = time.perf_counter()
     source, target = Path(source), Path(target)
-    if not source.is_file():
-        raise MeshgenError("no such file", file=source)
+    require_file(source)
     if target.exists() and target.resolve() == source.resolve():
         raise MeshgenError("refusing to overwrite the input with the output", file=target)
     outcome = Outcome(source, target)

@@ -54,6 +54,12 @@ def run(args: argparse.Namespace) -> int:
         usage = PRIMITIVES[args.primitive][0]
         raise ParameterError(f"usage: meshgen {args.primitive} {usage} OUT")
     path = Path(out)
+    if not path.suffix and args.format is None:
+        usage = PRIMITIVES[args.primitive][0]
+        raise ParameterError(
+            f"the last argument is the output file, with an extension such as .3d, got "
+            f"{out!r} (usage: meshgen {args.primitive} {usage} OUT)"
+        )
     exporters.format_for(path, args.format)  # fail on an unknown extension before the work
     mesh = mesh_from_course_args(
         args.primitive, values, two_sided=args.two_sided, open_ended=args.open_ended,

@@ -7,7 +7,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from meshgen.errors import MeshgenError, ParameterError
+from meshgen.errors import ParameterError
+from meshgen.fileio import require_file
 
 PICTURE_SUFFIXES = (".png",)
 MOVIE_SUFFIXES = (".gif", ".mp4")
@@ -88,8 +89,7 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError(f"OUT must end in .png, .gif or .mp4, got {dst.name!r}")
     if suffix in PICTURE_SUFFIXES and (args.frames is not None or args.duration is not None):
         raise ParameterError("--frames and --duration make an animation: write a .gif or .mp4")
-    if not src.exists():
-        raise MeshgenError("no such file", file=src)
+    require_file(src)
     options = {
         "size": preview.parse_size(args.size),
         "background": preview.parse_color(args.background),

@@ -6,8 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from meshgen.errors import MeshgenError, ParameterError
-from meshgen.fileio import atomic_output
+from meshgen.errors import ParameterError
+from meshgen.fileio import atomic_output, require_file
 
 FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
 SCENE_SUFFIXES = (".xml",)
@@ -69,8 +69,7 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError(f"--tolerance must be > 0, got {args.tolerance}")
     paths = [Path(name) for name in args.files]
     for path in paths:
-        if not path.is_file():
-            raise MeshgenError("no such file", file=path)
+        require_file(path)
     short = len({p.name for p in paths}) == len(paths)
     names, meshes, expects, sources = [], [], [], []
     for path in paths:

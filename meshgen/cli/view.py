@@ -6,7 +6,7 @@ import argparse
 import textwrap
 from pathlib import Path
 
-from meshgen.errors import MeshgenError
+from meshgen.fileio import require_file
 
 
 def _controls() -> str:
@@ -54,8 +54,7 @@ def run(args: argparse.Namespace) -> int:
     size = preview.parse_size(args.size)
     viewer.Clock(speed=args.speed)  # refuses an impossible speed before anything opens
     viewer.check_display()  # fail at once, before a long scene load
-    if not src.exists():
-        raise MeshgenError("no such file", file=src)
+    require_file(src)
     subject = _read(src, args.allow_outside, args.generate_missing)
     viewer.view(
         subject, size=size, title=f"meshgen view {src.name}", speed=args.speed,

@@ -9,6 +9,9 @@ import numpy as np
 
 from meshgen.errors import ParameterError
 
+#: Largest size or radius: sums of a few of them must stay finite in float32 (max 3.4e38).
+MAX_SIZE = 1e36
+
 #: Default cap on the vertices one generator call may produce (adjustable per call).
 MAX_VERTICES = 50_000_000
 
@@ -20,6 +23,10 @@ def positive(name: str, value: float) -> float:
     number = float(value)
     if not math.isfinite(number) or number <= 0:
         raise ParameterError(f"{name} must be a finite number > 0, got {value!r}")
+    if number > MAX_SIZE:
+        raise ParameterError(
+            f"{name} must be at most {MAX_SIZE:g} (positions are float32), got {value!r}"
+        )
     return number
 
 
@@ -38,10 +45,12 @@ def count(name: str, value: int, minimum: int) -> int:
 def budget(vertices: int, max_vertices: int | None) -> None:
     """Refuse a mesh whose vertex count is over the cap, before anything is allocated."""
     cap = MAX_VERTICES if max_vertices is None else int(max_vertices)
+    if cap < 1:
+        raise ParameterError(f"max_vertices must be at least 1, got {max_vertices!r}")
     if vertices > cap:
         raise ParameterError(
             f"the mesh would have {vertices:,} vertices, over the cap of {cap:,} "
-            "(pass a larger max_vertices to allow it)"
+            "(raise the cap with --max-vertices, or max_vertices= from Python)"
         )
 
 

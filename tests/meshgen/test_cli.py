@@ -40,6 +40,10 @@ def test_no_command_is_a_usage_error(capsys):
         (["generate", "sphere", "1", "10", "10", "out.unknown"], "no format for extension"),
         (["generate", "cube", "1", "out.3d"], "invalid choice"),
         (["sphere", "1", "100", "100", "--max-vertices", "10", "out.3d"], "over the cap of 10"),
+        (["sphere", "1", "10", "10", "--max-vertices", "-1", "out.3d"],
+         "max_vertices must be at least 1, got -1"),
+        (["sphere", "1e40", "10", "10", "out.3d"], "radius must be at most 1e+36"),
+        (["sphere", "1", "10", "10"], "the last argument is the output file"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line(argv, needle, capsys, tmp_path, monkeypatch):
@@ -119,3 +123,16 @@ def test_python_dash_m_and_console_script(tmp_path):
     )
     assert bad.returncode == 2
     assert "Traceback" not in bad.stderr
+
+
+@pytest.mark.parametrize("command", [["info"], ["validate"], ["convert", "IN", "x.obj"],
+                                     ["render", "IN", "x.png"]])
+def test_a_folder_as_input_is_named_as_a_folder(command, tmp_path, capsys):
+    folder = tmp_path / "adir.3d"
+    folder.mkdir()
+    argv = [str(folder) if a == "IN" else a for a in command]
+    if argv == command:
+        argv = [*command, str(folder)]
+    assert main(argv) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.endswith("adir.3d: is a folder, not a file"), err
