@@ -16,7 +16,9 @@ Model files: resolved relative to the scene file's folder; a model or texture pa
 leaves that folder is refused unless `allow_outside`. Without a `mesh_loader` (and without
 `generate_missing`) no file besides the XML is opened: models keep `mesh=None`. With a
 loader every model file is loaded once (models naming the same file share one Mesh), a
-missing model file is an error and a missing texture a warning. With `generate_missing`
+missing model file is an error, and so is a texture that is missing or not a readable
+image (with `missing_textures="warn"` a missing one is a warning and the model is drawn
+without it; an unreadable one is always an error). With `generate_missing`
 a missing model file whose element carries a generator comment is made in memory by
 `generator` (default: scenes.generators.course_mesh).
 
@@ -171,7 +173,13 @@ class _Reader:
         allow_outside: bool,
         generate_missing: bool,
         generator: Generator | None,
+        missing_textures: str = "error",
     ) -> None:
+        if missing_textures not in ("error", "warn"):
+            raise ValueError(
+                f"missing_textures must be 'error' or 'warn', not {missing_textures!r}"
+            )
+        self.missing_textures = missing_textures
         self.path = path
         self.file = str(path)
         self.folder = path.parent.resolve()
@@ -187,6 +195,24 @@ class _Reader:
     # -- messages ----------------------------------------------------------------------
     def source(self, el: Element) -> Source:
         return Source(self.file, el.line, el.tag)
+
+    def check_texture(self, el: Element, texture: str, path: Path) -> None:
+        """Refuse a texture that is missing or is not an image Pillow can decode."""
+        if not path.is_file():
+            message = f"texture {texture!r} not found (looked for {path})"
+            if self.missing_textures == "warn":
+                self.warn(el, message)
+                return
+            raise self.error(el, message)
+        from PIL import Image, UnidentifiedImageError
+
+        try:
+            with Image.open(path) as image:
+                image.verify()
+        except (UnidentifiedImageError, OSError, SyntaxError, ValueError) as exc:
+            reason = "it is empty" if path.stat().st_size == 0 else type(exc).__name__
+            message = f"texture {texture!r} is not a readable image ({reason})"
+            raise self.error(el, message) from None
 
     def error(self, el: Element | Comment | None, message: str, tag: str | None = None) -> (
         MeshgenError
@@ -639,8 +665,8 @@ class _Reader:
         texture_path = None
         if texture:
             texture_path = self.resolve(texture_el, texture, "texture")
-            if self.loader is not None and not texture_path.is_file():
-                self.warn(texture_el, f"texture {texture!r} not found (looked for {texture_path})")
+            if self.loader is not None:
+                self.check_texture(texture_el, texture, texture_path)
         generator = self.generator_comment(el, file, siblings)
         model = Model(
             file=file,
@@ -774,6 +800,7 @@ def read_scene(
     allow_outside: bool = False,
     generate_missing: bool = False,
     generator: Generator | None = None,
+    missing_textures: str = "error",
 ) -> Scene:
     """Read a course scene XML (either dialect) into a Scene; see the module docstring.
 
@@ -782,4 +809,6 @@ def read_scene(
     """
     path = Path(path)
     root = parse_xml(path)
-    return _Reader(path, mesh_loader, allow_outside, generate_missing, generator).read(root)
+    reader = _Reader(path, mesh_loader, allow_outside, generate_missing, generator,
+                     missing_textures)
+    return reader.read(root)

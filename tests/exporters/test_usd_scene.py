@@ -609,7 +609,9 @@ def test_every_course_scene_exports_cleanly(xml, tmp_path):
         stand_in.parent.mkdir(parents=True, exist_ok=True)
         stand_in.touch()
     ball = meshgen.sphere(1.0, 8, 6)
-    scene = read_scene(copy, mesh_loader=lambda path: ball, allow_outside=True)
+    # nor their textures: the reader warns and the materials are written without them
+    scene = read_scene(copy, mesh_loader=lambda path: ball, allow_outside=True,
+                       missing_textures="warn")
     out = tmp_path / f"{xml.stem}.usdc"
     if xml.stem == "phase4_pereiramarco_solar_system":
         # periods from 0.07 s to 9900 s: 7.5 million samples; refused, naming the worst

@@ -358,7 +358,7 @@ def test_shared_points_are_bit_identical(radius, height, slices, stacks):
         cone(radius, height, slices, stacks),
         cylinder(radius, height, slices, stacks),
         sphere(radius, slices, stacks + 1),
-        torus(radius + height, radius, slices, stacks + 2),
+        torus(2 * radius + height, radius, slices, stacks + 2),  # a real hole: R - r >= r
         box(radius, height, radius + height, stacks),
     ):
         exact = len(np.unique(mesh.positions, axis=0))

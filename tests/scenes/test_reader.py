@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from meshgen import shapes
+from meshgen import MeshgenError, shapes
 from meshgen.mesh import Mesh
 from scenes import Material, Rotate, Scale, Spin, Translate, read_scene
 
@@ -20,10 +20,16 @@ class CountingLoader:
 
 
 def touch(folder, *names):
+    """Stand-in files; images are real (1x1 PNGs) since the reader checks textures."""
+    from PIL import Image
+
     for name in names:
         target = folder / name
         target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text("stand-in")
+        if target.suffix.lower() in (".png", ".jpg", ".jpeg", ".bmp"):
+            Image.new("RGB", (1, 1)).save(target)
+        else:
+            target.write_text("stand-in")
 
 
 def test_models_resolve_beside_the_scene_and_load_once(write_xml, tmp_path):
@@ -57,13 +63,29 @@ def test_without_a_loader_no_model_file_is_opened(write_xml):
     assert scene.warnings == []
 
 
-def test_a_missing_texture_is_a_warning_when_loading(write_xml, tmp_path):
+def test_a_missing_texture_is_an_error_when_loading(write_xml, tmp_path):
     touch(tmp_path, "a.3d")
     path = write_xml("<scene>\n<models>\n<model file='a.3d' texture='gone.png'/>\n</models>\n"
                      "</scene>")
-    scene = read_scene(path, mesh_loader=CountingLoader())
-    assert scene.warnings == [f"{path}:3 <model>: texture 'gone.png' not found "
-                              f"(looked for {tmp_path.resolve() / 'gone.png'})"]
+    with pytest.raises(MeshgenError) as info:
+        read_scene(path, mesh_loader=CountingLoader())
+    assert str(info.value) == (f"{path}:3 <model>: texture 'gone.png' not found "
+                               f"(looked for {tmp_path.resolve() / 'gone.png'})")
+    scene = read_scene(path, mesh_loader=CountingLoader(), missing_textures="warn")
+    assert scene.warnings == [str(info.value)]
+
+
+@pytest.mark.parametrize("content, reason", [(b"", "it is empty"),
+                                             (b"not a png at all", "UnidentifiedImageError")])
+def test_a_texture_that_is_not_an_image_is_an_error(content, reason, write_xml, tmp_path):
+    touch(tmp_path, "a.3d")
+    (tmp_path / "bad.png").write_bytes(content)
+    path = write_xml("<scene>\n<models>\n<model file='a.3d' texture='bad.png'/>\n</models>\n"
+                     "</scene>")
+    for policy in ("error", "warn"):
+        with pytest.raises(MeshgenError, match=rf":3 <model>: texture 'bad.png' is not a "
+                                               rf"readable image \({reason}\)"):
+            read_scene(path, mesh_loader=CountingLoader(), missing_textures=policy)
 
 
 def test_generate_missing_uses_the_generator_comment(write_xml, tmp_path):
