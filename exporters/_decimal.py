@@ -17,7 +17,9 @@ strict decimal regex and float(), token by token.
 
 from __future__ import annotations
 
+import os
 import re
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
@@ -276,7 +278,8 @@ def parse_numbers(
     values = np.empty(count)
     bad = np.zeros(count, dtype=bool)
     whole = np.zeros(count, dtype=bool)
-    for first in range(0, count, _CHUNK):
+
+    def chunk(first: int) -> None:
         last = min(first + _CHUNK, count)
         chunk_ends = ends[first:last]
         if isinstance(starts, (int, np.integer)):
@@ -286,6 +289,16 @@ def parse_numbers(
             chunk_starts = starts[first:last]
         _parse_chunk(buf, chunk_starts, chunk_ends,
                      values[first:last], bad[first:last], whole[first:last])
+
+    firsts = range(0, count, _CHUNK)
+    if len(firsts) < 4:
+        for first in firsts:
+            chunk(first)
+    else:
+        # chunks write disjoint slices and NumPy releases the GIL inside each step, so
+        # threads share the work across cores
+        with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:
+            list(pool.map(chunk, firsts))
     return values, bad, whole
 
 
