@@ -231,29 +231,39 @@ def repair(
             flipped ^= inverted[: len(wtri)]
             added = np.where(inverted[len(wtri):, None], added[:, ::-1], added)
 
-    # back to the render topology: flips reverse render triangles, new faces use the first
-    # render vertex of each welded vertex
+    # back to the render topology: flips reverse render triangles. A closed hole is a new
+    # surface patch: it gets vertices of its own (copies of the rim's first render vertex)
+    # with normals of the patch alone, so the rim is a hard edge, as a cone's base rim is,
+    # and the surface around keeps its normals.
     render = np.where(flipped[:, None], render[:, ::-1], render)
     _, first_render = np.unique(topo.vertex_map, return_index=True)
-    triangles = np.concatenate([render, first_render[added]]).astype(np.int64)
-    changed_faces = np.concatenate([flipped, np.ones(len(added), dtype=bool)])
+    patch_ids, patch_local = np.unique(added.reshape(-1), return_inverse=True)
+    source = first_render[patch_ids] if len(added) else np.zeros(0, dtype=np.int64)
+    count = mesh.vertex_count
+    patch = (count + patch_local).reshape(-1, 3)
+    triangles = np.concatenate([render, patch]).astype(np.int64)
+    all_positions = np.concatenate([mesh.positions, mesh.positions[source]])
 
-    used = np.zeros(mesh.vertex_count, dtype=bool)
+    used = np.zeros(count + len(source), dtype=bool)
     used[triangles.reshape(-1)] = True
     new_index = np.cumsum(used) - 1
-    positions = mesh.positions[used]
+    positions = all_positions[used]
     triangles = new_index[triangles]
-    normals = None if mesh.normals is None else mesh.normals[used]
-    if normals is not None and changed_faces.any():
-        touched = np.unique(triangles[changed_faces])
-        fresh = vertex_normals(positions, triangles)
-        normals = normals.copy()
-        normals[touched] = fresh[touched]
+    normals = None
+    if mesh.normals is not None:
+        patch_normals = (vertex_normals(mesh.positions[source], patch_local.reshape(-1, 3))
+                         if len(added) else np.zeros((0, 3), dtype=np.float32))
+        normals = np.concatenate([mesh.normals, patch_normals])[used]
+        if flipped.any():  # faces turned the other way: their corners' normals follow
+            touched = np.unique(triangles[: len(render)][flipped])
+            fresh = vertex_normals(positions, triangles)
+            normals[touched] = fresh[touched]
+    uvs = None if mesh.uvs is None else np.concatenate([mesh.uvs, mesh.uvs[source]])[used]
     out = Mesh(
         positions,
         triangles.reshape(-1, 3),
         normals,
-        None if mesh.uvs is None else mesh.uvs[used],
+        uvs,
         name=mesh.name,
         finite=False,
     )
@@ -265,6 +275,6 @@ def repair(
         shells_inverted=shells_inverted,
         holes_filled=holes,
         triangles_added=int(len(added)),
-        vertices_removed=int((~used).sum()),
+        vertices_removed=int((~used[:count]).sum()),
         notes=tuple(notes),
     )

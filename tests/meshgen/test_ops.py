@@ -417,3 +417,21 @@ def test_normals_then_weld_keep_every_corner(slices, stacks, mode):
     np.testing.assert_allclose(corners(m, "uvs"), corners(s, "uvs"), atol=1e-6)
     cos = np.einsum("ij,ij->i", corners(m, "normals"), np.repeat(unit_face_normals(s), 3, 0))
     assert cos.min() > 0  # a convex surface: smooth normals never face away from a face
+
+
+def test_repair_never_adds_findings_around_the_holes_it_closes():
+    """Closing the teapot's small holes (spout tip, lid knob, bottom) must not make its
+    normals disagree with the new faces: a closed hole is a patch with its own normals."""
+    from meshgen import teapot
+    from validation import validate
+
+    mesh = teapot(6)
+    result = repair(mesh)
+    assert result.holes_filled > 0
+    before = validate(mesh, expect="open").meshes[0].findings
+    after = validate(result.mesh, expect="open").meshes[0].findings
+
+    def serious(findings):
+        return {f.code: f.count for f in findings if f.severity.value < 2}
+
+    assert serious(after) == serious(before)  # the handle still touches the body, no more
