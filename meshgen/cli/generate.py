@@ -27,7 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         q = sub.add_parser(
             name,
             help=f"course form: meshgen {name} {usage} OUT",
-            description=f"{text}. Course form of `meshgen generate {name}`.",
+            description=f"meshgen {name} {usage} OUT: {text}. The course's form of "
+            f"`meshgen generate {name}`; OUT's extension picks the format.",
         )
         q.set_defaults(primitive=name)
         _add_common(q)
