@@ -34,7 +34,10 @@ SOLAR=$("$MESHGEN" scene demos --path solar_system)
 head -n 7 "$OUT/solar_system/scene-info.txt"
 
 echo "== exporting the solar system"
-for ext in glb gltf usda usdc usdz; do
+mkdir -p "$OUT/gltf"
+# a .gltf keeps its .bin and textures beside it: give it a folder of its own
+"$MESHGEN" convert "$OUT/solar_system/solar_system.xml" "$OUT/gltf/solar_system.gltf"
+for ext in glb usda usdc usdz; do
   "$MESHGEN" convert "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.$ext"
 done
 
