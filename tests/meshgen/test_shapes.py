@@ -344,16 +344,19 @@ def test_vertex_cap_is_adjustable():
 @settings(max_examples=30, deadline=None)
 @given(
     radius=st.floats(0.01, 1000.0),
-    height=st.floats(0.01, 1000.0),
+    ratio=st.floats(0.01, 100.0),
     slices=st.integers(3, 40),
     stacks=st.integers(1, 12),
 )
-def test_shared_points_are_bit_identical(radius, height, slices, stacks):
+def test_shared_points_are_bit_identical(radius, ratio, slices, stacks):
     """Where two surfaces of a primitive meet, the points are the same floats.
 
     Welding snaps positions to a grid, so points that differ by one rounding step can
-    straddle a cell border; exact copies never do.
+    straddle a cell border; exact copies never do. Height and radius stay within 100x of
+    each other, so distinct points are always far more than the weld tolerance apart
+    (a 0.01-high cylinder of radius 300 in 12 stacks has rings closer than it).
     """
+    height = radius * ratio
     for mesh in (
         cone(radius, height, slices, stacks),
         cylinder(radius, height, slices, stacks),
