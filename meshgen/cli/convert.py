@@ -13,6 +13,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from meshgen.cli._inputs import add_scene_options
 from meshgen.errors import ParameterError
 
 if TYPE_CHECKING:  # imported lazily at run time: keeps `meshgen --help` quick
@@ -68,16 +69,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                      help="merge vertices whose position, normal and uv agree")
     ops.add_argument("--weld-tolerance", type=float, metavar="D",
                      help="--weld position tolerance (default 1e-6 of the bounding box diagonal)")
-    p.add_argument(
-        "--allow-outside",
-        action="store_true",
-        help="let a scene reference model and texture files outside its folder",
-    )
-    p.add_argument(
-        "--generate-missing",
-        action="store_true",
-        help="make a scene's missing model files from their <!-- generator ... --> comments",
-    )
+    add_scene_options(p)
     p.set_defaults(func=run)
 
 

@@ -7,12 +7,12 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from meshgen.cli._inputs import add_scene_options, load_subject
 from meshgen.errors import ParameterError
 from meshgen.fileio import require_file
 
 PICTURE_SUFFIXES = (".png",)
 MOVIE_SUFFIXES = (".gif", ".mp4")
-SCENE_SUFFIXES = (".xml",)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -43,11 +43,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--gl", choices=("egl", "osmesa"),
                    help="OpenGL platform (default: EGL if it works, else OSMesa; "
                    "or set MESHGEN_GL)")
-    p.add_argument("--allow-outside", action="store_true",
-                   help="let a scene reference model and texture files outside its folder")
-    p.add_argument("--generate-missing", action="store_true",
-                   help="make a scene's missing model files in memory from their generator "
-                   "comments (the demo scenes ship none)")
+    add_scene_options(p)
     p.set_defaults(func=run)
 
 
@@ -62,21 +58,6 @@ def _progress_bar() -> Any:
         "rendering", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
         console=Console(stderr=True), transient=True,
     )
-
-
-def _read(src: Path, allow_outside: bool, generate_missing: bool) -> Any:
-    """The Mesh in a mesh file or the Scene in a scene .xml (warnings go to stderr)."""
-    import exporters
-
-    if src.suffix.lower() in SCENE_SUFFIXES:
-        from scenes import read_scene
-
-        scene = read_scene(src, mesh_loader=exporters.read_mesh, allow_outside=allow_outside,
-                           generate_missing=generate_missing)
-        for warning in scene.warnings:
-            print(f"meshgen: warning: {warning}", file=sys.stderr)
-        return scene
-    return exporters.read_mesh(src)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -97,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
         "axes": args.axes,
         "platform": args.gl,
     }
-    subject = _read(src, args.allow_outside, args.generate_missing)
+    subject = load_subject(src, args)
     if suffix in PICTURE_SUFFIXES:
         preview.write_png(subject, dst, t=args.time, **options)
     else:

@@ -7,10 +7,9 @@ import math
 import sys
 from pathlib import Path
 
-from meshgen.course import course_mesh
+from meshgen.cli._inputs import add_scene_options, load_scene
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
-from meshgen.mesh import Mesh
 from scenes import (
     CatmullRomPath,
     Light,
@@ -22,7 +21,6 @@ from scenes import (
     Scene,
     Spin,
     Translate,
-    read_scene,
     write_scene_xml,
 )
 from scenes.transforms import Transform
@@ -47,10 +45,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                       help=f"show every child group (default: the first {SHOWN_CHILDREN})")
     info.add_argument("--load", action="store_true",
                       help="load the model files and show their vertex and triangle counts")
-    info.add_argument("--generate-missing", action="store_true",
-                      help="with --load, make missing model files from generator comments")
-    info.add_argument("--allow-outside", action="store_true",
-                      help="let the scene reference files outside its folder")
+    add_scene_options(info, generate_help="with --load, make missing model files from their "
+                      "<!-- generator ... --> comments")
     info.set_defaults(func=run_info)
     demos = actions.add_parser("demos", help="list the demo scenes and where their XML is",
                                description="List meshgen's demo scenes.")
@@ -66,39 +62,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         "scene file and its textures there, so DIR holds a complete scene.")
     b.add_argument("scene", metavar="SCENE.xml")
     b.add_argument("-o", "--output", metavar="DIR", required=True, help="output folder")
-    b.add_argument("--generate-missing", action="store_true",
-                   help="make missing model files from the scene's generator comments")
-    b.add_argument("--allow-outside", action="store_true",
-                   help="let the scene reference files outside its folder")
+    add_scene_options(b, generate_help="make missing model files from the scene's "
+                      "<!-- generator ... --> comments")
     b.set_defaults(func=run_build)
 
 
 def _usage(parser: argparse.ArgumentParser) -> int:
     parser.print_help(sys.stderr)
     return 2
-
-
-def course_generator(args: list[str], target: Path) -> Mesh:
-    """A mesh from a scene's generator call, with meshgen's generators (see meshgen.course)."""
-    return course_mesh(args, target)
-
-
-def _read(args: argparse.Namespace, load: bool) -> Scene:
-    loader = None
-    if load:
-        import exporters
-
-        loader = exporters.read_mesh
-    scene = read_scene(
-        Path(args.scene),
-        mesh_loader=loader,
-        allow_outside=args.allow_outside,
-        generate_missing=load and args.generate_missing,
-        generator=course_generator,
-    )
-    for warning in scene.warnings:
-        print(f"meshgen: warning: {warning}", file=sys.stderr)
-    return scene
 
 
 # -- info ------------------------------------------------------------------------------
@@ -196,7 +167,7 @@ def loop_summary(periods: list[float]) -> str:
 
 def run_info(args: argparse.Namespace) -> int:
     """Print a scene's tree."""
-    scene = _read(args, load=args.load)
+    scene = load_scene(Path(args.scene), args, load=args.load)
     dialect = {"scene": "2020/21 <scene>", "world": "2021/22 <world>"}[scene.dialect]
     models = scene.models()
     files = {m.path for _, m in models}
@@ -251,7 +222,7 @@ def run_build(args: argparse.Namespace) -> int:
     import exporters
 
     source = Path(args.scene)
-    scene = _read(args, load=True)
+    scene = load_scene(Path(args.scene), args)
     folder = source.parent.resolve()
     out = Path(args.output)
     if out.exists() and not out.is_dir():

@@ -6,11 +6,11 @@ import argparse
 import sys
 from pathlib import Path
 
+from meshgen.cli._inputs import SCENE_SUFFIXES, add_scene_options, load_scene
 from meshgen.errors import ParameterError
 from meshgen.fileio import atomic_output, require_file
 
 FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
-SCENE_SUFFIXES = (".xml",)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -34,10 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="closed: boundary edges are errors (the default for mesh files); "
                    "open: they are notes. A scene's planes and Bezier patches are "
                    "expected open unless this is given")
-    p.add_argument("--generate-missing", action="store_true",
-                   help="make a scene's missing .3d models from their generator comments")
-    p.add_argument("--allow-outside", action="store_true",
-                   help="let a scene reference model files outside its folder")
+    add_scene_options(p)
     p.add_argument("--no-pictures", dest="pictures", action="store_false",
                    help="html: leave out the preview picture of each mesh (rendered headless)")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
@@ -75,12 +72,9 @@ def run(args: argparse.Namespace) -> int:
     for path in paths:
         label = path.name if short else str(path)
         if path.suffix.lower() in SCENE_SUFFIXES:
-            from scenes import read_scene
             from validation.scene import expectation, scene_models
 
-            scene = read_scene(path, mesh_loader=exporters.read_mesh,
-                               allow_outside=args.allow_outside,
-                               generate_missing=args.generate_missing)
+            scene = load_scene(path, args)
             for model in scene_models(scene):
                 names.append(f"{label}: {model.file}")
                 meshes.append(model.mesh)

@@ -6,6 +6,7 @@ import argparse
 import textwrap
 from pathlib import Path
 
+from meshgen.cli._inputs import add_scene_options, load_subject
 from meshgen.fileio import require_file
 
 
@@ -37,25 +38,20 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--axes", action="store_true", help="start with the axes shown (x toggles)")
     p.add_argument("--orbits", action="store_true",
                    help="start with the Catmull-Rom orbits shown (o toggles)")
-    p.add_argument("--allow-outside", action="store_true",
-                   help="let a scene reference model and texture files outside its folder")
-    p.add_argument("--generate-missing", action="store_true",
-                   help="make a scene's missing model files in memory from their generator "
-                   "comments (the demo scenes ship none)")
+    add_scene_options(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Check the display, read IN, show it until the window is closed."""
     from exporters import preview, viewer
-    from meshgen.cli.render import _read
 
     src = Path(args.input)
     size = preview.parse_size(args.size)
     viewer.Clock(speed=args.speed)  # refuses an impossible speed before anything opens
     viewer.check_display()  # fail at once, before a long scene load
     require_file(src)
-    subject = _read(src, args.allow_outside, args.generate_missing)
+    subject = load_subject(src, args)
     viewer.view(
         subject, size=size, title=f"meshgen view {src.name}", speed=args.speed,
         paused=args.paused, axes=args.axes, show_orbits=args.orbits,

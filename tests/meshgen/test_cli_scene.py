@@ -9,7 +9,8 @@ import pytest
 import exporters
 from meshgen import bezier, shapes
 from meshgen.cli import main
-from meshgen.cli.scene import course_generator, loop_summary
+from meshgen.cli.scene import loop_summary
+from meshgen.course import course_mesh as course_generator
 from scenes import demos, read_scene
 
 COURSE = Path(__file__).resolve().parents[1] / "data" / "course-scenes"
