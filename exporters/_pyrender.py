@@ -148,17 +148,28 @@ def probe(platform: str, timeout: float = PROBE_TIMEOUT) -> tuple[bool, str]:
     return True, done.stdout.strip()
 
 
+# PyOpenGL's platform keys that bind GLX (an X display) rather than a headless platform.
+# Up to 3.1 each key had a class of its own; from 4.0 one LinuxPlatform class serves
+# "linux", "glx", "egl", "x11" and "wayland", so the class cannot tell which was chosen.
+_GLX_KEYS = frozenset({"glx", "linux", "linux2", "posix", "x11"})
+
+
 def _bound_platform() -> str | None:
     """The platform PyOpenGL already loaded in this process ("" if unknown), or None.
 
-    PyOpenGL's platform object lives in OpenGL.platform.<name> (egl, osmesa, glx, ...).
+    PyOpenGL picks one `OpenGL.plugins.PlatformPlugin` by its key (PYOPENGL_PLATFORM, else
+    the session type and sys.platform) when `OpenGL.platform` is first imported, and marks
+    that plugin `loaded`; the key of the loaded plugin is the platform (3.1 and 4.0 alike).
     """
-    module = sys.modules.get("OpenGL.platform")
-    if module is None:
+    if sys.modules.get("OpenGL.platform") is None:
         return None
-    loaded = getattr(module, "PLATFORM", None)
-    name = type(loaded).__module__.rsplit(".", 1)[-1] if loaded is not None else ""
-    return name or os.environ.get("PYOPENGL_PLATFORM", "").lower()
+    plugins = sys.modules.get("OpenGL.plugins")
+    registry = getattr(getattr(plugins, "PlatformPlugin", None), "registry", None) or []
+    for plugin in registry:
+        if getattr(plugin, "loaded", False):
+            name = str(getattr(plugin, "name", "")).lower()
+            return ONSCREEN if name in _GLX_KEYS else name
+    return ""
 
 
 def choose_platform(preferred: str | None = None) -> str:

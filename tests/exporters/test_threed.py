@@ -127,9 +127,22 @@ def test_every_primitive_round_trips_bit_identical(tmp_path, name):
 
 
 finite32 = st.floats(width=32, allow_nan=False, allow_infinity=False, allow_subnormal=True)
+F32 = np.finfo(np.float32)
+# Edge values as the exact float32 numbers they name: hypothesis refuses elements of a
+# float32 array that float32 does not hold exactly. They cover -0.0, the smallest and the
+# largest subnormal, the smallest normal (F32.tiny), the largest finite value, and
+# numbers whose shortest decimal form is tricky to find.
 special32 = st.sampled_from(
-    [0.0, -0.0, 1.0, -1.0, 1e-45, -1e-45, 1.1754942e-38, 1.1754944e-38, 3.4028235e38,
-     -3.4028235e38, 1e-4, 9.999999e-5, 1e9, 999999940.0, 0.1, 1 / 3, 16777216.0, 1e16]
+    [
+        float(np.float32(value))
+        for value in (
+            0.0, -0.0, 1.0, -1.0,
+            F32.smallest_subnormal, -F32.smallest_subnormal,
+            np.nextafter(F32.tiny, np.float32(0)), F32.tiny, -F32.tiny,
+            F32.max, -F32.max,
+            1e-4, 9.999999e-5, 1e9, 999999940.0, 0.1, 1 / 3, 16777216.0, 1e16,
+        )
+    ]
 )
 
 
