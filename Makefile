@@ -1,14 +1,20 @@
 # meshgen: `make demo` sets up and runs the main job into out/; `make test` sets up and runs the tests.
-# Both bootstrap .venv, install missing Debian packages with apt, and npm tools locally.
+# Both bootstrap .venv from the lock file (uv.lock), install missing Debian packages with apt,
+# and the npm tools locally from tools/package-lock.json.
 
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
-PIP := $(PY) -m pip
+# uv installs the lock; it is itself pinned with hashes in tools/uv-requirements.txt
+UV_HOME := .tools/uv
+UV := $(UV_HOME)/bin/uv
+# never let uv download a Python of its own: the machine's python3 is the one to use
+export UV_PYTHON_DOWNLOADS := never
 APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglx-mesa0 xdotool
-PYRENDER := pyrender==0.1.45
+# the other PyOpenGL release the platform detection is tested against (tests/exporters)
+ALT := .tools/pyopengl-other
 
-.PHONY: setup system venv node_tools demo test lint bench clean
+.PHONY: setup system venv uv node_tools demo test test-latest lock lint bench clean
 
 setup: system venv
 
@@ -24,14 +30,35 @@ system:
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null; \
 	fi
 
+uv: $(UV)
+
+$(UV): tools/uv-requirements.txt
+	test -x $(UV_HOME)/bin/python || $(PYTHON) -m venv $(UV_HOME)
+	$(UV_HOME)/bin/python -m pip install -q --disable-pip-version-check --require-hashes \
+	  -r tools/uv-requirements.txt
+	touch $@
+
+# exactly the locked versions (runtime and test extras), meshgen itself installed editable
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: pyproject.toml Makefile
-	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PIP) install -q --upgrade pip
-	$(PIP) install -q -e '.[test,bench]' --config-settings editable_mode=compat
-	$(PIP) install -q --no-deps $(PYRENDER)
+$(VENV)/.installed: $(UV) uv.lock pyproject.toml
+	UV_PROJECT_ENVIRONMENT=$(VENV) $(UV) sync --locked --extra test --python $(PYTHON) --quiet
 	touch $@
+
+# PyOpenGL 3.1.10 beside the locked 4.x, for the test that detects the bound platform
+# under both (pure Python, so a --target folder is enough)
+$(ALT)/.installed: $(UV) tools/pyopengl-other.txt
+	$(UV) pip install --quiet --no-deps --require-hashes --python $(PYTHON) --target $(ALT) \
+	  -r tools/pyopengl-other.txt
+	touch $@
+
+# refresh uv.lock to the newest releases that pyproject.toml's ranges admit, and the
+# hashes of the pinned tools (edit the version in tools/*.in to move a tool)
+COMPILE := $(UV) pip compile --quiet --generate-hashes --universal --python-version 3.10 --no-header
+lock: $(UV)
+	$(UV) lock --upgrade --python $(PYTHON)
+	$(COMPILE) tools/uv-requirements.in -o tools/uv-requirements.txt
+	$(COMPILE) tools/pyopengl-other.in -o tools/pyopengl-other.txt
 
 demo: setup
 	$(VENV)/bin/meshgen --version
@@ -52,11 +79,22 @@ tools/node_modules/.installed: tools/package.json tools/package-lock.json
 lint: venv
 	$(VENV)/bin/ruff check .
 
-test: setup lint node_tools
-	$(PY) -m pytest -q
+test: setup lint node_tools $(ALT)/.installed
+	MESHGEN_PYOPENGL_OTHER=$(abspath $(ALT)) $(PY) -m pytest -q
+
+# Tomorrow's releases: a second venv with the newest release of everything (the lock
+# ignored), the whole suite run there, and the packages that differ from the lock.
+# Not part of CI: someone else's release must not fail our CI, but it tells us first.
+LATEST := .venv-latest
+test-latest: system node_tools $(ALT)/.installed
+	rm -rf $(LATEST)
+	$(UV) venv --quiet --python $(PYTHON) $(LATEST)
+	$(UV) pip install --quiet --python $(LATEST)/bin/python --upgrade --resolution highest -e '.[test]'
+	$(PY) scripts/lock_diff.py $(LATEST)/bin/python
+	MESHGEN_PYOPENGL_OTHER=$(abspath $(ALT)) $(LATEST)/bin/python -m pytest -q
 
 bench: setup
 	$(PY) -m benchmarks
 
 clean:
-	rm -rf $(VENV) out build *.egg-info .pytest_cache .ruff_cache
+	rm -rf $(VENV) $(LATEST) .tools out build *.egg-info .pytest_cache .ruff_cache

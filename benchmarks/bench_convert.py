@@ -29,8 +29,7 @@ def _meshgen() -> str:
 
 
 def _generate(folder: Path) -> None:
-    import exporters
-    from meshgen import box, cylinder, sphere, torus
+    from meshgen import box, cylinder, exporters, sphere, torus
 
     makers = [
         # 10 to 15 thousand vertices each: enough work per file for workers to pay off

@@ -11,8 +11,9 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+from meshgen.exporters import gltf
+
 from benchmarks.harness import Result, best_time
-from exporters import gltf
 from meshgen.fileio import atomic_output
 from meshgen.shapes import sphere
 

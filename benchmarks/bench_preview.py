@@ -23,10 +23,10 @@ SLICES, STACKS = 250, 201
 
 def run() -> list[Result]:
     import trimesh
+    from meshgen.exporters import _pyrender, preview
+    from meshgen.scenes import Light, Model, Node, Scene
 
-    from exporters import _pyrender, preview
     from meshgen.shapes import sphere
-    from scenes import Light, Model, Node, Scene
 
     mesh = sphere(1.0, SLICES, STACKS)
     assert mesh.triangle_count == 100_000

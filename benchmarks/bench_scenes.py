@@ -7,10 +7,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+from meshgen.scenes import CatmullRomPath, read_scene
+from meshgen.scenes.transforms import CATMULL_ROM
 
 from benchmarks.harness import Result, best_time
-from scenes import CatmullRomPath, read_scene
-from scenes.transforms import CATMULL_ROM
 
 COURSE = Path(__file__).resolve().parents[1] / "tests" / "data" / "course-scenes"
 SCENE = COURSE / "phase4_pereiramarco_solar_system.xml"  # the largest course file

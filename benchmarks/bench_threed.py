@@ -6,9 +6,9 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from meshgen.exporters.threed import read_threed, write_threed
 
 from benchmarks.harness import Result, best_time
-from exporters.threed import read_threed, write_threed
 from meshgen import sphere
 
 

@@ -6,10 +6,10 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from meshgen.exporters import usd
 from pxr import Sdf, Usd, UsdGeom, Vt
 
 from benchmarks.harness import Result, best_time
-from exporters import usd
 from meshgen.shapes import sphere
 
 #: the issue's target: meshgen within 1.3x of the bare authoring (ratio = bare / meshgen).

@@ -12,11 +12,11 @@ Targets: faster than both, and at most 1 s.
 from __future__ import annotations
 
 import numpy as np
+from meshgen.validation import validate
 
 from benchmarks.harness import Result, best_time
 from meshgen.mesh import Mesh
 from meshgen.shapes import sphere
-from validation import validate
 
 BUDGET = 1.0  # seconds for the whole validation
 

@@ -1,7 +1,7 @@
 """File formats, one module each, registered by extension for `read_mesh` and `write_mesh`."""
 
-from exporters import gltf, preview, threed, trimesh_io, usd  # noqa: F401  (each registers itself)
-from exporters.registry import (
+from meshgen.exporters import gltf, preview, threed, trimesh_io, usd  # noqa: F401  (each registers itself)
+from meshgen.exporters.registry import (
     Format,
     format_for,
     formats,

@@ -18,9 +18,9 @@ from typing import Any
 from urllib.parse import unquote
 
 import numpy as np
+from meshgen.exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
 from scipy.spatial.transform import Rotation
 
-from exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh, vertex_normals
 

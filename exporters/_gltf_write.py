@@ -15,13 +15,13 @@ from urllib.parse import quote
 
 import numpy as np
 import pygltflib as g
+from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.transforms import CatmullRomPath, FrameState, Rotate, Scale, Spin, Translate
 from scipy.spatial.transform import Rotation
 
 from meshgen import __version__
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
-from scenes.model import Camera, Light, Material, Model, Node, Scene
-from scenes.transforms import CatmullRomPath, FrameState, Rotate, Scale, Spin, Translate
 
 # glTF enumerations (glTF 2.0 specification, section 5: accessor.componentType, bufferView.target,
 # sampler filters and wraps)

@@ -1,6 +1,10 @@
 """The one door to pyrender: picks the headless OpenGL platform, patches pyrender, imports it.
 
-Everything the project needs to know about pyrender 0.1.45's quirks lives here.
+The renderer is pyrender2 (a dependency like any other): the maintained fork of pyrender
+0.1.45, which installs the same ``pyrender`` package. It fixed 0.1.45's PyOpenGL==3.1.0 pin
+(which broke OSMesa) and its use of NumPy names that NumPy 2 removed, but its shaders,
+renderer, primitives and EGL platform are 0.1.45's, so the patches below are still
+needed. Everything the project needs to know about those quirks lives here.
 
 Choosing the platform (EGL first, OSMesa as the fallback)
 ---------------------------------------------------------
@@ -34,9 +38,6 @@ that loaded the headless platform cannot open a window, nor the other way round.
 
 Patches (applied once, before pyrender renders anything)
 --------------------------------------------------------
-- NumPy 2 removed ``np.infty``, which pyrender's ``Mesh.bounds`` still uses (hit by
-  ``pyrender.Scene.bounds``/``centroid``/``scale``, e.g. with directional shadows); it is
-  restored as an alias of ``np.inf``. No other removed NumPy name is used by pyrender.
 - pyrender's fragment shader multiplies the emissive factor in twice (``emissive *
   emissive_factor`` with ``emissive`` already the factor when there is no emissive
   texture), so an emissive colour e came out as e^2; the patched shader adds it once.
@@ -106,7 +107,7 @@ print(glGetString(GL_RENDERER).decode(), "/", glGetString(GL_VERSION).decode())
 platform.delete_context()
 """
 
-# (what pyrender 0.1.45's mesh.frag says, what the patched copy says instead)
+# (what pyrender's mesh.frag says (0.1.45 and pyrender2 0.2), what the patched copy says)
 _SHADER_PATCHES = (
     (
         "float attenuation = point_lights[i].intensity / (dist * dist);",
@@ -217,13 +218,6 @@ def choose_platform(preferred: str | None = None) -> str:
     return wanted
 
 
-def _patch_numpy() -> None:
-    import numpy as np
-
-    if not hasattr(np, "infty"):
-        np.infty = np.inf  # removed in NumPy 2.0; pyrender.mesh.Mesh.bounds uses it
-
-
 def _patched_shaders(pyrender_dir: Path) -> Path:
     global _shader_dir
     if _shader_dir is not None:
@@ -237,7 +231,7 @@ def _patched_shaders(pyrender_dir: Path) -> Path:
         if text.count(old) != 1:
             raise MeshgenError(
                 f"pyrender's mesh.frag is not the one meshgen patches (looking for {old!r}); "
-                "install pyrender==0.1.45"
+                "install pyrender2 0.2 (make venv installs the locked one)"
             )
         text = text.replace(old, new)
     frag.write_text(text)
@@ -262,7 +256,7 @@ def _keep_egl_display() -> None:
 
 
 def load(platform: str | None = None) -> ModuleType:
-    """Choose the platform, patch NumPy, import and return the pyrender module.
+    """Choose the platform, import and return the pyrender module.
 
     In a process that loaded the on-screen platform (load_onscreen), load() without a
     platform returns that same module, so scenes can still be translated for the window.
@@ -273,14 +267,13 @@ def load(platform: str | None = None) -> ModuleType:
 
 
 def _import(chosen: str) -> ModuleType:
-    """Patch NumPy, import pyrender bound to `chosen`, patch it (once per process)."""
+    """Import pyrender bound to `chosen`, patch it (once per process)."""
     global _pyrender
     if _pyrender is not None:
         return _pyrender
     if importlib.util.find_spec("pyrender") is None:
-        raise MeshgenError("pyrender is not installed (make venv installs pyrender==0.1.45)")
+        raise MeshgenError("pyrender is not installed (pip install pyrender2)")
     os.environ["PYOPENGL_PLATFORM"] = chosen
-    _patch_numpy()
     import pyrender
     import pyrender.renderer
 

@@ -7,12 +7,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdLux, UsdShade, Vt
-
-from meshgen.errors import MeshgenError
-from meshgen.mesh import Mesh
-from scenes.model import Camera, Light, Material, Model, Node, Scene
-from scenes.transforms import (
+from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.transforms import (
     CATMULL_ROM,
     CatmullRomPath,
     FrameState,
@@ -21,6 +17,10 @@ from scenes.transforms import (
     Spin,
     Translate,
 )
+from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdLux, UsdShade, Vt
+
+from meshgen.errors import MeshgenError
+from meshgen.mesh import Mesh
 
 #: Stage time codes per second (and frames per second) when a scene moves.
 TIME_CODES_PER_SECOND = 24.0

@@ -5,18 +5,19 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from exporters._gltf_read import read_gltf_mesh
-from exporters._gltf_write import (
+from meshgen.exporters._gltf_read import read_gltf_mesh
+from meshgen.exporters._gltf_write import (
     DEFAULT_ASPECT_RATIO,
     Document,
     mesh_document,
     scene_document,
 )
-from exporters.registry import ATTRIBUTES, Format, register
+from meshgen.exporters.registry import ATTRIBUTES, Format, register
+from meshgen.scenes.model import Scene
+
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
-from scenes.model import Scene
 
 __all__ = ["read_mesh", "write_mesh", "write_scene"]
 

@@ -57,13 +57,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from meshgen.exporters.registry import Format, register
+from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.transforms import FrameState
 
-from exporters.registry import Format, register
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import atomic_output, atomic_path
 from meshgen.mesh import Mesh, vertex_normals
-from scenes.model import Camera, Light, Material, Model, Node, Scene
-from scenes.transforms import FrameState
 
 Color = tuple[float, float, float]
 RGBA = tuple[float, float, float, float]
@@ -287,7 +287,7 @@ _shared: dict[str, Any] = {}
 
 def _offscreen(width: int, height: int, platform: str | None) -> Any:
     """One OffscreenRenderer per process, resized on demand (contexts are slow to make)."""
-    from exporters import _pyrender
+    from meshgen.exporters import _pyrender
 
     renderer = _shared.get("renderer")
     if renderer is None:
@@ -333,7 +333,7 @@ class Previewer:
         wire_color: Color | None = None,
         platform: str | None = None,
     ) -> None:
-        from exporters import _pyrender
+        from meshgen.exporters import _pyrender
 
         width, height = (int(size[0]), int(size[1]))
         if not (1 <= width <= MAX_SIZE and 1 <= height <= MAX_SIZE):
@@ -438,7 +438,7 @@ class Previewer:
         self, positions: np.ndarray, indices: np.ndarray, color: Color, mode: int = 1
     ) -> Any:
         """An unlit pyrender Mesh of lines (mode 1 GL_LINES, 2 GL_LINE_LOOP) in one colour."""
-        from exporters import _pyrender
+        from meshgen.exporters import _pyrender
 
         prim = _pyrender.primitive(
             np.asarray(positions, dtype=np.float32), indices, mode=mode,
@@ -464,7 +464,7 @@ class Previewer:
             emissiveTexture=texture if texture is not None and np.any(emissive) else None,
             doubleSided=False,
         )
-        from exporters import _pyrender
+        from meshgen.exporters import _pyrender
 
         prim = _pyrender.primitive(
             mesh.positions,
@@ -501,7 +501,7 @@ class Previewer:
         )
 
     def _wire(self, mesh: Mesh) -> Any:
-        from exporters import _pyrender
+        from meshgen.exporters import _pyrender
 
         edges = _unique_edges(mesh.triangles, mesh.vertex_count)
         prim = _pyrender.primitive(
@@ -510,7 +510,7 @@ class Previewer:
         return self._pr.Mesh(primitives=[prim])
 
     def _axes(self) -> Any:
-        from exporters import _pyrender
+        from meshgen.exporters import _pyrender
 
         centre, radius = _bounding_sphere(self.scene)
         length = 1.25 * (float(np.linalg.norm(centre)) + radius)

@@ -20,9 +20,9 @@ import re
 from pathlib import Path
 
 import numpy as np
+from meshgen.exporters._decimal import format_floats, format_ints, parse_numbers
+from meshgen.exporters.registry import Format, register
 
-from exporters._decimal import format_floats, format_ints, parse_numbers
-from exporters.registry import Format, register
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh

@@ -13,8 +13,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from meshgen.exporters.registry import Format, register
 
-from exporters.registry import Format, register
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh

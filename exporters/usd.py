@@ -58,17 +58,17 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from pxr import Sdf, Usd, UsdUtils
-
-from exporters._usd_read import read_stage_mesh
-from exporters._usd_write import (
+from meshgen.exporters._usd_read import read_stage_mesh
+from meshgen.exporters._usd_write import (
     MAX_TIME_SAMPLES,
     PATH_TOLERANCE,
     TIME_CODES_PER_SECOND,
     SceneWriter,
     author_single_mesh,
 )
-from exporters.registry import ATTRIBUTES, Format, register
+from meshgen.exporters.registry import ATTRIBUTES, Format, register
+from pxr import Sdf, Usd, UsdUtils
+
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_path
 from meshgen.mesh import Mesh

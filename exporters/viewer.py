@@ -32,12 +32,12 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
+from meshgen.exporters import _pyrender
+from meshgen.exporters.preview import Previewer, Subject, as_scene, framing_camera
+from meshgen.scenes.model import Camera, Node, Scene
+from meshgen.scenes.transforms import CatmullRomPath, FrameState
 
-from exporters import _pyrender
-from exporters.preview import Previewer, Subject, as_scene, framing_camera
 from meshgen.errors import MeshgenError, ParameterError
-from scenes.model import Camera, Node, Scene
-from scenes.transforms import CatmullRomPath, FrameState
 
 DEFAULT_SIZE = (800, 600)
 MIN_SPEED, MAX_SPEED = 1.0 / 64.0, 64.0

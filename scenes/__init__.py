@@ -1,8 +1,8 @@
 """The scene graph (nodes, transforms, animations, lights, materials, camera) and its XML."""
 
-from scenes.model import Camera, Light, Material, Model, Node, Scene
-from scenes.reader import read_scene
-from scenes.transforms import (
+from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.reader import read_scene
+from meshgen.scenes.transforms import (
     CatmullRomPath,
     FrameState,
     Rotate,
@@ -11,7 +11,7 @@ from scenes.transforms import (
     Spin,
     Translate,
 )
-from scenes.writer import write_scene_xml
+from meshgen.scenes.writer import write_scene_xml
 
 __all__ = [
     "Camera",

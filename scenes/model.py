@@ -8,10 +8,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from meshgen.scenes.transforms import CatmullRomPath, FrameState, Source, Spin, Transform
 
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
-from scenes.transforms import CatmullRomPath, FrameState, Source, Spin, Transform
 
 Color = tuple[float, float, float]
 

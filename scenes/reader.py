@@ -36,12 +36,21 @@ import unicodedata
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from meshgen.scenes import generators
+from meshgen.scenes._xml import Comment, Element, parse_xml
+from meshgen.scenes.model import Camera, Color, Light, Material, Model, Node, Scene
+from meshgen.scenes.transforms import (
+    CatmullRomPath,
+    Rotate,
+    Scale,
+    Source,
+    Spin,
+    Transform,
+    Translate,
+)
+
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
-from scenes import generators
-from scenes._xml import Comment, Element, parse_xml
-from scenes.model import Camera, Color, Light, Material, Model, Node, Scene
-from scenes.transforms import CatmullRomPath, Rotate, Scale, Source, Spin, Transform, Translate
 
 MeshLoader = Callable[[Path], Mesh]
 Generator = Callable[[list[str], Path], Mesh]

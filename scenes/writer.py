@@ -13,10 +13,11 @@ import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Transform, Translate
+
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
-from scenes.model import Camera, Light, Material, Model, Node, Scene
-from scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Transform, Translate
 
 _DEFAULT_LIGHT = Light(kind="point")
 _DEFAULT_MATERIAL = Material()

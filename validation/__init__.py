@@ -1,9 +1,9 @@
 """Mesh validation: checks over welded and render topology, and reports for people and for CI."""
 
-from validation.checks import CHECKS, Options
-from validation.findings import CODES, Finding, Severity
-from validation.report import MeshReport, Report, validate, validate_mesh, validate_meshes
-from validation.scene import validate_scene
+from meshgen.validation.checks import CHECKS, Options
+from meshgen.validation.findings import CODES, Finding, Severity
+from meshgen.validation.report import MeshReport, Report, validate, validate_mesh, validate_meshes
+from meshgen.validation.scene import validate_scene
 
 __all__ = [
     "CHECKS",

@@ -5,9 +5,9 @@ from __future__ import annotations
 from functools import cached_property
 
 import numpy as np
+from meshgen.validation.topology import Topology, rotate_corners
 
 from meshgen.mesh import Mesh
-from validation.topology import Topology, rotate_corners
 
 
 class MeshAnalysis:

@@ -7,10 +7,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from meshgen.validation.analysis import MeshAnalysis, finite_rows
+from meshgen.validation.findings import Finding, Severity, make
 
 from meshgen.errors import ParameterError
-from validation.analysis import MeshAnalysis, finite_rows
-from validation.findings import Finding, Severity, make
 
 #: a normal whose length is further than this from 1 is not unit length
 UNIT_TOLERANCE = 1e-3

@@ -6,10 +6,10 @@ import base64
 import html
 from typing import TYPE_CHECKING
 
-from validation.findings import Finding, Severity
+from meshgen.validation.findings import Finding, Severity
 
 if TYPE_CHECKING:
-    from validation.report import MeshReport, Report
+    from meshgen.validation.report import MeshReport, Report
 
 _ICON = {Severity.ERROR: "✖", Severity.WARNING: "▲", Severity.INFO: "ℹ", Severity.HINT: "·"}
 

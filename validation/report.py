@@ -9,14 +9,14 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from meshgen.validation._memory import reuse_freed_memory
+from meshgen.validation.analysis import MeshAnalysis
+from meshgen.validation.checks import Options, run_checks
+from meshgen.validation.findings import Finding, Severity
 
 from meshgen import __version__
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
-from validation._memory import reuse_freed_memory
-from validation.analysis import MeshAnalysis
-from validation.checks import Options, run_checks
-from validation.findings import Finding, Severity
 
 _VALUE = r"(?:-?[0-9][0-9.eE+-]*|null|true|false)"
 _FLAT_LIST = re.compile(rf"\[\s*({_VALUE}(?:,\s*{_VALUE})*)\s*\]")
@@ -159,13 +159,13 @@ class Report:
 
     def to_markdown(self) -> str:
         """The report as Markdown for people (a summary table, then a section per mesh)."""
-        from validation.render import markdown
+        from meshgen.validation.render import markdown
 
         return markdown(self)
 
     def to_html(self) -> str:
         """The report as one self-contained HTML page (pictures embedded when given)."""
-        from validation.render import html_page
+        from meshgen.validation.render import html_page
 
         return html_page(self)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from validation.report import Progress, Report, validate_meshes
+from meshgen.validation.report import Progress, Report, validate_meshes
 
 #: course generator calls whose surfaces are open (boundary edges expected)
 OPEN_GENERATORS = {"plane", "patch", "bezier"}

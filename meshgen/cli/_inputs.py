@@ -21,9 +21,9 @@ def add_scene_options(parser: argparse.ArgumentParser, generate_help: str | None
 
 def load_scene(path: Path, args: argparse.Namespace, load: bool = True) -> Any:
     """The Scene in `path`, its models loaded unless `load` is False; warnings go to stderr."""
-    import exporters
+    from meshgen import exporters
     from meshgen.course import course_mesh
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
 
     scene = read_scene(
         Path(path),
@@ -41,6 +41,5 @@ def load_subject(path: Path, args: argparse.Namespace) -> Any:
     """The Mesh in a mesh file or the Scene in a scene .xml."""
     if Path(path).suffix.lower() in SCENE_SUFFIXES:
         return load_scene(path, args)
-    import exporters
-
+    from meshgen import exporters
     return exporters.read_mesh(path)

@@ -52,8 +52,7 @@ Progress = Callable[[JobResult], None]
 
 def readable_extensions() -> set[str]:
     """Extensions a folder scan picks up: every format meshgen can read a mesh from."""
-    import exporters
-
+    from meshgen import exporters
     return {ext for fmt in exporters.formats() if fmt.read_mesh for ext in fmt.extensions}
 
 
@@ -252,9 +251,9 @@ def preload(options: Options) -> None:
     """Import, once in the parent, what every worker needs (forked workers then share it)."""
     import importlib
 
-    names = ["exporters", "meshgen.ops", "trimesh", "trimesh.exchange.load"]
+    names = ["meshgen.exporters", "meshgen.ops", "trimesh", "trimesh.exchange.load"]
     if options.repair:
-        names += ["pymeshlab", "validation"]
+        names += ["pymeshlab", "meshgen.validation"]
     if options.unwrap:
         names.append("xatlas")
     for name in names:

@@ -110,8 +110,7 @@ class Validation:
 
 def validate(mesh: Mesh, label: str, expect: str) -> Validation:
     """Validate a mesh with validation.validate and keep the gist (picklable, printable)."""
-    import validation
-
+    from meshgen import validation
     report = validation.validate(mesh, expect=expect)
     findings = tuple(
         (f.code, f.severity.label, int(f.count)) for section in report.meshes
@@ -208,7 +207,7 @@ def mesh_attributes(mesh: Mesh) -> set[str]:
 
 def scene_attributes(scene: Any) -> set[str]:
     """The attributes a scene carries (its meshes' and its own)."""
-    from scenes import Material
+    from meshgen.scenes import Material
 
     have: set[str] = set()
     for mesh in scene.meshes():
@@ -229,7 +228,7 @@ def scene_attributes(scene: Any) -> set[str]:
 
 def loss_warnings(have: set[str], keeps: frozenset[str], format_name: str) -> list[str]:
     """One warning per attribute the input has that the output format cannot hold."""
-    from exporters.registry import ATTRIBUTES
+    from meshgen.exporters.registry import ATTRIBUTES
 
     lost = [a for a in ATTRIBUTES if a in have and a not in keeps]
     return [f"{format_name.upper()} cannot hold {attribute}: dropped" for attribute in lost]
@@ -282,9 +281,9 @@ def read_scene(source: Path, options: Options, notes: list[str],
     """
     import dataclasses
 
-    import exporters
-    from scenes import read_scene as read
-    from scenes.generators import course_mesh
+    from meshgen import exporters
+    from meshgen.scenes import read_scene as read
+    from meshgen.scenes.generators import course_mesh
 
     per_mesh = dataclasses.replace(options, scale=None, up_axis=None)
 
@@ -312,7 +311,7 @@ def place_scene(scene: Any, options: Options) -> None:
     rotation then the scale (p' = R S p, the order the mesh operations use), so every
     scene writer keeps it; the camera, in world coordinates, is moved the same way.
     """
-    from scenes import Node, Rotate, Scale
+    from meshgen.scenes import Node, Rotate, Scale
 
     transforms: list[Any] = []
     if options.up_axis:
@@ -361,9 +360,9 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
     """
     import shutil
 
-    import exporters
+    from meshgen import exporters
     from meshgen.fileio import atomic_path
-    from scenes import write_scene_xml
+    from meshgen.scenes import write_scene_xml
 
     options = (options or Options()).check()
     start = time.perf_counter()
@@ -417,8 +416,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
 
 def target_format(target: Path, options: Options) -> Any:
     """The registry Format the output is written with."""
-    import exporters
-
+    from meshgen import exporters
     return exporters.format_for(target, options.to_format)
 
 
@@ -426,8 +424,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
     Outcome
 ):
     """Convert one file; raises MeshgenError (naming the file) when it cannot."""
-    import exporters
-
+    from meshgen import exporters
     options = (options or Options()).check()
     start = time.perf_counter()
     source, target = Path(source), Path(target)
@@ -481,8 +478,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
 
 
 def _write_mesh(mesh: Mesh, target: Path, options: Options, fmt: Any) -> None:
-    import exporters
-
+    from meshgen import exporters
     if fmt.write_mesh is None:
         raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=target)
     exporters.write_mesh(mesh, target, format=options.to_format)

@@ -173,8 +173,7 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
         raise ParameterError("a batch (-o OUTDIR) needs --to EXT for its outputs")
     if args.jobs < 1:
         raise ParameterError(f"--jobs must be at least 1, got {args.jobs}")
-    import exporters
-
+    from meshgen import exporters
     exporters.format_for(Path("x"), args.to_format)  # an unknown --to is a usage error
     outdir = Path(args.output_dir)
     if outdir.exists() and not outdir.is_dir():

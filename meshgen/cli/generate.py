@@ -48,8 +48,7 @@ def _add_common(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Generate the mesh and write it to the last argument."""
-    import exporters
-
+    from meshgen import exporters
     *values, out = args.values
     if not values and args.primitive not in ("teapot",):
         usage = PRIMITIVES[args.primitive][0]

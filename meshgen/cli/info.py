@@ -38,8 +38,7 @@ def mesh_info(mesh: Mesh) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     """Read each file and print its numbers."""
-    import exporters
-
+    from meshgen import exporters
     results = {}
     for name in args.files:
         results[name] = mesh_info(exporters.read_mesh(Path(name)))

@@ -67,8 +67,7 @@ def reference_mesh() -> Mesh:
 
 def extension_for(name: str) -> str:
     """The file extension a format name or extension stands for ("glb" -> ".glb")."""
-    import exporters
-
+    from meshgen import exporters
     fmt = exporters.format_for(Path("x"), name)
     wanted = "." + name.lower().lstrip(".")
     return wanted if wanted in fmt.extensions else fmt.extensions[0]
@@ -84,8 +83,7 @@ def write_reference(source: str, folder: Path) -> Path:
     A scene source is the reference scene XML (nested groups, a spin, a red textured
     material, a point light) whose model is the reference mesh as PLY.
     """
-    import exporters
-
+    from meshgen import exporters
     folder.mkdir(parents=True, exist_ok=True)
     if _is_scene_format(source):
         exporters.write_mesh(reference_mesh(), folder / "ball.ply")
@@ -201,9 +199,9 @@ def probe_usd(path: Path) -> set[str]:
 
 def probe_scene_xml(path: Path) -> set[str]:
     """Scene attributes a scene XML (and the files it names) holds, read with scenes."""
-    import exporters
+    from meshgen import exporters
     from meshgen.cli.conversion import scene_attributes
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
 
     scene = read_scene(path, mesh_loader=exporters.read_mesh)
     return scene_attributes(scene) & set(SCENE_ATTRIBUTES)
@@ -227,12 +225,11 @@ def _probe_key(path: Path) -> str:
 
 def probe(path: Path, reference: Mesh) -> set[str]:
     """Every attribute `path` holds: mesh ones compared with `reference`, scene ones probed."""
-    import exporters
-
+    from meshgen import exporters
     found: set[str] = set()
     key = _probe_key(path)
     if key == "xml":
-        from scenes import read_scene
+        from meshgen.scenes import read_scene
 
         scene = read_scene(path, mesh_loader=exporters.read_mesh)
         found |= mesh_kept(reference, flatten_scene(scene))
@@ -251,8 +248,8 @@ def _reference_for(source_file: Path) -> Mesh:
     """What the mesh attributes are compared with: the reference mesh, or for a scene source
     the reference scene flattened at t = 0 (what a one-mesh output should contain)."""
     if _probe_key(source_file) == "xml":
-        import exporters
-        from scenes import read_scene
+        from meshgen import exporters
+        from meshgen.scenes import read_scene
 
         return flatten_scene(read_scene(source_file, mesh_loader=exporters.read_mesh))
     return reference_mesh()

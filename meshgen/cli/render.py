@@ -62,7 +62,7 @@ def _progress_bar() -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Read IN, render it, write OUT."""
-    from exporters import preview
+    from meshgen.exporters import preview
 
     src, dst = Path(args.input), Path(args.output)
     suffix = dst.suffix.lower()

@@ -10,7 +10,7 @@ from pathlib import Path
 from meshgen.cli._inputs import add_scene_options, load_scene
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
-from scenes import (
+from meshgen.scenes import (
     CatmullRomPath,
     Light,
     Material,
@@ -23,7 +23,7 @@ from scenes import (
     Translate,
     write_scene_xml,
 )
-from scenes.transforms import Transform
+from meshgen.scenes.transforms import Transform
 
 #: children shown per group before "... N more" (unless --all)
 SHOWN_CHILDREN = 12
@@ -188,7 +188,7 @@ def run_info(args: argparse.Namespace) -> int:
 
 def run_demos(args: argparse.Namespace) -> int:
     """List the demo scenes."""
-    from scenes import demos
+    from meshgen.scenes import demos
 
     if args.path:
         print(demos.path(args.path))
@@ -219,8 +219,7 @@ def _place(path: Path, folder: Path, out: Path, used: dict[Path, Path]) -> Path:
 
 def run_build(args: argparse.Namespace) -> int:
     """Write the scene's models (and copy the scene and its textures) into DIR."""
-    import exporters
-
+    from meshgen import exporters
     source = Path(args.scene)
     scene = load_scene(Path(args.scene), args)
     folder = source.parent.resolve()

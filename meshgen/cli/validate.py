@@ -59,8 +59,8 @@ PICTURE_SIZE = (360, 270)
 
 def run(args: argparse.Namespace) -> int:
     """Read every file, validate them together, write the report; exit 0, 1 (errors) or 2."""
-    import exporters
-    from validation import validate_meshes
+    from meshgen import exporters
+    from meshgen.validation import validate_meshes
 
     if args.tolerance is not None and not args.tolerance > 0:
         raise ParameterError(f"--tolerance must be > 0, got {args.tolerance}")
@@ -72,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     for path in paths:
         label = path.name if short else str(path)
         if path.suffix.lower() in SCENE_SUFFIXES:
-            from validation.scene import expectation, scene_models
+            from meshgen.validation.scene import expectation, scene_models
 
             scene = load_scene(path, args)
             for model in scene_models(scene):
@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     fmt = _format(args)
     images = None
     if fmt == "html" and args.pictures:
-        from exporters.preview import render_png_bytes
+        from meshgen.exporters.preview import render_png_bytes
 
         # a wireframe over the lit surface shows the tessellation the findings talk about
         images = [render_png_bytes(mesh, size=PICTURE_SIZE, wireframe=True, background="#20252d")

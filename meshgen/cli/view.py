@@ -11,7 +11,7 @@ from meshgen.fileio import require_file
 
 
 def _controls() -> str:
-    from exporters.viewer import controls_text
+    from meshgen.exporters.viewer import controls_text
 
     return controls_text()
 
@@ -44,7 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check the display, read IN, show it until the window is closed."""
-    from exporters import preview, viewer
+    from meshgen.exporters import preview, viewer
 
     src = Path(args.input)
     size = preview.parse_size(args.size)

@@ -11,11 +11,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
+from meshgen.scenes.generators import course_mesh
+from meshgen.scenes.model import Scene
+from meshgen.scenes.reader import read_scene
+
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
-from scenes.generators import course_mesh
-from scenes.model import Scene
-from scenes.reader import read_scene
 
 FOLDER = Path(__file__).parent
 

@@ -1,6 +1,6 @@
 """The dynamic solar system demo, built as a Scene and written as solar_system.xml.
 
-Run `python -m scenes.demos.solar` to rewrite scenes/demos/solar_system.xml (committed; a
+Run `python -m meshgen.scenes.demos.solar` to rewrite scenes/demos/solar_system.xml (committed; a
 test checks that this code still makes exactly it).
 
 What it holds: an emissive sun with a point light at its centre; the eight planets at
@@ -25,9 +25,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
-from scenes.model import Camera, Light, Material, Model, Node, Scene
-from scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Transform, Translate
+from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Transform, Translate
 
 FOLDER = Path(__file__).parent
 XML = FOLDER / "solar_system.xml"
@@ -259,21 +258,21 @@ def build() -> Scene:
 
 COMMENT = (
     "The meshgen dynamic solar system demo, made by scenes/demos/solar.py\n"
-    "     (python -m scenes.demos.solar); see that module for what it holds.\n"
+    "     (python -m meshgen.scenes.demos.solar); see that module for what it holds.\n"
     f"     Every period divides {LOOP:g} s, so the whole scene loops every {LOOP:g} s."
 )
 
 
 def text() -> str:
     """The demo's XML text, as `write` writes it into this folder."""
-    from scenes.writer import scene_xml
+    from meshgen.scenes.writer import scene_xml
 
     return scene_xml(build(), XML, COMMENT)
 
 
 def write(path: Path = XML) -> Path:
     """Write the demo's XML (with a comment saying where it comes from)."""
-    from scenes.writer import write_scene_xml
+    from meshgen.scenes.writer import write_scene_xml
 
     write_scene_xml(build(), path, comment=COMMENT)
     return path

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The meshgen dynamic solar system demo, made by scenes/demos/solar.py
-     (python -m scenes.demos.solar); see that module for what it holds.
+     (python -m meshgen.scenes.demos.solar); see that module for what it holds.
      Every period divides 240 s, so the whole scene loops every 240 s. -->
 <scene>
   <camera>

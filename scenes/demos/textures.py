@@ -1,6 +1,6 @@
 """Procedural textures for the demo scenes: bands, value noise and craters, made with NumPy.
 
-Run `python -m scenes.demos.textures` to write them into scenes/demos/textures/ (they are
+Run `python -m meshgen.scenes.demos.textures` to write them into scenes/demos/textures/ (they are
 committed; a test checks that this code still makes exactly them). Every image is seeded,
 so the output is the same on every run. Sphere textures are equirectangular (u = longitude,
 v = latitude, v up) and wrap seamlessly in u.

@@ -8,10 +8,7 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
-from PIL import Image
-
-from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
-from scenes import (
+from meshgen.scenes import (
     Camera,
     CatmullRomPath,
     Light,
@@ -24,6 +21,9 @@ from scenes import (
     Spin,
     Translate,
 )
+from PIL import Image
+
+from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
 
 ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"

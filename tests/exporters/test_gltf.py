@@ -19,14 +19,9 @@ import pytest
 import trimesh
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.spatial.transform import Rotation
-
-from exporters import gltf
-from exporters._gltf_write import ALIGN_SAMPLES_PER_SEGMENT
-from meshgen.errors import MeshgenError
-from meshgen.mesh import Mesh
-from meshgen.shapes import box, sphere
-from scenes import (
+from meshgen.exporters import gltf
+from meshgen.exporters._gltf_write import ALIGN_SAMPLES_PER_SEGMENT
+from meshgen.scenes import (
     Camera,
     CatmullRomPath,
     FrameState,
@@ -40,6 +35,11 @@ from scenes import (
     Spin,
     Translate,
 )
+from scipy.spatial.transform import Rotation
+
+from meshgen.errors import MeshgenError
+from meshgen.mesh import Mesh
+from meshgen.shapes import box, sphere
 from tests.exporters._gltf_support import COMET_PATH, primitives, solar_system, write_textures
 
 COMPONENT = {5126: np.float32, 5123: np.uint16, 5125: np.uint32}

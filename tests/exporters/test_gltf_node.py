@@ -5,11 +5,11 @@ Both run under node from tools/node_modules (make node_tools); a missing tool fa
 
 from __future__ import annotations
 
+import meshgen.scenes.demos
 import numpy as np
 import pytest
+from meshgen.exporters import gltf
 
-import scenes.demos
-from exporters import gltf
 from tests.exporters._gltf_support import (
     node_tool,
     primitives,
@@ -124,8 +124,8 @@ def test_three_loads_the_solar_system_as_meshgen_evaluates_it(solar):
 def demos(tmp_path_factory):
     folder = tmp_path_factory.mktemp("demos")
     loaded, files = {}, []
-    for name in scenes.demos.names():
-        loaded[name] = scenes.demos.load(name)
+    for name in meshgen.scenes.demos.names():
+        loaded[name] = meshgen.scenes.demos.load(name)
         for suffix in (".glb", ".gltf"):
             files.append(folder / f"{name}{suffix}")
             gltf.write_scene(loaded[name], files[-1])

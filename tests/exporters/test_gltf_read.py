@@ -10,8 +10,8 @@ import numpy as np
 import pygltflib as g
 import pytest
 import trimesh
+from meshgen.exporters import gltf
 
-from exporters import gltf
 from meshgen.cli import main
 from meshgen.errors import MeshgenError
 from meshgen.shapes import box, sphere, torus
@@ -202,7 +202,7 @@ def test_convert_reports_a_broken_glb_in_one_line(tmp_path, capsys):
 
 
 def test_our_own_scene_reads_back_as_the_scene_at_time_zero(tmp_path):
-    from scenes import Model, Node, Rotate, Scale, Scene, Translate
+    from meshgen.scenes import Model, Node, Rotate, Scale, Scene, Translate
 
     cube = box(1.0)
     node = Node("a", transforms=[Translate((1, 2, 3)), Rotate(90, (0, 1, 0)), Scale((1, 2, 1))],
@@ -217,7 +217,7 @@ def test_our_own_scene_reads_back_as_the_scene_at_time_zero(tmp_path):
 
 @pytest.mark.parametrize("suffix", [".glb", ".gltf"])
 def test_3d_to_gltf_to_3d_gives_the_identical_arrays(tmp_path, suffix):
-    import exporters
+    from meshgen import exporters
     from tests.exporters._gltf_support import primitives
 
     for name, mesh in {**primitives(), "odd_uvs": sphere(1.0, 10, 7)}.items():
@@ -235,8 +235,9 @@ def test_3d_to_gltf_to_3d_gives_the_identical_arrays(tmp_path, suffix):
 
 
 def test_convert_a_scene_xml_to_glb_and_gltf(tmp_path, capsys):
-    import exporters
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
+
+    from meshgen import exporters
 
     ball = sphere(1.0, 12, 8)
     exporters.write_mesh(ball, tmp_path / "sphere.3d")

@@ -11,15 +11,8 @@ import math
 
 import numpy as np
 import pytest
-from PIL import Image
-from scipy.ndimage import binary_dilation
-
-from exporters import preview
-from meshgen.bezier import teapot
-from meshgen.errors import MeshgenError, ParameterError
-from meshgen.mesh import Mesh
-from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
-from scenes import (
+from meshgen.exporters import preview
+from meshgen.scenes import (
     Camera,
     CatmullRomPath,
     Light,
@@ -32,6 +25,13 @@ from scenes import (
     Translate,
     demos,
 )
+from PIL import Image
+from scipy.ndimage import binary_dilation
+
+from meshgen.bezier import teapot
+from meshgen.errors import MeshgenError, ParameterError
+from meshgen.mesh import Mesh
+from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
 
 PRIMITIVES = {
     "box": lambda: box(1.0, 0.6, 1.4, 2),

@@ -7,14 +7,14 @@ import io
 
 import numpy as np
 import pytest
+from meshgen.exporters import preview
+from meshgen.scenes import Model, Node, Scene, Spin, Translate
 from PIL import Image
 
-import exporters
-from exporters import preview
+from meshgen import exporters
 from meshgen.cli import main
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.shapes import box, sphere
-from scenes import Model, Node, Scene, Spin, Translate
 
 
 def spinning_scene():

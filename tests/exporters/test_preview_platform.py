@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from meshgen.exporters import _pyrender, preview
 
-from exporters import _pyrender, preview
 from meshgen.errors import MeshgenError
 from meshgen.shapes import sphere
 
@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[2]
 RENDER = """
 import json, sys
 import numpy as np
-from exporters import _pyrender, preview
+from meshgen.exporters import _pyrender, preview
 from meshgen.shapes import sphere
 frame = preview.render(sphere(1.0, 32, 16), size=(96, 96))
 np.save(sys.argv[1], np.dstack([frame.color, frame.foreground.astype(np.uint8)]))
@@ -47,7 +47,9 @@ def run_render(tmp_path: Path, name: str, **env: str) -> tuple[str, np.ndarray]:
     )
     assert done.returncode == 0, done.stderr
     assert "shutting down" not in done.stderr and "Traceback" not in done.stderr, done.stderr
-    return json.loads(done.stdout.strip().splitlines()[-1])["platform"], np.load(out)
+    platform = json.loads(done.stdout.strip().splitlines()[-1])["platform"]
+    assert platform, f"no platform was chosen:\n{done.stdout}\n{done.stderr}"
+    return platform, np.load(out)
 
 
 @pytest.mark.parametrize("platform", ["egl", "osmesa"])
@@ -84,7 +86,7 @@ def test_falls_back_to_osmesa_when_egl_fails(tmp_path):
 
 def test_no_working_platform_is_one_clear_error():
     code = (
-        "from exporters import _pyrender\n"
+        "from meshgen.exporters import _pyrender\n"
         "_pyrender.probe = lambda platform, timeout=0: (False, 'broken ' + platform)\n"
         "try:\n"
         "    _pyrender.load()\n"
@@ -119,13 +121,54 @@ def test_cannot_switch_once_opengl_is_bound():
     assert _pyrender.choose_platform(bound) == bound
 
 
-def test_numpy_alias_pyrender_needs_is_restored():
+def test_pyrender_bounds_work_on_numpy_2_without_an_alias():
+    # pyrender 0.1.45 used np.infty (gone in NumPy 2) in Mesh.bounds; pyrender2 does not,
+    # so meshgen no longer restores the name
     pyrender = _pyrender.load()
-    assert np.infty == np.inf
+    assert not hasattr(np, "infty") or int(np.__version__.split(".")[0]) < 2
     scene = pyrender.Scene()
     mesh = sphere(1.0, 8, 4)
     scene.add(pyrender.Mesh(primitives=[_pyrender.primitive(mesh.positions, mesh.triangles)]))
-    assert np.allclose(scene.bounds, mesh.bounds())  # Mesh.bounds uses np.infty
+    assert np.allclose(scene.bounds, mesh.bounds())
+
+
+# PyOpenGL 3.1 had a class per platform; 4.0 serves egl, glx and linux with one class.
+# The detection must give the same answer under both (the Makefile puts PyOpenGL 3.1.10
+# in MESHGEN_PYOPENGL_OTHER beside the locked 4.x).
+DETECT = """
+import json, os, sys
+import OpenGL, OpenGL.platform
+from meshgen.exporters import _pyrender
+print(json.dumps({"version": OpenGL.__version__, "bound": _pyrender._bound_platform()}))
+"""
+OTHER_PYOPENGL = os.environ.get("MESHGEN_PYOPENGL_OTHER", "")
+
+
+def detect(pyopengl_dir: str, **env: str) -> dict:
+    environment = clean_env(**env)
+    environment.pop("DISPLAY", None)
+    environment.pop("WAYLAND_DISPLAY", None)
+    if pyopengl_dir:
+        environment["PYTHONPATH"] = os.pathsep.join([pyopengl_dir, str(ROOT)])
+    done = subprocess.run(
+        [sys.executable, "-c", DETECT], env=environment, cwd=ROOT, capture_output=True,
+        text=True, timeout=120,
+    )
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.parametrize("which", ["locked", "other"])
+@pytest.mark.parametrize(
+    ("env", "expected"),
+    [({"PYOPENGL_PLATFORM": "egl"}, "egl"), ({"PYOPENGL_PLATFORM": "osmesa"}, "osmesa"),
+     ({"PYOPENGL_PLATFORM": "glx"}, "glx"), ({"DISPLAY": ":99"}, "glx"), ({}, "glx")],
+)
+def test_bound_platform_is_detected_under_pyopengl_3_and_4(which, env, expected):
+    assert OTHER_PYOPENGL, "make test sets MESHGEN_PYOPENGL_OTHER (PyOpenGL 3.1.10)"
+    answer = detect(OTHER_PYOPENGL if which == "other" else "", **env)
+    assert answer["version"].startswith("3.1." if which == "other" else "4.")
+    assert answer["bound"] == expected
 
 
 def test_indices_stay_exact_integers():

@@ -9,10 +9,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
+from meshgen.exporters.threed import mesh_to_bytes, parse_threed, read_threed, write_threed
 
-import exporters
-from exporters.threed import mesh_to_bytes, parse_threed, read_threed, write_threed
-from meshgen import Mesh, MeshgenError, box, cone, cylinder, plane, sphere, torus
+from meshgen import Mesh, MeshgenError, box, cone, cylinder, exporters, plane, sphere, torus
 
 # The seed report's own example file (../shared/seed/phase4-report.pt.md, section
 # "Geração do Ficheiro do tipo 3D", Figura 1): a 2x2 plane seen from both sides.

@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 
-import exporters
-from meshgen import MeshgenError, sphere
+from meshgen import MeshgenError, exporters, sphere
 
 
 @pytest.mark.parametrize("ext, normals, uvs", [

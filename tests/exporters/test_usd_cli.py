@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 from pxr import Usd, UsdGeom, UsdValidation
 
-import exporters
-from meshgen import sphere, torus
+from meshgen import exporters, sphere, torus
 from meshgen.cli import main
 
 SUFFIXES = (".usda", ".usdc", ".usdz")

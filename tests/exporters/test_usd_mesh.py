@@ -11,11 +11,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
+from meshgen.exporters import usd
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdValidation, Vt
 
-import exporters
-from exporters import usd
-from meshgen import Mesh, MeshgenError, box, cone, cylinder, plane, sphere, teapot, torus
+from meshgen import Mesh, MeshgenError, box, cone, cylinder, exporters, plane, sphere, teapot, torus
 
 SUFFIXES = (".usda", ".usdc", ".usdz")
 
@@ -152,7 +151,7 @@ def test_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch
     def boom(*args, **kwargs):
         raise MeshgenError("simulated failure")
 
-    monkeypatch.setattr("exporters._usd_write.author_mesh", boom)
+    monkeypatch.setattr("meshgen.exporters._usd_write.author_mesh", boom)
     for target in (out, tmp_path / "new.usda", tmp_path / "new.usdz"):
         with pytest.raises(MeshgenError, match="simulated"):
             usd.write_mesh(sphere(1.0, 4, 3), target)

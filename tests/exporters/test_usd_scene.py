@@ -13,13 +13,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-from PIL import Image
-from pxr import Ar, Gf, Sdf, Usd, UsdGeom, UsdLux, UsdShade, UsdValidation
-
-import meshgen
-from exporters import usd
-from meshgen import MeshgenError
-from scenes import (
+from meshgen.exporters import usd
+from meshgen.scenes import (
     Camera,
     CatmullRomPath,
     FrameState,
@@ -33,6 +28,11 @@ from scenes import (
     Spin,
     Translate,
 )
+from PIL import Image
+from pxr import Ar, Gf, Sdf, Usd, UsdGeom, UsdLux, UsdShade, UsdValidation
+
+import meshgen
+from meshgen import MeshgenError
 
 SUFFIXES = (".usda", ".usdc", ".usdz")
 ENGINE_STEP = 1 / 240  # the align rule carries its up vector frame by frame: a 240 Hz engine
@@ -108,7 +108,7 @@ def written(tmp_path_factory):
 @pytest.fixture(scope="module")
 def demo(tmp_path_factory):
     """The demo dynamic solar system and its three USD files."""
-    from scenes import demos
+    from meshgen.scenes import demos
 
     folder = tmp_path_factory.mktemp("demo")
     scene = demos.load("solar_system")
@@ -170,7 +170,7 @@ def test_scene_passes_every_usd_validator(written, suffix):
 @pytest.mark.parametrize("name", ["plane", "sphere", "torus", "cone", "box", "teapot",
                                   "solar_system"])
 def test_every_demo_scene_passes_every_usd_validator(tmp_path, name, suffix):
-    from scenes import demos
+    from meshgen.scenes import demos
 
     assert name in demos.names()
     out = tmp_path / f"{name}{suffix}"
@@ -597,7 +597,7 @@ COURSE = Path(__file__).resolve().parents[1] / "data" / "course-scenes"
 def test_every_course_scene_exports_cleanly(xml, tmp_path):
     import re
 
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
 
     # the course's model files are not shipped: stand them in (any mesh will do here)
     copy = tmp_path / "course" / xml.name

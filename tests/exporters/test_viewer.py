@@ -21,15 +21,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from meshgen.exporters import preview, viewer
+from meshgen.scenes import Camera, CatmullRomPath, Model, Node, Scene, Spin, Translate, read_scene
+from meshgen.scenes.transforms import FrameState
 from PIL import ImageGrab
 from scipy.spatial import cKDTree
 
-import exporters
-from exporters import preview, viewer
+from meshgen import exporters
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.shapes import sphere
-from scenes import Camera, CatmullRomPath, Model, Node, Scene, Spin, Translate, read_scene
-from scenes.transforms import FrameState
 
 ROOT = Path(__file__).resolve().parents[2]
 WIDTH, HEIGHT = 320, 240
@@ -204,7 +204,7 @@ def test_check_display_refuses_an_unset_display(monkeypatch):
 
 def test_a_headless_process_cannot_open_a_window():
     code = (
-        "from exporters import _pyrender\n"
+        "from meshgen.exporters import _pyrender\n"
         "_pyrender.load('osmesa')\n"
         "try:\n"
         "    _pyrender.choose_onscreen()\n"

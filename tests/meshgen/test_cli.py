@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import pytest
 
-import exporters
+from meshgen import exporters
 from meshgen.cli import build_parser, main
 
 

@@ -5,13 +5,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from meshgen.scenes import demos, read_scene
 
-import exporters
-from meshgen import bezier, shapes
+from meshgen import bezier, exporters, shapes
 from meshgen.cli import main
 from meshgen.cli.scene import loop_summary
 from meshgen.course import course_mesh as course_generator
-from scenes import demos, read_scene
 
 COURSE = Path(__file__).resolve().parents[1] / "data" / "course-scenes"
 

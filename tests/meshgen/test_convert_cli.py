@@ -13,10 +13,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from meshgen.exporters import registry
 
-import exporters
-from exporters import registry
-from meshgen import Mesh, box, cylinder, sphere, torus
+from meshgen import Mesh, box, cylinder, exporters, sphere, torus
 from meshgen.cli import main
 from meshgen.cli.batch import temporary_names
 from meshgen.cli.conversion import Options, convert_file
@@ -491,7 +490,7 @@ def reference_scene(folder):
 
 
 def test_scene_to_a_folder_of_3d_files(tmp_path, capsys):
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
 
     src = reference_scene(tmp_path / "src")
     out = tmp_path / "out"
@@ -562,7 +561,7 @@ def course_scene_with_models(folder):
 
 @pytest.mark.parametrize("target", ["folder", "glb", "usdz", "obj"])
 def test_a_course_scene_converts_end_to_end(target, tmp_path, capsys):
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
 
     src, models = course_scene_with_models(tmp_path / "course")
     if target == "folder":
@@ -591,7 +590,7 @@ def test_the_official_course_test_file_converts_with_generated_models(target, tm
     import re
     import shutil
 
-    from scenes import read_scene
+    from meshgen.scenes import read_scene
 
     source = Path(__file__).resolve().parents[1] / "data" / "course-scenes" / "test_4_6.xml"
     shutil.copyfile(source, tmp_path / source.name)
@@ -613,9 +612,10 @@ def test_the_official_course_test_file_converts_with_generated_models(target, tm
 
 @pytest.mark.parametrize("target", ["flat.ply", "out"])
 def test_scale_and_up_axis_move_a_whole_scene(target, tmp_path, capsys):
+    from meshgen.scenes import read_scene
+
     from meshgen.cli.conversion import flatten_scene
     from meshgen.ops import change_up_axis
-    from scenes import read_scene
 
     src = reference_scene(tmp_path / "src")
     original = flatten_scene(read_scene(src, mesh_loader=exporters.read_mesh))
@@ -637,8 +637,9 @@ def test_scale_and_up_axis_move_a_whole_scene(target, tmp_path, capsys):
 
 
 def test_place_scene_moves_the_camera_with_the_scene():
+    from meshgen.scenes import Camera, Node, Scene
+
     from meshgen.cli.conversion import place_scene
-    from scenes import Camera, Node, Scene
 
     scene = Scene(root=Node(name="scene", children=[Node(name="a")]),
                   camera=Camera(position=(0.0, 1.0, 5.0), look_at=(0.0, 1.0, 0.0),

@@ -422,8 +422,9 @@ def test_normals_then_weld_keep_every_corner(slices, stacks, mode):
 def test_repair_never_adds_findings_around_the_holes_it_closes():
     """Closing the teapot's small holes (spout tip, lid knob, bottom) must not make its
     normals disagree with the new faces: a closed hole is a patch with its own normals."""
+    from meshgen.validation import validate
+
     from meshgen import teapot
-    from validation import validate
 
     mesh = teapot(6)
     result = repair(mesh)

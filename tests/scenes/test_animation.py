@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from meshgen.scenes import CatmullRomPath, FrameState, Spin, read_scene
 
-from scenes import CatmullRomPath, FrameState, Spin, read_scene
 from tests.scenes.helpers import COURSE
 
 

@@ -8,8 +8,8 @@ import re
 
 import numpy as np
 import pytest
+from meshgen.scenes import CatmullRomPath, Rotate, Scale, Spin, Translate, read_scene
 
-from scenes import CatmullRomPath, Rotate, Scale, Spin, Translate, read_scene
 from tests.scenes.helpers import COURSE, COURSE_FILES, OUTSIDE
 
 #: warning category -> (a phrase of the reader's message, a regex marking such a line)

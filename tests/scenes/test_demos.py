@@ -5,11 +5,11 @@ import re
 
 import numpy as np
 import pytest
+from meshgen.scenes import CatmullRomPath, FrameState, Rotate, Spin, demos, read_scene
+from meshgen.scenes.demos import solar, textures
 from PIL import Image
 
 from meshgen import bezier, shapes
-from scenes import CatmullRomPath, FrameState, Rotate, Spin, demos, read_scene
-from scenes.demos import solar, textures
 
 SEED_DEMOS = ["plane", "sphere", "torus", "cone", "box", "teapot"]
 

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from meshgen.scenes import Material, Rotate, Scale, Spin, Translate, read_scene
 
 from meshgen import MeshgenError, shapes
 from meshgen.mesh import Mesh
-from scenes import Material, Rotate, Scale, Spin, Translate, read_scene
 
 
 class CountingLoader:

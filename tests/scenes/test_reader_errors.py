@@ -3,9 +3,9 @@
 import os
 
 import pytest
+from meshgen.scenes import read_scene
 
 from meshgen.errors import MeshgenError
-from scenes import read_scene
 
 
 def fails(path, *, line, element=None, match, **options):

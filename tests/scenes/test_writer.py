@@ -4,9 +4,9 @@ import shutil
 
 import numpy as np
 import pytest
+from meshgen.scenes import Model, Node, Scene, Translate, demos, read_scene, write_scene_xml
 
 from meshgen.errors import MeshgenError
-from scenes import Model, Node, Scene, Translate, demos, read_scene, write_scene_xml
 from tests.scenes.helpers import COURSE_FILES, OUTSIDE
 
 

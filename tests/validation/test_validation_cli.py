@@ -7,7 +7,7 @@ import sys
 import pytest
 import validation_corpus as corpus
 
-import exporters
+from meshgen import exporters
 from meshgen.cli import main
 from meshgen.shapes import cylinder, plane, sphere
 
@@ -170,7 +170,7 @@ def test_the_installed_command_runs(files):
 
 
 def test_scene_files_get_a_section_per_distinct_mesh(capsys, tmp_path):
-    from scenes import demos
+    from meshgen.scenes import demos
 
     code, out, _ = run(["--format", "json", "--generate-missing", str(demos.path("solar_system"))],
                        capsys)

@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 import validation_corpus as corpus
-
-from validation import Severity, validate
+from meshgen.validation import Severity, validate
 
 CASES = corpus.all_cases()
 

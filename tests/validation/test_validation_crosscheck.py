@@ -23,9 +23,9 @@ import pymeshlab
 import pytest
 import trimesh
 import validation_corpus as corpus
+from meshgen.validation import validate
 
 from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
-from validation import validate
 
 LEFT_OUT = {"duplicated triangle", "back-to-back sheet", "two-sided plane", "collapsed triangle"}
 

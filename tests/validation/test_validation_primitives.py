@@ -5,9 +5,9 @@ import math
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from meshgen.validation import Severity, validate
 
 from meshgen.shapes import box, cone, cylinder, plane, sphere, torus
-from validation import Severity, validate
 
 # (mesh, expectation, Euler characteristic, genus, holes) — Euler and genus by hand:
 # a closed genus-g surface has V - E + F = 2 - 2g; a disc 1, an open tube 0.

@@ -6,9 +6,9 @@ import json
 from html.parser import HTMLParser
 
 import validation_corpus as corpus
+from meshgen.validation import Severity, validate, validate_meshes
 
 from meshgen.shapes import box, sphere
-from validation import Severity, validate, validate_meshes
 
 # a 1 x 1 PNG (signature, IHDR, IDAT, IEND) for the picture hook
 PNG = base64.b64decode(
@@ -152,7 +152,7 @@ def test_findings_are_ordered_by_severity():
 
 
 def test_memory_reuse_is_reentrant_and_can_be_switched_off(monkeypatch):
-    from validation import _memory
+    from meshgen.validation import _memory
 
     with _memory.reuse_freed_memory(), _memory.reuse_freed_memory():
         inner = validate(sphere(1.0, 8, 4))

@@ -1,11 +1,11 @@
 """validate_scene: one section per distinct mesh of a scene, expectations from the generators."""
 
 import pytest
+from meshgen.scenes import Model, Node, Scene, demos
+from meshgen.validation import Severity, validate_scene
+from meshgen.validation.scene import expectation
 
 from meshgen.shapes import sphere
-from scenes import Model, Node, Scene, demos
-from validation import Severity, validate_scene
-from validation.scene import expectation
 
 
 def test_shared_meshes_get_one_section():

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from meshgen.validation import Severity, topology, validate
+from meshgen.validation.topology import Topology
 
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 from meshgen.shapes import sphere
-from validation import Severity, topology, validate
-from validation.topology import Topology
 
 VERTICES = 7
 
