@@ -21,19 +21,26 @@ def normal(name: str) -> str:
     return re.sub(r"[-_.]+", "-", name).lower()
 
 
-def locked(lock: Path, python: str) -> dict[str, str]:
-    """The versions uv.lock gives for the interpreter `python` (markers evaluated by uv)."""
+def locked(python: str) -> dict[str, str]:
+    """The versions uv.lock gives for the interpreter `python` (its markers evaluated there)."""
     exported = subprocess.run(
         [str(ROOT / ".tools/uv/bin/uv"), "export", "--locked", "--no-hashes", "--extra", "test",
-         "--no-emit-project", "--no-header", "--no-annotate", "--python", python],
-        cwd=lock.parent, capture_output=True, text=True, check=True,
+         "--no-emit-project", "--no-header", "--no-annotate"],
+        cwd=ROOT, capture_output=True, text=True, check=True,
     ).stdout
-    versions = {}
+    rows = []
     for line in exported.splitlines():
-        match = re.match(r"^([A-Za-z0-9_.-]+)==([^ ;]+)", line.strip())
+        match = re.match(r"^([A-Za-z0-9_.-]+)==([^ ;]+)\s*(?:;\s*(.*))?$", line.strip())
         if match:
-            versions[normal(match[1])] = match[2]
-    return versions
+            rows.append([normal(match[1]), match[2], match[3] or ""])
+    # the lock is universal: keep the rows whose environment marker holds for `python`
+    code = (
+        "import json, sys; from packaging.markers import Marker; "
+        "rows = json.load(sys.stdin); "
+        "print(json.dumps({n: v for n, v, m in rows if not m or Marker(m).evaluate()}))"
+    )
+    return json.loads(subprocess.run([python, "-c", code], input=json.dumps(rows),
+                                     capture_output=True, text=True, check=True).stdout)
 
 
 def installed(python: str) -> dict[str, str]:
@@ -49,8 +56,7 @@ def installed(python: str) -> dict[str, str]:
 def main() -> int:
     """Print the differences between uv.lock and the venv named on the command line."""
     python = sys.argv[1]
-    lock = ROOT / "uv.lock"
-    want, have = locked(lock, python), installed(python)
+    want, have = locked(python), installed(python)
     have.pop("meshgen", None)
     rows = []
     for name in sorted(set(want) | set(have)):
