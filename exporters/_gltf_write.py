@@ -1,6 +1,6 @@
 """Builds a glTF 2.0 document (pygltflib dataclasses) and its binary buffer from a Mesh or Scene.
 
-The mapping follows shared/spec/EXPORT.md; `exporters.gltf` writes the result as .glb or .gltf.
+The mapping is docs/export.md's; `exporters.gltf` writes the result as .glb or .gltf.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 LINEAR_FILTER, REPEAT = 9729, 10497
 
 #: Spins get a rotation key every quarter turn: slerp takes the short way, so keys must be
-#: well under 180 degrees apart (EXPORT.md), and a constant-axis turn between two keys is
+#: well under 180 degrees apart (docs/export.md), and a constant-axis turn between two keys is
 #: exactly what slerp produces.
 SPIN_KEY_DEGREES = 90.0
 #: Aligned paths: rotation keys per path segment (the course's frame rule, sampled).
@@ -392,7 +392,7 @@ class Document:
         return len(self.gltf.textures) - 1
 
     def material(self, model: Model) -> int:
-        """The glTF material of a model's Phong material and texture (EXPORT.md), shared."""
+        """The glTF material of a model's Phong material and texture (docs/export.md), shared."""
         mat: Material = model.material
         key = (mat, None if model.texture is None else str(model.texture))
         if key in self._materials:
@@ -446,7 +446,7 @@ class Document:
         return len(self.gltf.nodes) - 1
 
     def light(self, light: Light, name: str) -> int:
-        """A KHR_lights_punctual light on a new node placed and turned as EXPORT.md says."""
+        """A KHR_lights_punctual light on a new node placed and turned as docs/export.md says."""
         self._use_extension("KHR_lights_punctual")
         definition: dict[str, Any] = {
             "name": name,
@@ -696,7 +696,7 @@ def path_keys(path: CatmullRomPath, duration: float) -> tuple[np.ndarray, np.nda
     """Key times and (K, 3, 3) [in-tangent, value, out-tangent] of an exact CUBICSPLINE path.
 
     Key i at t = i T/N holds P[i mod N] with tangent m[i] / (T/N), m[i] = (P[i+1] - P[i-1]) / 2:
-    glTF's cubic Hermite segment is then the course's Catmull-Rom segment (EXPORT.md). A key
+    glTF's cubic Hermite segment is then the course's Catmull-Rom segment (docs/export.md). A key
     at the end of the clip that falls inside a segment gets the curve's value and velocity
     there; the cubic between it and the previous key is the same cubic, so still exact.
     """

@@ -1,5 +1,5 @@
 """glTF 2.0: write a Mesh or a whole Scene as .glb (one file) or .gltf (JSON + .bin + images);
-read any .glb/.gltf back as one Mesh. The mapping is shared/spec/EXPORT.md's."""
+read any .glb/.gltf back as one Mesh. The mapping is docs/export.md's."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The legacy `.3d` mesh file of the course (FORMATS.md section 1): read and write, registered.
+"""The legacy `.3d` mesh file of the course (docs/formats.md section 1): read and write, registered.
 
 Layout: line 1 the triangles' indices, each followed by a comma; then N and N lines
 "x y z" (positions), N and N normals "x y z", N and N texture coordinates "u v".

@@ -1,6 +1,6 @@
 """OpenUSD (.usda, .usdc, .usdz) through usd-core: write meshes and whole scenes, read meshes.
 
-How a scene is written (the contract is shared/spec/EXPORT.md):
+How a scene is written (docs/export.md describes it for users):
 
 - Stage: ``upAxis = "Y"``, ``metersPerUnit = 1``, the root node's Xform is the
   ``defaultPrim``; when anything moves, ``timeCodesPerSecond = framesPerSecond = 24``,

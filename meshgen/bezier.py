@@ -1,6 +1,6 @@
 """Bezier patch surfaces: the `.patch` reader and the vectorized bicubic tessellator (the teapot).
 
-Format: ../shared/spec/FORMATS.md section 2. Conventions this module fixes (see `tessellate`):
+Format: docs/formats.md section 2. Conventions this module fixes (see `tessellate`):
 samples, stitching, pole normals, which side is the outside, texture coordinates.
 """
 
@@ -193,7 +193,7 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
 
 
 def read_patch(path: str | Path) -> PatchSet:
-    """Read a `.patch` file (FORMATS.md section 2) into patch indices and control points."""
+    """Read a `.patch` file (docs/formats.md section 2) into patch indices and control points."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")

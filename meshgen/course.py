@@ -1,4 +1,4 @@
-"""The course's generator calls (`sphere 1 10 10`, FORMATS.md section 4) made into meshes.
+"""The course's generator calls (`sphere 1 10 10`, docs/formats.md section 4) made into meshes.
 
 One parser for the command line (`meshgen sphere 1 10 10 out.3d`) and for the
 `<!-- generator ... -->` comments of scene files.

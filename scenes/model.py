@@ -32,7 +32,7 @@ class Material:
     def roughness(self) -> float:
         """PBR roughness for this shininess: sqrt(2 / (shininess + 2)), shininess in 0..128.
 
-        EXPORT.md's mapping: the Blinn-Phong/Beckmann correspondence n = 2 / a^2 - 2
+        docs/export.md's mapping: the Blinn-Phong/Beckmann correspondence n = 2 / a^2 - 2
         (Walter et al. 2007) solved for a, used as the roughness value; one function for
         glTF, USD and the previews so all three agree.
         """

@@ -1,4 +1,4 @@
-"""The course's scene XML, both dialects (FORMATS.md section 3), read into a Scene.
+"""The course's scene XML, both dialects (docs/formats.md section 3), read into a Scene.
 
 `<scene>` is the 2020/21 dialect (the seed's, phase 1 files with bare models included),
 `<world>` the 2021/22 one; the root element decides. Extensions real course files carry

@@ -14,7 +14,7 @@ import numpy as np
 
 from meshgen.errors import MeshgenError
 
-#: The uniform Catmull-Rom basis (FORMATS.md 3.1): pos = [t^3 t^2 t 1] . M . [P0 P1 P2 P3].
+#: The uniform Catmull-Rom basis (docs/formats.md 3.1): pos = [t^3 t^2 t 1] . M . [P0 P1 P2 P3].
 CATMULL_ROM = np.array(
     [[-0.5, 1.5, -1.5, 0.5], [1.0, -2.5, 2.0, -0.5], [-0.5, 0.0, 0.5, 0.0], [0.0, 1.0, 0.0, 0.0]]
 )
@@ -66,7 +66,7 @@ def rotation(angle_degrees: float, axis: np.ndarray) -> np.ndarray:
 class FrameState:
     """The up vector each aligned path carries from one evaluation to the next.
 
-    The course's align rule (FORMATS.md 3.1) depends on the previous frame's Y, so an
+    The course's align rule (docs/formats.md 3.1) depends on the previous frame's Y, so an
     aligned path's orientation depends on the sequence of times it was evaluated at:
     evaluate in increasing time order with one FrameState to reproduce the engine. A
     fresh state starts every path from Y_prev = (0, 1, 0).

@@ -1,7 +1,7 @@
 """glTF export: the document's structure and semantics, read back with pygltflib and trimesh.
 
 Expected values come from the scene model's own evaluation (scenes/), from formulas in
-EXPORT.md worked out here, and from an evaluator of glTF's interpolation written below
+docs/export.md worked out here, and from an evaluator of glTF's interpolation written below
 from the glTF 2.0 specification (appendix C, interpolation) — not from the exporter.
 """
 

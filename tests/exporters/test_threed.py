@@ -13,8 +13,9 @@ from meshgen.exporters.threed import mesh_to_bytes, parse_threed, read_threed, w
 
 from meshgen import Mesh, MeshgenError, box, cone, cylinder, exporters, plane, sphere, torus
 
-# The seed report's own example file (../shared/seed/phase4-report.pt.md, section
-# "Geração do Ficheiro do tipo 3D", Figura 1): a 2x2 plane seen from both sides.
+# The seed report's own example file (the course's phase 4 report, section
+# "Geração do Ficheiro do tipo 3D", Figura 1; docs/formats.md section 1): a 2x2 plane
+# seen from both sides.
 # Copied number for number from the report, without its line-number column.
 SEED_TEXT = (
     b"0,1,2,2,3,0,4,5,6,6,7,4,\n"

@@ -559,7 +559,7 @@ def test_patch_mesh_from_args_reads_the_course_argument_list(tmp_path):
 
 
 def read_3d(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """A hand-written reader of the .3d layout in FORMATS.md section 1 (for checking only)."""
+    """A hand-written reader of the .3d layout in docs/formats.md section 1 (for checking only)."""
     lines = path.read_text().splitlines()
     indices = np.array([int(x) for x in lines[0].rstrip(",").split(",")]).reshape(-1, 3)
     blocks, at = [], 1

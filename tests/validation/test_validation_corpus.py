@@ -86,7 +86,7 @@ def test_fin_edge_is_the_planted_edge():
 
 
 def test_seed_sphere_normals_are_flagged():
-    """The seed report's printed sphere normal, (cos t sin p, sin p, cos p cos t) (FORMATS.md 5).
+    """The seed's printed sphere normal, (cos t sin p, sin p, cos p cos t) (docs/formats.md 5).
 
     Expected counts come from the formula: the length is sqrt(cos^2 t + sin^2 p), and the
     direction is compared with the true one (the normalised position) in float64.

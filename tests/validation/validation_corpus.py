@@ -244,7 +244,7 @@ def collapsed_triangle() -> Case:
 
 
 def seed_cone_normals() -> Case:
-    """The seed report's cone side normal, (sin a, cos(atan(h / R)), cos a) (FORMATS.md 5).
+    """The seed report's cone side normal, (sin a, cos(atan(h / R)), cos a) (docs/formats.md 5).
 
     Neither unit length nor perpendicular to the side; applied to every side vertex (the
     rings and the per-slice apex copies). The course's example cone: R 1, h 2, 4 x 3.
