@@ -37,13 +37,42 @@ def _chart_count(uv_count: int, triangles: np.ndarray) -> int:
     return int(len(np.unique(label[triangles[:, 0]])))
 
 
+def _unmirrored(uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """`uvs` with every chart whose triangles wind clockwise in uv space flipped in u.
+
+    A chart is a set of atlas vertices joined by triangle edges. Its orientation is the
+    sign of its total signed uv area, taken in the mesh's own winding; a mirrored chart
+    becomes u -> (u_min + u_max) - u, which keeps it inside its bounding box.
+    """
+    count, label = _topology.components(
+        len(uvs), np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
+    )
+    corners = uvs.astype(np.float64)[triangles]
+    first, second = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
+    signed = first[:, 0] * second[:, 1] - first[:, 1] * second[:, 0]
+    area = np.bincount(label[triangles[:, 0]], weights=signed, minlength=count)
+    mirrored = area < 0
+    if not mirrored.any():
+        return uvs
+    u = uvs[:, 0].astype(np.float64)
+    low = np.full(count, np.inf)
+    high = np.full(count, -np.inf)
+    np.minimum.at(low, label, u)
+    np.maximum.at(high, label, u)
+    flip = mirrored[label]
+    out = uvs.copy()
+    out[flip, 0] = (low[label] + high[label] - u)[flip].astype(np.float32)
+    return out
+
+
 def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
     """Texture coordinates from xatlas for a mesh without uvs (or any mesh with `force`).
 
     xatlas cuts the welded (by position) surface into charts; render vertices are then
     split wherever a chart border runs, and kept split wherever normals already differ.
-    xatlas's packer may mirror a chart, so a face's uvs can run clockwise (engines take
-    that into account through the tangent's handedness).
+    xatlas's packer may mirror a chart; such a chart is mirrored back inside its own
+    bounding box (so the packing is unchanged), and every chart's uvs then run
+    counter-clockwise where the mesh's triangles do.
     """
     before = mesh.vertex_count
     if mesh.uvs is not None and not force:
@@ -61,7 +90,7 @@ def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
         np.asarray(vmapping)[indices], welded.triangles
     ):
         raise MeshgenError("xatlas changed the triangles it was given; cannot map its uvs back")
-    uvs = np.asarray(atlas_uvs, dtype=np.float32)
+    uvs = _unmirrored(np.asarray(atlas_uvs, dtype=np.float32), indices)
     charts = _chart_count(len(uvs), indices)
     # one output vertex per (render vertex class ignoring old uvs, atlas vertex)
     label, rep = vertex_classes(mesh, use_uvs=False)
