@@ -117,6 +117,6 @@ FORMAT = register(
         write_mesh=write_mesh,
         write_scene=write_scene,
         description="glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin + images)",
-        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.cli.preservation
+        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
     )
 )

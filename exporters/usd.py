@@ -235,6 +235,6 @@ register(
         write_mesh=write_mesh,
         write_scene=write_scene,
         description="OpenUSD stage (.usda text, .usdc crate, .usdz package)",
-        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.cli.preservation
+        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
     )
 )

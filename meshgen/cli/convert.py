@@ -1,5 +1,8 @@
 """`meshgen convert`: one file IN to OUT, or many inputs into a folder (-o), with mesh operations
 (--weld, --recompute-normals, --unwrap, --repair, --scale, --up-axis); formats by extension.
+
+The arguments and what is printed (progress bar, tables, warnings); the conversions and
+batches themselves are meshgen.pipeline's.
 """
 
 from __future__ import annotations
@@ -19,8 +22,8 @@ from meshgen.errors import ParameterError
 if TYPE_CHECKING:  # imported lazily at run time: keeps `meshgen --help` quick
     from rich.table import Table
 
-    from meshgen.cli.batch import JobResult
-    from meshgen.cli.conversion import Options, Outcome
+    from meshgen.pipeline.batch import JobResult
+    from meshgen.pipeline.convert import Options, Outcome
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -75,7 +78,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def options_from(args: argparse.Namespace) -> Options:
     """The conversion Options the arguments ask for (checked)."""
-    from meshgen.cli.conversion import Options
+    from meshgen.pipeline.convert import Options
 
     return Options(
         from_format=args.from_format,
@@ -131,7 +134,7 @@ def _is_folder(name: str) -> bool:
 
 def run_single(source: Path, output: str, options: Options) -> int:
     """IN to OUT; OUT may be a folder (the file keeps its name, with --to's extension)."""
-    from meshgen.cli.conversion import convert_file, is_scene_input
+    from meshgen.pipeline.convert import convert_file, is_scene_input
 
     target = Path(output)
     to_3d = (options.to_format or "").lower().lstrip(".") == "3d"
@@ -140,7 +143,7 @@ def run_single(source: Path, output: str, options: Options) -> int:
         if options.to_format is None:
             raise ParameterError("an output folder needs --to FORMAT")
         if is_scene_input(source, options) and options.to_format.lower().lstrip(".") == "3d":
-            from meshgen.cli.conversion import convert_scene_to_folder
+            from meshgen.pipeline.convert import convert_scene_to_folder
 
             outcome = convert_scene_to_folder(source, target, options)
             _print_outcome(outcome)
@@ -167,7 +170,7 @@ def _print_outcome(outcome: Outcome) -> None:
 
 def run_batch(args: argparse.Namespace, options: Options) -> int:
     """Every input into OUTDIR, in parallel, with a progress bar and a summary table."""
-    from meshgen.cli import batch
+    from meshgen.pipeline import batch
 
     if not args.to_format:
         raise ParameterError("a batch (-o OUTDIR) needs --to EXT for its outputs")

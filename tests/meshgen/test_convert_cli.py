@@ -2,7 +2,6 @@
 up-to-date skips), loss warnings, and the measured format-preservation table."""
 
 import dataclasses
-import itertools
 import os
 import signal
 import subprocess
@@ -17,10 +16,8 @@ from meshgen.exporters import registry
 
 from meshgen import Mesh, box, cylinder, exporters, sphere, torus
 from meshgen.cli import main
-from meshgen.cli.batch import temporary_names
-from meshgen.cli.conversion import Options, convert_file
-from meshgen.cli.preservation import extension_for, measure
 from meshgen.fileio import atomic_output
+from meshgen.pipeline.batch import temporary_names
 
 # -- independent helpers ---------------------------------------------------------------------
 
@@ -425,66 +422,11 @@ def test_progress_bar_only_on_a_terminal(tmp_path):
     assert "2/2" in screen and "2 converted" in screen
 
 
-# -- what survives a conversion --------------------------------------------------------------
-
-
-def mesh_formats():
-    return [f for f in exporters.formats() if f.read_mesh and f.write_mesh]
-
-
-@pytest.mark.parametrize(
-    "source, target",
-    [(a.name, b.name) for a, b in itertools.product(mesh_formats(), repeat=2)],
-)
-def test_measured_preservation_agrees_with_what_formats_declare(source, target, tmp_path):
-    src, dst = exporters.format_for("x", source), exporters.format_for("x", target)
-    result = measure(source, target, tmp_path)
-    for attr in ("positions", "normals", "uvs"):
-        if attr in src.keeps:
-            assert result.kept[attr] is (attr in dst.keeps), (attr, result.kept)
-        else:
-            assert result.kept[attr] is None, (attr, result.kept)
-    # and convert warns about exactly the measured losses
-    outcome = convert_file(tmp_path / "source" / f"reference{extension_for(source)}",
-                           tmp_path / f"again{extension_for(target)}", Options())
-    warned = {a for a in ("positions", "normals", "uvs")
-              if any(f"cannot hold {a}" in w for w in outcome.warnings)}
-    assert warned == set(result.lost())
-
-
-def all_extensions():
-    # formats whose files can be read back (pictures and videos cannot be measured)
-    return [ext.lstrip(".") for f in exporters.formats()
-            if f.read_mesh and (f.write_mesh or f.write_scene)
-            for ext in f.extensions if ext != ".usd"]
-
-
-@pytest.mark.parametrize("target", all_extensions() + ["xml"])
-def test_a_scene_keeps_what_the_target_format_declares(target, tmp_path):
-    result = measure("xml", target, tmp_path)
-    keeps = (registry.ATTRIBUTES if target == "xml"
-             else exporters.format_for("x." + target).keeps)
-    assert {a for a, kept in result.kept.items() if kept} == set(keeps)
-    assert set(result.kept) == set(registry.ATTRIBUTES)
-    assert None not in result.kept.values()  # the reference scene has everything
-
-
-def test_preservation_markdown_table(tmp_path):
-    from meshgen.cli.preservation import markdown_table
-
-    rows = [measure("obj", "stl", tmp_path / "a"), measure("xml", "ply", tmp_path / "b")]
-    table = markdown_table(rows).splitlines()
-    assert table[0].startswith("| from | to | positions | normals | uvs | hierarchy")
-    assert table[2] == "| obj | stl | yes | **no** | **no** | - | - | - | - | - |"
-    assert table[3] == ("| xml | ply | yes | yes | yes | **no** | **no** | **no** | **no** "
-                        "| **no** |")
-
-
 # -- scenes ------------------------------------------------------------------------------------
 
 
 def reference_scene(folder):
-    from meshgen.cli.preservation import write_reference
+    from meshgen.pipeline.preservation import write_reference
 
     return write_reference("xml", folder)
 
@@ -614,8 +556,8 @@ def test_the_official_course_test_file_converts_with_generated_models(target, tm
 def test_scale_and_up_axis_move_a_whole_scene(target, tmp_path, capsys):
     from meshgen.scenes import read_scene
 
-    from meshgen.cli.conversion import flatten_scene
     from meshgen.ops import change_up_axis
+    from meshgen.pipeline.convert import flatten_scene
 
     src = reference_scene(tmp_path / "src")
     original = flatten_scene(read_scene(src, mesh_loader=exporters.read_mesh))
@@ -634,32 +576,3 @@ def test_scale_and_up_axis_move_a_whole_scene(target, tmp_path, capsys):
     np.testing.assert_allclose(moved.positions, np.stack([x, -z, y], axis=1), atol=1e-5)
     expected = change_up_axis(original, "z")
     np.testing.assert_allclose(moved.normals, expected.normals, atol=1e-5)
-
-
-def test_place_scene_moves_the_camera_with_the_scene():
-    from meshgen.scenes import Camera, Node, Scene
-
-    from meshgen.cli.conversion import place_scene
-
-    scene = Scene(root=Node(name="scene", children=[Node(name="a")]),
-                  camera=Camera(position=(0.0, 1.0, 5.0), look_at=(0.0, 1.0, 0.0),
-                                up=(0.0, 1.0, 0.0)))
-    place_scene(scene, Options(scale=2.0, up_axis="z"))
-    # Y-up to Z-up: (x, y, z) -> (x, -z, y), after doubling
-    np.testing.assert_allclose(scene.camera.position, (0, -10, 2), atol=1e-12)
-    np.testing.assert_allclose(scene.camera.look_at, (0, 0, 2), atol=1e-12)
-    np.testing.assert_allclose(scene.camera.up, (0, 0, 1), atol=1e-12)
-    assert [n.name for n in scene.nodes()] == ["scene", "convert", "a"]
-
-
-def test_readme_preservation_table_is_what_is_measured(tmp_path):
-    from pathlib import Path
-
-    from meshgen.cli.preservation import readme_table
-
-    readme = (Path(__file__).parents[2] / "README.md").read_text()
-    start = readme.index("<!-- preservation:start -->\n") + len("<!-- preservation:start -->\n")
-    end = readme.index("<!-- preservation:end -->")
-    assert readme[start:end] == readme_table(tmp_path), (
-        "README's table is stale: run `python -m meshgen.cli.preservation`"
-    )

@@ -1,5 +1,8 @@
 """One conversion, IN to OUT, as a value: read, apply the mesh operations, write, and say what
 was done and what the output format could not keep. Prints nothing (the CLI does).
+
+`convert_file` converts a mesh or a scene file to any format the registry writes;
+`convert_scene_to_folder` writes a scene as a folder of .3d files and its XML.
 """
 
 from __future__ import annotations

@@ -19,8 +19,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
-from meshgen.cli.conversion import Options, Outcome, convert_file
 from meshgen.errors import MeshgenError, ParameterError
+from meshgen.pipeline.convert import Options, Outcome, convert_file
 
 GLOB_CHARS = re.compile(r"[*?\[]")
 
@@ -168,8 +168,6 @@ def run_job(job: Job, options: Options) -> JobResult:
 
 def _one_line(text: str) -> str:
     return " ".join(text.split())
-
-
 
 
 def _worker_start() -> None:

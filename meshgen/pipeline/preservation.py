@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from meshgen.cli.conversion import Options, convert_file, flatten_scene
 from meshgen.mesh import Mesh
+from meshgen.pipeline.convert import Options, convert_file, flatten_scene
 
 SCENE_ATTRIBUTES = ("hierarchy", "animations", "materials", "textures", "lights")
 MESH_ATTRIBUTES = ("positions", "normals", "uvs")
@@ -200,7 +200,7 @@ def probe_usd(path: Path) -> set[str]:
 def probe_scene_xml(path: Path) -> set[str]:
     """Scene attributes a scene XML (and the files it names) holds, read with scenes."""
     from meshgen import exporters
-    from meshgen.cli.conversion import scene_attributes
+    from meshgen.pipeline.convert import scene_attributes
     from meshgen.scenes import read_scene
 
     scene = read_scene(path, mesh_loader=exporters.read_mesh)
@@ -269,7 +269,7 @@ def measure(source: str, target: str, folder: Path) -> Preservation:
     reference = _reference_for(source_file)
     held = probe(source_file, reference)
     if convert_to_folder:
-        from meshgen.cli.conversion import convert_scene_to_folder
+        from meshgen.pipeline.convert import convert_scene_to_folder
 
         convert_scene_to_folder(source_file, dst_dir, Options(to_format="3d"))
     else:
@@ -307,7 +307,7 @@ def readme_table(folder: Path) -> str:
     return markdown_table(measure(s, t, folder / f"{s}-{t}") for s, t in README_PAIRS)
 
 
-if __name__ == "__main__":  # `python -m meshgen.cli.preservation`: print the table
+if __name__ == "__main__":  # `python -m meshgen.pipeline.preservation`: print the table
     import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:

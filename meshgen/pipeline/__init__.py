@@ -1,0 +1,33 @@
+"""The engines between the formats and the command line: conversions and batches as values.
+
+The layer above `meshgen.exporters`, `meshgen.validation` and `meshgen.scenes`, below
+`meshgen.cli`: everything `meshgen convert` does is here, callable from Python. It returns
+values and raises MeshgenError; it never prints (a batch reports progress through a
+callback the caller supplies).
+
+- `convert`: one conversion, IN to OUT: read, mesh operations, write, warnings as values;
+- `batch`: many inputs into a folder, in worker processes, resumable;
+- `preservation`: what a conversion between two formats keeps, measured (`python -m
+  meshgen.pipeline.preservation` prints the README's table).
+"""
+
+from meshgen.pipeline.batch import Job, JobResult, plan, run_batch
+from meshgen.pipeline.convert import (
+    Options,
+    Outcome,
+    Validation,
+    convert_file,
+    convert_scene_to_folder,
+)
+
+__all__ = [
+    "Job",
+    "JobResult",
+    "Options",
+    "Outcome",
+    "Validation",
+    "convert_file",
+    "convert_scene_to_folder",
+    "plan",
+    "run_batch",
+]
