@@ -38,13 +38,15 @@ def test_course_file_round_trip(source, tmp_path):
 
 @pytest.mark.parametrize("name", demos.names())
 def test_demo_round_trip(name, tmp_path):
-    first = read_scene(demos.path(name))
-    out = demos.path(name).parent / f".roundtrip-{name}.xml"
-    try:
-        write_scene_xml(first, out)
-        second = read_scene(out)
-    finally:
-        out.unlink(missing_ok=True)
+    # a copy of the demo and its textures, so that the written file sits beside its
+    # source (the paths stay as the demo wrote them) without writing into the package
+    shutil.copytree(demos.FOLDER / "textures", tmp_path / "textures")
+    source = shutil.copy(demos.path(name), tmp_path)
+    first = read_scene(source)
+    out = tmp_path / f"roundtrip-{name}.xml"
+    write_scene_xml(first, out)
+    second = read_scene(out)
+    assert [m.file for _, m in second.models()] == [m.file for _, m in first.models()]
     same_content(first, second)
     assert second.warnings == []
 
