@@ -8,8 +8,6 @@ import sys
 from pathlib import Path
 
 from meshgen.cli._inputs import add_scene_options, load_scene
-from meshgen.errors import MeshgenError
-from meshgen.fileio import atomic_output
 from meshgen.scenes import (
     CatmullRomPath,
     Light,
@@ -21,7 +19,6 @@ from meshgen.scenes import (
     Scene,
     Spin,
     Translate,
-    write_scene_xml,
 )
 from meshgen.scenes.transforms import Transform
 
@@ -200,76 +197,15 @@ def run_demos(args: argparse.Namespace) -> int:
 
 
 # -- build -----------------------------------------------------------------------------
-def _place(path: Path, folder: Path, out: Path, used: dict[Path, Path]) -> Path:
-    """Where a file of the scene goes in the output folder (its place relative to the
-    scene when inside the scene's folder, else its bare name, made unique)."""
-    if path in used:
-        return used[path]
-    try:
-        target = out / path.relative_to(folder)
-    except ValueError:
-        target = out / path.name
-        k = 1
-        while target in used.values():
-            k += 1
-            target = out / f"{path.stem}_{k}{path.suffix}"
-    used[path] = target
-    return target
-
-
 def run_build(args: argparse.Namespace) -> int:
     """Write the scene's models (and copy the scene and its textures) into DIR."""
-    from meshgen import exporters
-    source = Path(args.scene)
+    from meshgen.pipeline.build import build_scene
+
     scene = load_scene(Path(args.scene), args)
-    folder = source.parent.resolve()
-    out = Path(args.output)
-    if out.exists() and not out.is_dir():
-        raise MeshgenError("the output must be a folder", file=out)
-    out.mkdir(parents=True, exist_ok=True)
-    out = out.resolve()
-    used: dict[Path, Path] = {}
-    written = generated = kept = textures = 0
-    for _, model in scene.models():
-        path = model.path
-        if path is None or path in used or model.mesh is None:
-            continue
-        target = _place(path, folder, out, used)
-        if target == path and path.is_file():
-            kept += 1
-            continue
-        generated += 0 if path.is_file() else 1
-        target.parent.mkdir(parents=True, exist_ok=True)
-        exporters.write_mesh(model.mesh, target)
-        written += 1
-        print(f"wrote {target}")
-    for _, model in scene.models():
-        texture = model.texture
-        if texture is None or texture in used:
-            continue
-        target = _place(texture, folder, out, used)
-        if texture.is_file() and target != texture:
-            target.parent.mkdir(parents=True, exist_ok=True)
-            with atomic_output(target, "wb") as handle:
-                handle.write(texture.read_bytes())
-            textures += 1
-    scene_target = out / source.name
-    if any(not p.is_relative_to(folder) for p in used):
-        # files from outside the scene's folder now sit in DIR: write the scene with their
-        # new paths (this command's scene object is not used afterwards)
-        for _, model in scene.models():
-            if model.path is not None:
-                model.file = used[model.path].relative_to(out).as_posix()
-                model.path = used[model.path]
-            if model.texture is not None:
-                model.texture = used[model.texture]
-        scene.path = scene_target
-        write_scene_xml(scene, scene_target)
-    elif scene_target != source.resolve():
-        with atomic_output(scene_target, "wb") as handle:
-            handle.write(source.read_bytes())
-    made = f" ({generated} generated)" if generated else ""
-    already = f", {kept} already there" if kept else ""
-    print(f"{out}: {written} model file(s) written{made}{already}, {textures} texture(s) "
-          f"copied, scene {scene_target.name}")
+    built = build_scene(scene, args.scene, args.output,
+                        progress=lambda path: print(f"wrote {path}"))
+    made = f" ({built.generated} generated)" if built.generated else ""
+    already = f", {built.kept} already there" if built.kept else ""
+    print(f"{built.folder}: {len(built.written)} model file(s) written{made}{already}, "
+          f"{built.textures} texture(s) copied, scene {built.scene_file.name}")
     return 0

@@ -7,11 +7,13 @@ callback the caller supplies).
 
 - `convert`: one conversion, IN to OUT: read, mesh operations, write, warnings as values;
 - `batch`: many inputs into a folder, in worker processes, resumable;
+- `build`: a scene's models written as mesh files into a folder (`meshgen build`);
 - `preservation`: what a conversion between two formats keeps, measured (`python -m
   meshgen.pipeline.preservation` prints the README's table).
 """
 
 from meshgen.pipeline.batch import Job, JobResult, plan, run_batch
+from meshgen.pipeline.build import Built, build_scene
 from meshgen.pipeline.convert import (
     Options,
     Outcome,
@@ -21,11 +23,13 @@ from meshgen.pipeline.convert import (
 )
 
 __all__ = [
+    "Built",
     "Job",
     "JobResult",
     "Options",
     "Outcome",
     "Validation",
+    "build_scene",
     "convert_file",
     "convert_scene_to_folder",
     "plan",

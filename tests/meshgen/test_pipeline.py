@@ -112,6 +112,27 @@ def test_preservation_markdown_table(tmp_path):
                         "| **no** |")
 
 
+def test_a_scene_builds_into_a_folder_from_python(tmp_path, capsys):
+    from meshgen.scenes import demos, read_scene
+
+    from meshgen.pipeline import build_scene
+
+    source = demos.path("plane")
+    scene = read_scene(source, mesh_loader=exporters.read_mesh, generate_missing=True)
+    heard = []
+    built = build_scene(scene, source, tmp_path / "out", progress=heard.append)
+    out = (tmp_path / "out").resolve()
+    assert built.written == heard == [out / "plane.3d"]
+    assert (built.generated, built.kept, built.textures) == (1, 0, 1)
+    assert built.scene_file == out / "plane.xml"
+    assert built.scene_file.read_bytes() == source.read_bytes()
+    assert exporters.read_mesh(out / "plane.3d") == scene.meshes()[0]
+    (_, model), = scene.models()
+    assert (out / model.texture.relative_to(source.parent)).read_bytes() == (
+        model.texture.read_bytes())
+    assert capsys.readouterr() == ("", "")
+
+
 # -- scenes placed by --scale and --up-axis ---------------------------------------------------
 
 

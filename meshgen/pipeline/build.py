@@ -1,0 +1,106 @@
+"""A scene built into a folder: every model it needs written as a mesh file (as .3d, or the
+format of the model's extension), its textures and the scene file copied beside them.
+
+Files keep their places relative to the scene; files from outside the scene's folder get
+their bare names (made unique) and the scene is written anew with their new paths.
+Returns what it did; prints nothing (`progress` hears of each mesh file as it is written).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from meshgen.errors import MeshgenError
+from meshgen.fileio import atomic_output
+from meshgen.scenes import Scene, write_scene_xml
+
+
+@dataclass
+class Built:
+    """What `build_scene` did: the scene file in the folder and the files it wrote."""
+
+    folder: Path
+    scene_file: Path
+    written: list[Path] = field(default_factory=list)
+    generated: int = 0
+    kept: int = 0
+    textures: int = 0
+
+
+def _place(path: Path, folder: Path, out: Path, used: dict[Path, Path]) -> Path:
+    """Where a file of the scene goes in the output folder (its place relative to the
+    scene when inside the scene's folder, else its bare name, made unique)."""
+    if path in used:
+        return used[path]
+    try:
+        target = out / path.relative_to(folder)
+    except ValueError:
+        target = out / path.name
+        k = 1
+        while target in used.values():
+            k += 1
+            target = out / f"{path.stem}_{k}{path.suffix}"
+    used[path] = target
+    return target
+
+
+def build_scene(scene: Scene, source: str | Path, output: str | Path,
+                progress: Callable[[Path], None] | None = None) -> Built:
+    """Write the models of `scene` (read from `source`, meshes loaded) into `output`.
+
+    A model file already in place is kept. The scene object is changed when files from
+    outside its folder are written (its models then name their new paths).
+    """
+    from meshgen import exporters
+
+    source = Path(source)
+    folder = source.parent.resolve()
+    out = Path(output)
+    if out.exists() and not out.is_dir():
+        raise MeshgenError("the output must be a folder", file=out)
+    out.mkdir(parents=True, exist_ok=True)
+    out = out.resolve()
+    built = Built(out, out / source.name)
+    used: dict[Path, Path] = {}
+    for _, model in scene.models():
+        path = model.path
+        if path is None or path in used or model.mesh is None:
+            continue
+        target = _place(path, folder, out, used)
+        if target == path and path.is_file():
+            built.kept += 1
+            continue
+        built.generated += 0 if path.is_file() else 1
+        target.parent.mkdir(parents=True, exist_ok=True)
+        exporters.write_mesh(model.mesh, target)
+        built.written.append(target)
+        if progress is not None:
+            progress(target)
+    for _, model in scene.models():
+        texture = model.texture
+        if texture is None or texture in used:
+            continue
+        target = _place(texture, folder, out, used)
+        if texture.is_file() and target != texture:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            with atomic_output(target, "wb") as handle:
+                handle.write(texture.read_bytes())
+            built.textures += 1
+    scene_target = built.scene_file
+    if any(not p.is_relative_to(folder) for p in used):
+        # files from outside the scene's folder now sit in DIR: write the scene with their
+        # new paths
+        for _, model in scene.models():
+            if model.path is not None:
+                model.file = used[model.path].relative_to(out).as_posix()
+                model.path = used[model.path]
+            if model.texture is not None:
+                model.texture = used[model.texture]
+        scene.path = scene_target
+        write_scene_xml(scene, scene_target)
+    elif scene_target != source.resolve():
+        with atomic_output(scene_target, "wb") as handle:
+            handle.write(source.read_bytes())
+    return built
