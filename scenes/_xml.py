@@ -112,8 +112,6 @@ def parse_xml(path: Path, data: bytes | None = None) -> Element:
     parser.setFeature(xml.sax.handler.feature_external_ges, False)
     parser.setFeature(xml.sax.handler.feature_external_pes, False)
     source = xml.sax.xmlreader.InputSource(str(path))
-
-
     source.setByteStream(io.BytesIO(data))
     try:
         parser.parse(source)
