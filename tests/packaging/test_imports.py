@@ -217,3 +217,16 @@ def test_only_the_cli_uses_rich_and_prints():
                   and node.func.id == "print" and id(node) not in in_main):
                 wrong.append(f"{name}:{node.lineno} prints")
     assert wrong == []
+
+
+def test_every_package_folder_is_installed():
+    """pyproject lists packages one by one: a new folder with an __init__.py must be there."""
+    import re
+
+    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    listed = re.search(r"\[tool\.setuptools\]\s*packages\s*=\s*\[(.*?)\]", text, re.S)
+    assert listed is not None
+    installed = set(re.findall(r'"([\w.]+)"', listed.group(1)))
+    packages = {name for name, path in MODULES.items() if path.name == "__init__.py"}
+    assert "meshgen.pipeline" in packages
+    assert packages == installed
