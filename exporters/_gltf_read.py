@@ -18,7 +18,7 @@ from typing import Any
 from urllib.parse import unquote
 
 import numpy as np
-from meshgen.exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
+from meshgen.exporters._gltf_document import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
 from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError

@@ -1,40 +1,36 @@
-"""Authoring of meshgen meshes and scenes onto a pxr.Usd stage (no file handling here)."""
+"""Authoring meshgen meshes and scenes onto a pxr.Usd stage: prims, transforms, animation samples.
+
+Materials, lights and the camera are exporters._usd_shading's; no file handling here.
+"""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
-from meshgen.scenes.transforms import (
-    CATMULL_ROM,
-    CatmullRomPath,
-    FrameState,
-    Rotate,
-    Scale,
-    Spin,
-    Translate,
+from meshgen.exporters._usd_shading import author_camera, author_light, author_material
+from meshgen.scenes.keys import (
+    MAX_KEYS,
+    PATH_TOLERANCE,
+    align_quaternions,
+    check_key_budget,
+    sampled_path_times,
+    spin_angles,
 )
-from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdLux, UsdShade, Vt
+from meshgen.scenes.model import Model, Node, Scene
+from meshgen.scenes.orientation import axis_angle_quaternions
+from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Translate
+from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdShade, Vt
 
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 
 #: Stage time codes per second (and frames per second) when a scene moves.
 TIME_CODES_PER_SECOND = 24.0
-#: Default largest distance between the sampled and the true Catmull-Rom curve, as a
-#: fraction of the diagonal of the bounding box of the path's control points.
-PATH_TOLERANCE = 1e-3
-#: Aperture (both ways, aspect 1) of the exported camera, in USD's tenths of a scene unit.
-CAMERA_APERTURE = 20.955
-#: Spins are keyed every quarter turn: slerp between keys 90 degrees apart about one axis
-#: is exactly the uniform rotation, and rotateX/Y/Z interpolate the angle linearly.
-SPIN_KEYS_PER_TURN = 4
-#: Most time samples a scene may need in all (short periods repeated over the longest):
-#: beyond this the file would run to many tens of megabytes.
-MAX_TIME_SAMPLES = 2_000_000
+#: Most time samples a scene may need in all: USD samples do not loop, so each short
+#: period is repeated through the longest (the one cap of meshgen.scenes.keys).
+MAX_TIME_SAMPLES = MAX_KEYS
 
 TextureResolver = Callable[[Path], str]
 
@@ -127,13 +123,10 @@ def _principal_axis(axis: tuple[float, float, float]) -> tuple[int, float] | Non
     return k, float(np.sign(a[k]))
 
 
-def _quat(axis: tuple[float, float, float], degrees: float) -> Gf.Quatd:
-    """The unit quaternion of a rotation by `degrees` counter-clockwise about `axis`."""
-    a = np.asarray(axis, dtype=np.float64)
-    a = a / np.linalg.norm(a)
-    half = math.radians(degrees) / 2.0
-    s = math.sin(half)
-    return Gf.Quatd(math.cos(half), Gf.Vec3d(*(a * s)))
+def _quats(axis: tuple[float, float, float], degrees: object) -> list[Gf.Quatd]:
+    """Gf quaternions of turns by each of `degrees` counter-clockwise about `axis`."""
+    xyzw = axis_angle_quaternions(axis, np.radians(np.atleast_1d(degrees)))
+    return [Gf.Quatd(w, Gf.Vec3d(x, y, z)) for x, y, z, w in xyzw.tolist()]
 
 
 _ROTATE_OPS = (
@@ -161,58 +154,6 @@ class _Ops:
         )
 
 
-def path_tolerance(path: CatmullRomPath, relative: float) -> float:
-    """The absolute sampling tolerance of a path: `relative` x its control points' bbox diagonal."""
-    pts = path.points
-    return float(relative * np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
-
-
-def path_sample_times(path: CatmullRomPath, relative: float = PATH_TOLERANCE) -> np.ndarray:
-    """Sample times in [0, T] so that the polyline through them stays within the tolerance.
-
-    Linear interpolation of a C2 curve over a parameter step h errs by at most
-    h^2/8 * max|p''| (the interpolation error bound, from the integral form of the
-    remainder, holds for vector-valued curves too). On a Catmull-Rom segment p'' is
-    affine in u, so its norm is largest at u = 0 or 1; each segment i gets
-    n_i = ceil(sqrt(max|p''| / (8 tol))) equal steps. Segment ends are always samples.
-    """
-    n_points = len(path.points)
-    tol = path_tolerance(path, relative)
-    idx = (np.arange(n_points)[:, None] + np.arange(-1, 3)) % n_points
-    ctrl = path.points[idx]  # (N, 4, 3)
-    d2_start = np.einsum("k,kl,nlj->nj", [0.0, 2.0, 0.0, 0.0], CATMULL_ROM, ctrl)
-    d2_end = np.einsum("k,kl,nlj->nj", [6.0, 2.0, 0.0, 0.0], CATMULL_ROM, ctrl)
-    bend = np.maximum(np.linalg.norm(d2_start, axis=1), np.linalg.norm(d2_end, axis=1))
-    if tol > 0:
-        steps = np.maximum(1, np.ceil(np.sqrt(bend / (8.0 * tol)))).astype(np.int64)
-    else:
-        steps = np.ones(n_points, dtype=np.int64)
-    segment = np.repeat(np.arange(n_points), steps)
-    starts = np.cumsum(steps) - steps
-    local = (np.arange(int(steps.sum())) - np.repeat(starts, steps)) / np.repeat(steps, steps)
-    times = (segment + local) * (path.time / n_points)
-    return np.append(times, path.time)
-
-
-def _repeat_loop(tr: CatmullRomPath, times: np.ndarray, loop: float) -> np.ndarray:
-    """One period's sample times [0, T] repeated to cover [0, loop] (at least once)."""
-    period = tr.time
-    repeats = max(1, math.ceil(loop / period - 1e-9))
-    inner = times[:-1]
-    full = (inner[None, :] + period * np.arange(repeats)[:, None]).reshape(-1)
-    return np.append(full, repeats * period)
-
-
-def _quaternions(frames: np.ndarray) -> np.ndarray:
-    """(K, 4) sign-continuous quaternions (w, x, y, z) of (K, 3, 3) rotation matrices."""
-    from scipy.spatial.transform import Rotation
-
-    quats = Rotation.from_matrix(frames).as_quat()[:, [3, 0, 1, 2]]
-    dots = np.einsum("ij,ij->i", quats[1:], quats[:-1])
-    quats[1:] *= np.cumprod(np.where(dots < 0, -1.0, 1.0))[:, None]
-    return quats
-
-
 def _set_samples(attr: Usd.Attribute, codes: np.ndarray, values: object) -> None:
     """Author many time samples on the stage's root layer at once."""
     layer = attr.GetStage().GetRootLayer()
@@ -220,34 +161,6 @@ def _set_samples(attr: Usd.Attribute, codes: np.ndarray, values: object) -> None
     with Sdf.ChangeBlock():
         for code, value in zip(codes.tolist(), values):
             layer.SetTimeSample(path, code, value)
-
-
-def sample_count(tr: Spin | CatmullRomPath, loop: float, relative_tolerance: float) -> int:
-    """How many time samples an animated transform gets over a loop of `loop` seconds."""
-    if isinstance(tr, Spin):
-        return max(1, math.ceil(SPIN_KEYS_PER_TURN * loop / tr.time - 1e-9)) + 1
-    repeats = max(1, math.ceil(loop / tr.time - 1e-9))
-    per_loop = len(path_sample_times(tr, relative_tolerance)) - 1
-    return (repeats * per_loop + 1) * (2 if tr.align else 1)
-
-
-def check_sample_budget(
-    scene: Scene, relative_tolerance: float, budget: int = MAX_TIME_SAMPLES
-) -> None:
-    """Refuse a scene whose animations would need more than `budget` time samples in all."""
-    loop = scene.loop_duration()
-    counts = [(sample_count(tr, loop, relative_tolerance), tr) for _, tr in scene.animations()]
-    total = sum(c for c, _ in counts)
-    if total <= budget:
-        return
-    count, worst = max(counts, key=lambda item: item[0])
-    raise MeshgenError(
-        f"the animation needs {total} time samples, over the limit of {budget}: USD time "
-        f"samples do not loop, so this {worst.time:g} s period is repeated over the whole "
-        f"{loop:g} s loop (the longest period) with {count} samples; are some times in "
-        "milliseconds, or can the longest period be shorter?",
-        file=worst.source.file, line=worst.source.line, element=worst.source.element,
-    )
 
 
 def author_transforms(
@@ -267,160 +180,32 @@ def author_transforms(
         elif isinstance(tr, Rotate):
             principal = _principal_axis(tr.axis)
             if principal is None:
-                ops.add(UsdGeom.XformOp.TypeOrient, None).Set(_quat(tr.axis, tr.angle))
+                ops.add(UsdGeom.XformOp.TypeOrient, None).Set(_quats(tr.axis, tr.angle)[0])
             else:
                 k, sign = principal
                 ops.add(_ROTATE_OPS[k], None).Set(sign * tr.angle)
         elif isinstance(tr, Spin):
-            keys = max(1, math.ceil(SPIN_KEYS_PER_TURN * loop / tr.time - 1e-9))
-            steps = np.arange(keys + 1)
-            times = steps * (tr.time / SPIN_KEYS_PER_TURN)
-            angles = steps * (360.0 / SPIN_KEYS_PER_TURN)
+            times, angles = spin_angles(tr, loop, cover=True)
             principal = _principal_axis(tr.axis)
             if principal is None:
                 op = ops.add(UsdGeom.XformOp.TypeOrient, "spin")
-                values = [_quat(tr.axis, angle) for angle in angles.tolist()]
+                values = _quats(tr.axis, angles)
             else:
                 k, sign = principal
                 op = ops.add(_ROTATE_OPS[k], "spin")
                 values = (sign * angles).tolist()
             _set_samples(op.GetAttr(), times * tcps, values)
         elif isinstance(tr, CatmullRomPath):
-            times = _repeat_loop(tr, path_sample_times(tr, relative_tolerance), loop)
+            times = sampled_path_times(tr, loop, relative_tolerance)
             op = ops.add(UsdGeom.XformOp.TypeTranslate, "path")
             _set_samples(op.GetAttr(), times * tcps, Vt.Vec3dArray.FromNumpy(tr.position(times)))
             if tr.align:
-                quats = _quaternions(tr.frames(times, FrameState()))
+                quats = align_quaternions(tr, times)  # (x, y, z, w), as QuatdArray.FromNumpy takes
                 rot = ops.add(UsdGeom.XformOp.TypeOrient, "align")
-                # Gf quaternions are (real, imaginary); Vt.QuatdArray.FromNumpy takes (i, j, k, w)
-                _set_samples(rot.GetAttr(), times * tcps,
-                             Vt.QuatdArray.FromNumpy(np.ascontiguousarray(quats[:, [1, 2, 3, 0]])))
+                _set_samples(rot.GetAttr(), times * tcps, Vt.QuatdArray.FromNumpy(quats))
         else:
             raise MeshgenError(f"cannot export transform {type(tr).__name__} to USD")
 
-
-# -- materials, lights, camera -----------------------------------------------------------
-def _texture_shader(
-    stage: Usd.Stage, path: Sdf.Path, asset: str, reader: UsdShade.Shader, scale: tuple
-) -> UsdShade.Shader:
-    tex = UsdShade.Shader.Define(stage, path)
-    tex.CreateIdAttr("UsdUVTexture")
-    tex.CreateInput("file", Sdf.ValueTypeNames.Asset).Set(Sdf.AssetPath(asset))
-    tex.CreateInput("st", Sdf.ValueTypeNames.Float2).ConnectToSource(
-        reader.ConnectableAPI(), "result"
-    )
-    tex.CreateInput("wrapS", Sdf.ValueTypeNames.Token).Set("repeat")
-    tex.CreateInput("wrapT", Sdf.ValueTypeNames.Token).Set("repeat")
-    tex.CreateInput("scale", Sdf.ValueTypeNames.Float4).Set(Gf.Vec4f(*scale, 1.0))
-    tex.CreateOutput("rgb", Sdf.ValueTypeNames.Float3)
-    return tex
-
-
-def author_material(
-    stage: Usd.Stage, path: Sdf.Path, material: Material, texture_asset: str | None
-) -> UsdShade.Material:
-    """A UsdPreviewSurface material (specular workflow), textured through st when given.
-
-    With a texture, the image is multiplied by the diffuse colour (UsdUVTexture scale),
-    and, when the material glows, by the emissive colour too: OpenGL's GL_MODULATE
-    multiplies the whole lit colour, emission included, by the texture.
-    """
-    mat = UsdShade.Material.Define(stage, path)
-    mat.GetPrim().SetCustomDataByKey("meshgen:ambient", Gf.Vec3f(*material.ambient))
-    mat.GetPrim().SetCustomDataByKey("meshgen:shininess", float(material.shininess))
-    surface = UsdShade.Shader.Define(stage, path.AppendChild("PreviewSurface"))
-    surface.CreateIdAttr("UsdPreviewSurface")
-    diffuse = surface.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f)
-    emissive = surface.CreateInput("emissiveColor", Sdf.ValueTypeNames.Color3f)
-    surface.CreateInput("useSpecularWorkflow", Sdf.ValueTypeNames.Int).Set(1)
-    surface.CreateInput("specularColor", Sdf.ValueTypeNames.Color3f).Set(
-        Gf.Vec3f(*material.specular)
-    )
-    surface.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(material.roughness())
-    surface.CreateOutput("surface", Sdf.ValueTypeNames.Token)
-    mat.CreateSurfaceOutput().ConnectToSource(surface.ConnectableAPI(), "surface")
-    if texture_asset is None:
-        diffuse.Set(Gf.Vec3f(*material.diffuse))
-        emissive.Set(Gf.Vec3f(*material.emissive))
-        return mat
-    reader = UsdShade.Shader.Define(stage, path.AppendChild("TexCoordReader"))
-    reader.CreateIdAttr("UsdPrimvarReader_float2")
-    reader.CreateInput("varname", Sdf.ValueTypeNames.String).Set("st")
-    reader.CreateOutput("result", Sdf.ValueTypeNames.Float2)
-    tex = _texture_shader(
-        stage, path.AppendChild("DiffuseTexture"), texture_asset, reader, material.diffuse
-    )
-    diffuse.ConnectToSource(tex.ConnectableAPI(), "rgb")
-    if any(material.emissive):
-        glow = _texture_shader(
-            stage, path.AppendChild("EmissiveTexture"), texture_asset, reader, material.emissive
-        )
-        emissive.ConnectToSource(glow.ConnectableAPI(), "rgb")
-    else:
-        emissive.Set(Gf.Vec3f(*material.emissive))
-    return mat
-
-
-def _turn_minus_z_to(direction: tuple[float, float, float]) -> Gf.Quatd:
-    """The rotation that takes the local -Z axis onto `direction`."""
-    d = np.asarray(direction, dtype=np.float64)
-    d = d / np.linalg.norm(d)
-    return Gf.Rotation(Gf.Vec3d(0.0, 0.0, -1.0), Gf.Vec3d(*d)).GetQuat()
-
-
-def author_light(stage: Usd.Stage, path: Sdf.Path, light: Light) -> Usd.Prim:
-    """A UsdLux light for a course light, placed and turned in its node's frame.
-
-    POINT: SphereLight treatAsPoint at the position. DIRECTIONAL: DistantLight turned so
-    that its -Z (the way it shines) is -direction. SPOT: SphereLight treatAsPoint with
-    ShapingAPI, shaping:cone:angle = cutoff degrees, turned so that -Z is the direction.
-    Intensity 1, exposure 0, colour = the light's diffuse colour.
-    """
-    if light.kind == "directional":
-        lux = UsdLux.DistantLight.Define(stage, path)
-    else:
-        lux = UsdLux.SphereLight.Define(stage, path)
-        lux.CreateTreatAsPointAttr(True)
-    lux.CreateIntensityAttr(1.0)
-    lux.CreateColorAttr(Gf.Vec3f(*light.diffuse))
-    prim = lux.GetPrim()
-    prim.SetCustomDataByKey("meshgen:ambient", Gf.Vec3f(*light.ambient))
-    prim.SetCustomDataByKey("meshgen:specular", Gf.Vec3f(*light.specular))
-    xf = UsdGeom.Xformable(prim)
-    if light.kind in ("point", "spot"):
-        xf.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*light.position))
-    if light.kind == "directional":
-        towards = tuple(-c for c in light.direction)
-        xf.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_turn_minus_z_to(towards))
-    elif light.kind == "spot":
-        xf.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_turn_minus_z_to(light.direction))
-        shaping = UsdLux.ShapingAPI.Apply(prim)
-        shaping.CreateShapingConeAngleAttr(float(light.cutoff))
-    return prim
-
-
-def focal_length(fov_degrees: float, aperture: float = CAMERA_APERTURE) -> float:
-    """Focal length giving vertical field of view `fov_degrees` for a vertical `aperture`."""
-    return aperture / (2.0 * math.tan(math.radians(fov_degrees) / 2.0))
-
-
-def author_camera(
-    stage: Usd.Stage, path: Sdf.Path, camera: Camera, parent_world: np.ndarray
-) -> UsdGeom.Camera:
-    """A perspective Camera placed by the look-at matrix (relative to its parent prim)."""
-    if not 0.0 < camera.fov < 180.0:
-        raise MeshgenError(f"camera fov must be in (0, 180) degrees, got {camera.fov}")
-    if not 0.0 < camera.near < camera.far:
-        raise MeshgenError(f"camera needs 0 < near < far, got near={camera.near} far={camera.far}")
-    cam = UsdGeom.Camera.Define(stage, path)
-    cam.CreateProjectionAttr(UsdGeom.Tokens.perspective)
-    cam.CreateVerticalApertureAttr(CAMERA_APERTURE)
-    cam.CreateHorizontalApertureAttr(CAMERA_APERTURE)
-    cam.CreateFocalLengthAttr(focal_length(camera.fov))
-    cam.CreateClippingRangeAttr(Gf.Vec2f(camera.near, camera.far))
-    local = np.linalg.solve(parent_world, camera.matrix())
-    cam.AddTransformOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Matrix4d(local.T.tolist()))
-    return cam
 
 
 # -- scenes ------------------------------------------------------------------------------
@@ -436,7 +221,7 @@ class SceneWriter:
         tcps: float = TIME_CODES_PER_SECOND,
         max_samples: int = MAX_TIME_SAMPLES,
     ) -> None:
-        check_sample_budget(scene, relative_tolerance, max_samples)
+        check_key_budget(scene, relative_tolerance, max_samples)
         self.stage = stage
         self.scene = scene
         self.texture_asset = texture_asset

@@ -1,4 +1,9 @@
-"""The scene graph: Scene, Node, Model, Material, Light, Camera, evaluated at any time t."""
+"""The scene graph: Scene, Node, Model, Material, Light, Camera, evaluated at any time t.
+
+Also the one place that says what a light and a material mean for every backend (the
+preview, glTF, USD): Light.drawn (the spot cutoff rule), light_intensity and
+Material.roughness. Backends ask these; none keeps a rule of its own.
+"""
 
 from __future__ import annotations
 
@@ -15,6 +20,24 @@ from meshgen.mesh import Mesh
 
 Color = tuple[float, float, float]
 
+#: OpenGL's GL_SPOT_CUTOFF special value: a "spot" with this cutoff lights every direction.
+EVERY_DIRECTION_CUTOFF = 180.0
+#: The widest cone OpenGL has: a cutoff is 0..90 degrees or 180 (others are GL_INVALID_VALUE).
+MAX_CONE_CUTOFF = 90.0
+
+
+def light_intensity(*, picture: bool) -> float:
+    """The intensity every course light gets: pi for a picture drawn here, 1 in a file.
+
+    OpenGL's diffuse term is light colour x material colour x max(n . l, 0), with no
+    physical unit. A PBR renderer's Lambert term is albedo / pi x irradiance, so the
+    preview (pyrender) gives its lights pi to draw a white surface facing a white light
+    white, as OpenGL does. Files (glTF, USD) carry intensity 1 (candela for point and
+    spot, lux for directional in glTF), the light's colour its diffuse colour: the
+    unit-less OpenGL light as it is, left to the viewer's exposure.
+    """
+    return math.pi if picture else 1.0
+
 
 @dataclass(frozen=True)
 class Material:
@@ -30,12 +53,16 @@ class Material:
     shininess: float = 0.0
 
     def roughness(self) -> float:
-        """PBR roughness for this shininess: sqrt(2 / (shininess + 2)), shininess in 0..128.
+        """PBR roughness: sqrt(2 / (shininess + 2)), shininess in 0..128; 1 with no highlight.
 
-        EXPORT.md's mapping: the Blinn-Phong/Beckmann correspondence n = 2 / a^2 - 2
-        (Walter et al. 2007) solved for a, used as the roughness value; one function for
-        glTF, USD and the previews so all three agree.
+        The Blinn-Phong/Beckmann correspondence n = 2 / a^2 - 2 (Walter et al. 2007) solved
+        for a, used as the roughness value. With a black specular colour OpenGL draws no
+        highlight at all, whatever the shininess: the roughest surface (1) is the nearest
+        PBR has (its dielectric still reflects a little). One function for glTF, USD and
+        the previews, so all three agree.
         """
+        if not any(self.specular):
+            return 1.0
         return math.sqrt(2.0 / (min(max(float(self.shininess), 0.0), 128.0) + 2.0))
 
 
@@ -66,7 +93,8 @@ class Light:
 
     kind: "point" (at `position`), "directional" (`direction` points from the scene
     *towards* the light; light travels along -direction), "spot" (at `position`, shining
-    along `direction`, `cutoff` the cone's half-angle in degrees).
+    along `direction`, `cutoff` the cone's half-angle in degrees). How every backend
+    draws one is `drawn()`'s.
     """
 
     kind: str
@@ -83,6 +111,28 @@ class Light:
             raise MeshgenError(f"unknown light type {self.kind!r} (point, directional, spot)")
         if self.kind in ("directional", "spot") and not np.any(self.direction):
             raise MeshgenError(f"a {self.kind} light needs a non-zero direction")
+
+    def drawn(self) -> tuple[str, float | None]:
+        """(kind, cone half-angle in degrees or None): what the preview, glTF and USD draw.
+
+        The course's OpenGL meaning of a spot's cutoff: 180 (OpenGL's default) lights
+        every direction, so it is drawn as a point light; 0 < cutoff <= 90 is a cone of
+        that half-angle. OpenGL refuses cutoffs between 90 and 180 (GL_INVALID_VALUE) and
+        so does the scene reader; a Light made in code with one gets the widest cone
+        OpenGL has, 90 degrees (a half-space). A cutoff <= 0, over 180 or not a number
+        is an error naming the light's place.
+        """
+        if self.kind != "spot":
+            return self.kind, None
+        cutoff = float(self.cutoff)
+        if cutoff == EVERY_DIRECTION_CUTOFF:
+            return "point", None
+        if not 0.0 < cutoff <= EVERY_DIRECTION_CUTOFF:
+            raise MeshgenError(
+                f"spot light cutoff must be > 0 and at most 90 degrees (or 180), got {cutoff:g}",
+                file=self.source.file, line=self.source.line, element=self.source.element,
+            )
+        return "spot", min(cutoff, MAX_CONE_CUTOFF)
 
 
 @dataclass

@@ -20,7 +20,6 @@ import trimesh
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from meshgen.exporters import gltf
-from meshgen.exporters._gltf_write import ALIGN_SAMPLES_PER_SEGMENT
 from meshgen.scenes import (
     Camera,
     CatmullRomPath,
@@ -35,6 +34,7 @@ from meshgen.scenes import (
     Spin,
     Translate,
 )
+from meshgen.scenes.keys import ALIGN_SAMPLES_PER_SEGMENT
 from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
