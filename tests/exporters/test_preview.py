@@ -265,8 +265,8 @@ def test_shininess_with_a_specular_colour_makes_a_highlight():
 
     dull = Material(diffuse=(0.3, 0.3, 0.3), specular=(0, 0, 0), shininess=128)
     shiny = Material(diffuse=(0.3, 0.3, 0.3), specular=(1, 1, 1), shininess=128)
-    assert preview._roughness(dull) == 1.0
-    assert preview._roughness(shiny) == pytest.approx(math.sqrt(2 / 130))
+    assert dull.roughness() == 1.0  # the one rule of scenes.model, asked by every backend
+    assert shiny.roughness() == pytest.approx(math.sqrt(2 / 130))
     assert peak(shiny) > peak(dull) + 40
 
 
