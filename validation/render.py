@@ -4,12 +4,41 @@ from __future__ import annotations
 
 import base64
 import html
-from typing import TYPE_CHECKING
+from collections.abc import Sequence
+from typing import Protocol
 
 from meshgen.validation.findings import Finding, Severity
 
-if TYPE_CHECKING:
-    from meshgen.validation.report import MeshReport, Report
+
+class MeshReport(Protocol):
+    """What the formatting reads of one mesh's report (validation.report.MeshReport)."""
+
+    name: str
+    source: str | None
+    expect: str
+    statistics: dict
+    findings: list[Finding]
+    image: bytes | None
+
+    @property
+    def errors(self) -> int: ...
+    @property
+    def warnings(self) -> int: ...
+
+
+class Report(Protocol):
+    """What the formatting reads of a whole report (validation.report.Report)."""
+
+    meshes: Sequence[MeshReport]
+    validated_at: str
+
+    @property
+    def errors(self) -> int: ...
+    @property
+    def warnings(self) -> int: ...
+    @property
+    def infos(self) -> int: ...
+    def passed(self) -> bool: ...
 
 _ICON = {Severity.ERROR: "✖", Severity.WARNING: "▲", Severity.INFO: "ℹ", Severity.HINT: "·"}
 

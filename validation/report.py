@@ -13,6 +13,7 @@ from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
+from meshgen.validation.render import html_page, markdown
 
 from meshgen import __version__
 from meshgen.errors import ParameterError
@@ -159,14 +160,10 @@ class Report:
 
     def to_markdown(self) -> str:
         """The report as Markdown for people (a summary table, then a section per mesh)."""
-        from meshgen.validation.render import markdown
-
         return markdown(self)
 
     def to_html(self) -> str:
         """The report as one self-contained HTML page (pictures embedded when given)."""
-        from meshgen.validation.render import html_page
-
         return html_page(self)
 
 
