@@ -29,11 +29,7 @@ FOLDERS = {
 #: Import cycles known in code other parts of issue 18 are changing; each entry is a set of
 #: modules that import one another. Remove an entry once its cycle is gone (the test says
 #: so when one is).
-ALLOWED_CYCLES = [
-    # validation/render.py (report formatting) and validation/report.py import each other;
-    # issue 18 part B ("the validation render/report cycle") untangles them.
-    {"meshgen.validation.render", "meshgen.validation.report"},
-]
+ALLOWED_CYCLES: list[set[str]] = []
 
 #: layer -> the layers it must not import
 FORBIDDEN = {
