@@ -56,10 +56,10 @@ class Material:
         """PBR roughness: sqrt(2 / (shininess + 2)), shininess in 0..128; 1 with no highlight.
 
         docs/export.md's mapping: the Blinn-Phong/Beckmann correspondence n = 2 / a^2 - 2
-        (Walter et al. 2007) solved for a, used as the roughness value. With a black specular colour OpenGL draws no
-        highlight at all, whatever the shininess: the roughest surface (1) is the nearest
-        PBR has (its dielectric still reflects a little). One function for glTF, USD and
-        the previews, so all three agree.
+        (Walter et al. 2007) solved for a, used as the roughness value. With a black
+        specular colour OpenGL draws no highlight at all, whatever the shininess: the
+        roughest surface (1) is the nearest PBR has (its dielectric still reflects a
+        little). One function for glTF, USD and the previews, so all three agree.
         """
         if not any(self.specular):
             return 1.0
