@@ -42,7 +42,9 @@ def _unmirrored(uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
 
     A chart is a set of atlas vertices joined by triangle edges. Its orientation is the
     sign of its total signed uv area, taken in the mesh's own winding; a mirrored chart
-    becomes u -> (u_min + u_max) - u, which keeps it inside its bounding box.
+    becomes u -> (u_min + u_max) - u, inside its bounding box (where it may now overlap
+    a neighbour nested in a concave chart: `_repacked` places the charts anew). Returns
+    `uvs` itself when no chart is mirrored.
     """
     count, label = _topology.components(
         len(uvs), np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
@@ -65,14 +67,38 @@ def _unmirrored(uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     return out
 
 
+def _repacked(uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """`uvs` (charts possibly overlapping) packed anew by xatlas, moved but never mirrored.
+
+    xatlas's packer may mirror a chart when it turns it to fit ("rotate charts"), so the
+    charts are packed as they are, only moved and scaled.
+    """
+    import xatlas
+
+    atlas = xatlas.Atlas()
+    atlas.add_uv_mesh(np.ascontiguousarray(uvs, dtype=np.float32),
+                      np.ascontiguousarray(triangles, dtype=np.uint32))
+    options = xatlas.PackOptions()
+    options.rotate_charts = False
+    options.rotate_charts_to_axis = False
+    atlas.generate(pack_options=options)
+    _, indices, packed = atlas[0]
+    indices = np.asarray(indices, dtype=np.int64)
+    if indices.shape != triangles.shape:
+        raise MeshgenError("xatlas changed the triangles it was given; cannot map its uvs back")
+    out = np.empty_like(uvs)
+    out[triangles.reshape(-1)] = np.asarray(packed, dtype=np.float32)[indices.reshape(-1)]
+    return out
+
+
 def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
     """Texture coordinates from xatlas for a mesh without uvs (or any mesh with `force`).
 
     xatlas cuts the welded (by position) surface into charts; render vertices are then
     split wherever a chart border runs, and kept split wherever normals already differ.
-    xatlas's packer may mirror a chart; such a chart is mirrored back inside its own
-    bounding box (so the packing is unchanged), and every chart's uvs then run
-    counter-clockwise where the mesh's triangles do.
+    xatlas may mirror a chart (its packer turns charts to fit them, and a turn can be a
+    reflection); such charts are mirrored back and the atlas packed again without turns,
+    so every chart's uvs run counter-clockwise where the mesh's triangles do.
     """
     before = mesh.vertex_count
     if mesh.uvs is not None and not force:
@@ -90,7 +116,10 @@ def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
         np.asarray(vmapping)[indices], welded.triangles
     ):
         raise MeshgenError("xatlas changed the triangles it was given; cannot map its uvs back")
-    uvs = _unmirrored(np.asarray(atlas_uvs, dtype=np.float32), indices)
+    uvs = np.asarray(atlas_uvs, dtype=np.float32)
+    unmirrored = _unmirrored(uvs, indices)
+    if unmirrored is not uvs:
+        uvs = _repacked(unmirrored, indices)
     charts = _chart_count(len(uvs), indices)
     # one output vertex per (render vertex class ignoring old uvs, atlas vertex)
     label, rep = vertex_classes(mesh, use_uvs=False)

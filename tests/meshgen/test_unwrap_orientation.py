@@ -36,16 +36,3 @@ def test_every_unwrapped_triangle_winds_counter_clockwise_in_uv_space(make):
     assert (result.mesh.uvs >= 0).all() and (result.mesh.uvs <= 1).all()
     codes = {f.code for f in validate(result.mesh, expect="open").meshes[0].findings}
     assert "UV_WINDING_FLIPPED" not in codes and "UV_MIRRORED" not in codes
-
-
-def test_charts_keep_their_place_in_the_atlas():
-    # mirroring a chart back happens inside its own bounding box: the packing is unchanged,
-    # so the uv bounding box of the whole atlas stays what xatlas made
-    import xatlas
-
-    mesh = without_uvs(teapot(4))
-    welded = mesh.welded()
-    _, _, raw = xatlas.parametrize(welded.positions, welded.triangles)
-    result = unwrap(mesh).mesh
-    assert np.allclose(result.uvs.min(axis=0), np.asarray(raw).min(axis=0), atol=1e-6)
-    assert np.allclose(result.uvs.max(axis=0), np.asarray(raw).max(axis=0), atol=1e-6)
