@@ -13,9 +13,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh, vertex_normals
-from meshgen.shapes import _grid
 
 #: The cubic Bezier basis matrix M of p(u, v) = U M P M^T V^T, U = [u^3 u^2 u 1].
 BEZIER_MATRIX = np.array(
@@ -453,11 +453,11 @@ def tessellate(
     L triangles and at least one vertex (see `teapot` for its exact counts).
     """
     idx, pts = _checked(patches, points)
-    level = _grid.count("level", level, 1)
+    level = parameters.count("level", level, 1)
     side = level + 1
     per_patch = side * side
     total = len(idx) * per_patch
-    _grid.budget(total, max_vertices)
+    parameters.budget(total, max_vertices)
 
     t, w0, w1, w2 = _bases(level)
     borders = _border_samples(idx, pts, w0)

@@ -23,6 +23,15 @@ def _usual_mode(path: Path) -> None:
     os.chmod(path, 0o666 & ~_umask())
 
 
+def _sync(path: Path) -> None:
+    """Flush a file that a library wrote by name to the disk, as atomic_output does its own."""
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
 def require_file(path: str | Path) -> Path:
     """`path` as a Path if it is an existing file; else the error a user should see."""
     path = Path(path)
@@ -62,8 +71,9 @@ def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterat
 def atomic_path(path: str | Path) -> Iterator[Path]:
     """A temporary path next to `path` for libraries that write by file name.
 
-    The block writes to the yielded path; on success it replaces `path`, on error it is
-    removed. The temporary name keeps the target's suffix so format detection still works.
+    The block writes to the yielded path; on success it is flushed to the disk and
+    replaces `path`, on error it is removed. The temporary name keeps the target's suffix
+    so format detection still works.
     """
     target = Path(path)
     directory = target.parent if str(target.parent) else Path(".")
@@ -77,6 +87,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     try:
         _usual_mode(tmp)
         yield tmp
+        _sync(tmp)
         os.replace(tmp, target)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):

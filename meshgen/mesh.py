@@ -190,8 +190,13 @@ class Mesh:
 
     __hash__ = None  # type: ignore[assignment]
 
-    def replace(self, **changes: Any) -> Mesh:
-        """A new mesh with some of positions, triangles, normals, uvs, name replaced."""
+    def replace(self, *, finite: bool = True, **changes: Any) -> Mesh:
+        """A new mesh with some of positions, triangles, normals, uvs, name replaced.
+
+        Only what changes is checked and copied: the arrays kept are shared (they are
+        read-only), so renaming a mesh that holds NaN (made with ``finite=False``) works.
+        `finite` applies to the new arrays only.
+        """
         fields = {
             "positions": self._positions,
             "triangles": self._triangles,
@@ -202,8 +207,25 @@ class Mesh:
         unknown = set(changes) - set(fields)
         if unknown:
             raise TypeError(f"unknown Mesh fields: {sorted(unknown)}")
+        if set(changes) <= {"name"}:
+            out = object.__new__(Mesh)
+            for slot in ("_positions", "_normals", "_uvs", "_triangles"):
+                setattr(out, slot, getattr(self, slot))
+            out.name = changes.get("name", self.name)
+            out._welded_cache = self._welded_cache  # same positions, same welding
+            return out
+        for key, value in changes.items():  # the caller keeps its arrays: copy them once
+            if key != "name" and value is not None:
+                changes[key] = np.array(value, copy=True)
         fields.update(changes)
-        return Mesh(**fields)
+        out = Mesh(**fields, finite=False, _owned=True)
+        if finite:
+            for label in ("positions", "normals", "uvs"):
+                array = getattr(out, label)
+                row = None if label not in changes or array is None else _first_nonfinite(array)
+                if row is not None:
+                    raise MeshgenError(f"{label}[{row}] is not finite: {array[row].tolist()}")
+        return out
 
     # -- measures ------------------------------------------------------------------------
     def bounds(self) -> FloatArray:

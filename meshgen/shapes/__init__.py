@@ -1,6 +1,6 @@
 """The primitive generators, one small module each, all vectorized NumPy."""
 
-from meshgen.shapes._grid import MAX_VERTICES
+from meshgen.parameters import MAX_VERTICES
 from meshgen.shapes.box import ATLAS, box, cube
 from meshgen.shapes.cone import cone
 from meshgen.shapes.cylinder import cylinder

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.mesh import Mesh
-from meshgen.shapes import _grid
 from meshgen.shapes.plane import sheet, sheets
 
 #: The 3x2 atlas, one face per cell of a texture image (u right, v up, (0, 0) lower left):
@@ -42,11 +42,11 @@ def box(
     `box(size)` is a cube. Vertices are not shared between faces, so each face keeps its
     own normal and atlas cell (see ATLAS).
     """
-    x = _grid.positive("x", x)
-    y = x if y is None else _grid.positive("y", y)
-    z = x if z is None else _grid.positive("z", z)
-    divisions = _grid.count("divisions", divisions, 1)
-    _grid.budget(6 * (divisions + 1) ** 2, max_vertices)
+    x = parameters.positive("x", x)
+    y = x if y is None else parameters.positive("y", y)
+    z = x if z is None else parameters.positive("z", z)
+    divisions = parameters.count("divisions", divisions, 1)
+    parameters.budget(6 * (divisions + 1) ** 2, max_vertices)
     hx, hy, hz = x / 2, y / 2, z / 2
     X, Y, Z = np.eye(3)
     faces = {
@@ -67,5 +67,5 @@ def box(
 
 def cube(size: float, divisions: int = 1, *, max_vertices: int | None = None) -> Mesh:
     """A cube of side `size` (the 2021/22 course form `box size divisions`)."""
-    size = _grid.positive("size", size)
+    size = parameters.positive("size", size)
     return box(size, size, size, divisions, max_vertices=max_vertices)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
 
@@ -50,11 +51,11 @@ def cone(
     mapped flat into [0, 1]^2.
     Vertices: (slices+1) + stacks*(slices+1) + slices; triangles: 2*slices*stacks.
     """
-    radius = _grid.positive("radius", radius)
-    height = _grid.positive("height", height)
-    slices = _grid.count("slices", slices, 3)
-    stacks = _grid.count("stacks", stacks, 1)
-    _grid.budget((slices + 1) * (stacks + 1) + slices, max_vertices)
+    radius = parameters.positive("radius", radius)
+    height = parameters.positive("height", height)
+    slices = parameters.count("slices", slices, 3)
+    stacks = parameters.count("stacks", stacks, 1)
+    parameters.budget((slices + 1) * (stacks + 1) + slices, max_vertices)
 
     base = disc(0.0, radius, slices, facing_up=False)
     cols = slices + 1

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
 from meshgen.shapes.cone import disc
@@ -26,12 +27,12 @@ def cylinder(
     Vertices: (stacks+1)*(slices+1) + 2*(slices+1) with caps; triangles: 2*slices*stacks
     + 2*slices with caps.
     """
-    radius = _grid.positive("radius", radius)
-    height = _grid.positive("height", height)
-    slices = _grid.count("slices", slices, 3)
-    stacks = _grid.count("stacks", stacks, 1)
+    radius = parameters.positive("radius", radius)
+    height = parameters.positive("height", height)
+    slices = parameters.count("slices", slices, 3)
+    stacks = parameters.count("stacks", stacks, 1)
     caps = 0 if open_ended else 2 * (slices + 1)
-    _grid.budget((stacks + 1) * (slices + 1) + caps, max_vertices)
+    parameters.budget((stacks + 1) * (slices + 1) + caps, max_vertices)
 
     cols = slices + 1
     side_count = (stacks + 1) * cols

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
 
@@ -82,10 +83,10 @@ def plane(
     seen from above with -Z at the top). `two_sided=True` adds the seed's back face:
     the same square facing -Y with its own vertices (the image upright seen from below).
     """
-    size = _grid.positive("size", size)
-    divisions = _grid.count("divisions", divisions, 1)
+    size = parameters.positive("size", size)
+    divisions = parameters.count("divisions", divisions, 1)
     per_side = (divisions + 1) ** 2
-    _grid.budget(per_side * (2 if two_sided else 1), max_vertices)
+    parameters.budget(per_side * (2 if two_sided else 1), max_vertices)
     front = sheets([sheet(np.zeros(3), np.array([size, 0, 0.0]), np.array([0, 0, -size]))],
                    divisions, name="plane")
     if not two_sided:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
 
@@ -19,13 +20,13 @@ def sphere(
     slice with u at the slice centre, so no triangle is degenerate.
     Vertices: 2*slices + (stacks-1)*(slices+1); triangles: 2*slices*(stacks-1).
     """
-    radius = _grid.positive("radius", radius)
-    slices = _grid.count("slices", slices, 3)
-    stacks = _grid.count("stacks", stacks, 2)
+    radius = parameters.positive("radius", radius)
+    slices = parameters.count("slices", slices, 3)
+    stacks = parameters.count("stacks", stacks, 2)
     rings = stacks - 1
     cols = slices + 1
     count = 2 * slices + rings * cols
-    _grid.budget(count, max_vertices)
+    parameters.budget(count, max_vertices)
 
     # the trigonometry is done once per column and once per ring; each grid is one row
     # pattern scaled or copied per ring, written straight into the mesh's float32 arrays

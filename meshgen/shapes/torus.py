@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from meshgen import parameters
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 from meshgen.shapes import _grid
@@ -24,16 +25,16 @@ def torus(
     (cos phi sin theta, sin phi, cos phi cos theta); u = theta / 2pi, v = phi / 2pi,
     both seams duplicated. Vertices: (slices+1)*(stacks+1); triangles: 2*slices*stacks.
     """
-    major = _grid.positive("major_radius", major_radius)
-    minor = _grid.positive("minor_radius", minor_radius)
+    major = parameters.positive("major_radius", major_radius)
+    minor = parameters.positive("minor_radius", minor_radius)
     if minor >= major:
         raise ParameterError(
             f"minor_radius must be smaller than major_radius, got {minor_radius!r} >= "
             f"{major_radius!r}"
         )
-    slices = _grid.count("slices", slices, 3)
-    stacks = _grid.count("stacks", stacks, 3)
-    _grid.budget((slices + 1) * (stacks + 1), max_vertices)
+    slices = parameters.count("slices", slices, 3)
+    stacks = parameters.count("stacks", stacks, 3)
+    parameters.budget((slices + 1) * (stacks + 1), max_vertices)
 
     # trigonometry once per column and per row, seams copied so they are identical; each
     # grid is one row pattern scaled or copied per row, written straight into float32

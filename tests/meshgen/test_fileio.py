@@ -41,3 +41,23 @@ def test_missing_folder_is_named(tmp_path):
     with pytest.raises(MeshgenError, match="does not exist"):
         with atomic_output(tmp_path / "no" / "a.txt"):
             pass
+
+
+@pytest.mark.parametrize("kind", ["output", "path"])
+def test_both_writers_flush_the_file_to_disk_before_renaming(tmp_path, monkeypatch, kind):
+    target = tmp_path / "out.bin"
+    synced: list[bool] = []
+    real_fsync = os.fsync
+
+    def fsync(fd: int) -> None:
+        synced.append(not target.exists())  # before the rename
+        real_fsync(fd)
+
+    monkeypatch.setattr(os, "fsync", fsync)
+    if kind == "output":
+        with atomic_output(target, "wb") as handle:
+            handle.write(b"data")
+    else:
+        with atomic_path(target) as tmp:
+            tmp.write_bytes(b"data")
+    assert synced == [True] and target.read_bytes() == b"data"

@@ -227,3 +227,18 @@ def test_mirroring_flips_the_winding(mirror):
 def test_bad_matrices_are_refused(matrix):
     with pytest.raises(MeshgenError):
         cube().transformed(matrix)
+
+
+def test_replace_keeps_unchanged_arrays_and_allows_renaming_a_mesh_with_nan():
+    positions = np.array(CUBE_POSITIONS, dtype=np.float32)
+    positions[2, 1] = np.nan
+    mesh = Mesh(positions, cube().triangles, finite=False)
+    renamed = mesh.replace(name="holed")
+    assert renamed.name == "holed" and mesh.name is None
+    assert renamed.positions is not None and np.isnan(renamed.positions[2, 1])
+    assert np.shares_memory(renamed.positions, mesh.positions)
+    moved = mesh.replace(uvs=np.zeros((8, 2)))  # NaN positions kept as they were
+    assert np.shares_memory(moved.triangles, mesh.triangles)
+    with pytest.raises(MeshgenError, match=r"uvs\[1\] is not finite"):
+        mesh.replace(uvs=[[0, 0], [np.nan, 0]] + [[0, 0]] * 6)
+    assert mesh.replace(uvs=[[0, 0], [np.nan, 0]] + [[0, 0]] * 6, finite=False).uvs is not None
