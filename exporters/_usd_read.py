@@ -8,6 +8,7 @@ import numpy as np
 from pxr import Sdf, Usd, UsdGeom
 
 from meshgen.errors import MeshgenError
+from meshgen.geometry import transform_normals
 from meshgen.mesh import Mesh, vertex_normals
 
 
@@ -165,17 +166,8 @@ def _mesh_part(
         linear, offset = world[:3, :3], world[3, :3]  # USD matrices act on row vectors
         positions = (positions.astype(np.float64) @ linear + offset).astype(np.float32)
         det = np.linalg.det(linear)
-        if vertex_normal is not None:
-            # normals transform by the inverse transpose; the cofactor matrix is that times
-            # det, and stays defined for a flattening (singular) scale
-            a = linear.T  # the column-vector form
-            cofactor = np.stack(
-                [np.cross(a[:, 1], a[:, 2]), np.cross(a[:, 2], a[:, 0]),
-                 np.cross(a[:, 0], a[:, 1])], axis=1,
-            )
-            n = vertex_normal.astype(np.float64) @ (cofactor.T * (-1.0 if det < 0 else 1.0))
-            length = np.linalg.norm(n, axis=1, keepdims=True)
-            vertex_normal = np.divide(n, length, out=n, where=length > 0).astype(np.float32)
+        if vertex_normal is not None:  # the column-vector form of the map: linear.T
+            vertex_normal = transform_normals(vertex_normal, linear.T).astype(np.float32)
         if det < 0:
             triangles = triangles[:, [0, 2, 1]]
     return positions, triangles, vertex_normal, vertex_uv

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from meshgen import geometry
 from meshgen.errors import MeshgenError
 
 FloatArray = np.ndarray
@@ -229,32 +230,24 @@ class Mesh:
 
     # -- measures ------------------------------------------------------------------------
     def bounds(self) -> FloatArray:
-        """(2, 3) float64: the minimum and maximum corner; zeros for an empty mesh."""
-        if self.vertex_count == 0:
-            return np.zeros((2, 3))
-        # per column: a reduction along axis 0 of an (N, 3) array is many times slower
-        columns = [self._positions[:, k] for k in range(3)]
-        return np.array([[c.min() for c in columns], [c.max() for c in columns]],
-                        dtype=np.float64)
+        """(2, 3) float64: the minimum and maximum finite corner; zeros when there is none."""
+        box = geometry.bounds(self._positions)
+        return np.zeros((2, 3)) if box is None else box
 
     def diagonal(self) -> float:
         """Length of the bounding box diagonal."""
-        low, high = self.bounds()
-        return float(np.linalg.norm(high - low))
+        return geometry.diagonal(geometry.bounds(self._positions))
 
     def _corners(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        pos = self._positions.astype(np.float64)
-        tri = self._triangles
-        return pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
+        return geometry.corners(self._positions, self._triangles.T)
 
     def face_normals(self) -> FloatArray:
         """(M, 3) float64 unnormalised face normals (length = twice the area)."""
-        a, b, c = self._corners()
-        return np.cross(b - a, c - a)
+        return geometry.face_normals(*self._corners()).T
 
     def triangle_areas(self) -> FloatArray:
         """(M,) float64 area of each triangle."""
-        return 0.5 * np.linalg.norm(self.face_normals(), axis=1)
+        return 0.5 * geometry.double_areas(geometry.face_normals(*self._corners()))
 
     def area(self) -> float:
         """Total surface area."""
@@ -263,7 +256,7 @@ class Mesh:
     def signed_volume(self) -> float:
         """Signed enclosed volume (positive when a closed mesh faces out)."""
         a, b, c = self._corners()
-        return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+        return float(np.einsum("ij,ij->j", a, np.cross(b, c, axis=0)).sum() / 6.0)
 
     # -- derived meshes ------------------------------------------------------------------
     def default_weld_tolerance(self) -> float:
@@ -324,8 +317,11 @@ class Mesh:
     def transformed(self, matrix: Any) -> Mesh:
         """The mesh moved by a 4x4 affine matrix (column vectors, p' = M p).
 
-        Normals go through the inverse transpose and are renormalised; a mirroring
-        matrix (negative determinant) reverses the winding so faces still face out.
+        Normals go through `geometry.normal_matrix` (the cofactor matrix) and are
+        renormalised, so a singular matrix works too: a zero scale collapses the positions
+        and zeroes the normals, a flattening one turns every normal to the flat side's. A
+        mirroring matrix (negative determinant) reverses the winding so faces still face
+        out.
         """
         m = np.asarray(matrix, dtype=np.float64)
         if m.shape != (4, 4) or not np.isfinite(m).all():
@@ -333,18 +329,12 @@ class Mesh:
         if not np.allclose(m[3], [0.0, 0.0, 0.0, 1.0]):
             raise MeshgenError("a transform must be affine (last row 0 0 0 1)")
         linear = m[:3, :3]
-        det = float(np.linalg.det(linear))
-        if abs(det) < 1e-300:
-            raise MeshgenError("a transform must not be singular (determinant 0)")
         pos = self._positions.astype(np.float64) @ linear.T + m[:3, 3]
         normals = None
         if self._normals is not None:
-            normal_matrix = np.linalg.inv(linear).T
-            n = self._normals.astype(np.float64) @ normal_matrix.T
-            length = np.linalg.norm(n, axis=1, keepdims=True)
-            normals = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+            normals = geometry.transform_normals(self._normals, linear)
         tri = self._triangles
-        if det < 0:
+        if np.linalg.det(linear) < 0:
             tri = tri[:, [0, 2, 1]]
         return Mesh(pos, tri, normals, self._uvs, name=self.name, finite=False)
 

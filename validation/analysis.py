@@ -7,6 +7,7 @@ from functools import cached_property
 import numpy as np
 from meshgen.validation.topology import Topology, rotate_corners
 
+from meshgen import geometry
 from meshgen.mesh import Mesh
 
 
@@ -59,57 +60,27 @@ class MeshAnalysis:
     @cached_property
     def bounds(self) -> np.ndarray | None:
         """(2, 3) float64 lowest and highest finite position, or None when there is none."""
-        pos = self.mesh.positions
-        if not self.all_finite:
-            pos = pos[self.finite_positions]
-        if len(pos) == 0:
-            return None
-        axes = np.ascontiguousarray(pos.T)
-        return np.array([axes.min(axis=1), axes.max(axis=1)], dtype=np.float64)
+        return geometry.bounds(self.mesh.positions)
 
     @cached_property
     def diagonal(self) -> float:
         """Length of the bounding-box diagonal of the finite positions."""
-        if self.bounds is None:
-            return 0.0
-        return float(np.linalg.norm(self.bounds[1] - self.bounds[0]))
-
-    def _corner_axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Three (3, M) float32 arrays: corner 0, 1, 2 of each triangle, around the centre."""
-        centre = 0 if self.bounds is None else self.bounds.mean(axis=0)
-        axes = self.mesh.positions.T - np.asarray(centre, dtype=np.float32)[:, None]
-        if not self.all_finite:
-            axes[:, ~self.finite_positions] = 0
-        cols = self.corner_columns
-        return tuple(
-            np.stack([np.take(axes[i], cols[k]) for i in range(3)]) for k in range(3)
-        )
+        return geometry.diagonal(self.bounds)
 
     @cached_property
     def _geometry(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Face normals, double areas, volume terms and zero-area flags in one pass.
 
-        The gathered corners are big and needed by nothing else, so they live only here.
+        The corners (float32, around the centre; gathered once) are big and needed by
+        nothing else, so they live only here.
         """
-        a, b, c = self._corner_axes()
-        u, v = b - a, c - a
-        normals = np.stack([u[1] * v[2] - u[2] * v[1],
-                            u[2] * v[0] - u[0] * v[2],
-                            u[0] * v[1] - u[1] * v[0]])
-        del u, v
-        areas = np.sqrt((normals * normals).sum(axis=0))
+        centre = 0 if self.bounds is None else self.bounds.mean(axis=0)
+        a, b, c = geometry.corners(self.mesh.positions, self.corner_columns, centre,
+                                   np.float32, None if self.all_finite else self.finite_positions)
+        normals = geometry.face_normals(a, b, c)
+        areas = geometry.double_areas(normals)
         volume = (a * normals).sum(axis=0)
-        # zero area: no edge is longer than the bounding-box diagonal, so only triangles
-        # with twice the area under tolerance * diagonal need their longest edge measured
-        tol = np.float32(self.tolerance)
-        candidates = np.flatnonzero(areas <= tol * np.float32(self.diagonal))
-        flat = np.zeros(len(areas), dtype=bool)
-        if len(candidates):
-            a, b, c = (np.take(p, candidates, axis=1) for p in (a, b, c))
-            longest = np.sqrt(np.maximum.reduce(
-                [(d * d).sum(axis=0) for d in (b - a, c - b, a - c)]
-            ))
-            flat[candidates] = np.take(areas, candidates) <= tol * longest
+        flat = geometry.flat_triangles(a, b, c, areas, self.tolerance, self.diagonal)
         return normals, areas, volume, flat
 
     @property
@@ -138,7 +109,8 @@ class MeshAnalysis:
 
     @cached_property
     def degenerate(self) -> np.ndarray:
-        """(M,) zero-area triangles: height over the longest edge at most the weld tolerance."""
+        """(M,) zero-area triangles (`geometry.flat_triangles` at the weld tolerance) and
+        collapsed ones."""
         flat = self._geometry[3]
         if not self.all_finite:
             flat = flat & self.finite_triangles

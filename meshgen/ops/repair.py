@@ -12,12 +12,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from meshgen import geometry
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh, vertex_normals
 from meshgen.ops import _topology
 
-#: a triangle whose height is below this fraction of its longest edge is degenerate
-DEGENERATE_RATIO = 1e-6
 #: holes with at most this many edges are candidates for closing
 MAX_HOLE_EDGES = 30
 #: ... and only if their area is at most this fraction of their shell's area
@@ -47,19 +46,16 @@ class RepairResult:
         )
 
 
-def degenerate_faces(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    """(M,) bool: a repeated vertex, or a height under DEGENERATE_RATIO of the longest edge."""
+def degenerate_faces(positions: np.ndarray, triangles: np.ndarray, tolerance: float) -> (
+    np.ndarray
+):
+    """(M,) bool: a repeated vertex, a non-finite corner, or zero area at `tolerance`
+    (`geometry.flat_triangles`, the test validation reports DEGENERATE_TRIANGLES by)."""
     tri = np.asarray(triangles, dtype=np.int64)
     repeated = (tri[:, 0] == tri[:, 1]) | (tri[:, 1] == tri[:, 2]) | (tri[:, 2] == tri[:, 0])
-    pos = np.asarray(positions, dtype=np.float64)
-    a, b, c = pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
-    twice_area = np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    longest = np.max(
-        np.stack([np.linalg.norm(b - a, axis=1), np.linalg.norm(c - b, axis=1),
-                  np.linalg.norm(a - c, axis=1)]), axis=0
-    )
-    # height = twice_area / longest edge
-    flat = twice_area <= DEGENERATE_RATIO * longest**2
+    a, b, c = geometry.corners(positions, tri.T)
+    twice_area = geometry.double_areas(geometry.face_normals(a, b, c))
+    flat = geometry.flat_triangles(a, b, c, twice_area, tolerance)
     return repeated | flat | ~np.isfinite(twice_area)
 
 
@@ -196,7 +192,7 @@ def repair(
     wtri = topo.triangles.astype(np.int64)
     render = mesh.triangles.astype(np.int64)
 
-    degenerate = degenerate_faces(wpos, wtri)
+    degenerate = degenerate_faces(wpos, wtri, topo.tolerance)
     keep = ~degenerate
     duplicate = np.zeros(len(wtri), dtype=bool)
     duplicate[keep] = duplicate_faces(wtri[keep])

@@ -269,3 +269,30 @@ def test_convert_a_scene_xml_to_glb_and_gltf(tmp_path, capsys):
         mesh = gltf.read_mesh(out / name)
         expected = ball.transformed(scene.world_matrix_of(scene.find("Earth"), 0.0))
         np.testing.assert_allclose(mesh.positions, expected.positions, atol=1e-6)
+
+
+def test_a_flattening_node_scale_reads_with_normals_turned_to_the_flat_side(tmp_path):
+    """A singular node matrix (scale 0 in y) used to fail; it flattens, as in USD."""
+    positions = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 1]], np.float32)
+    normals = np.array([[0, 0.6, 0.8], [0, -0.6, 0.8], [1, 0, 0]], np.float32)
+    blob = positions.tobytes() + normals.tobytes()
+    doc = g.GLTF2(
+        asset=g.Asset(version="2.0"),
+        buffers=[g.Buffer(byteLength=len(blob))],
+        bufferViews=[g.BufferView(buffer=0, byteOffset=0, byteLength=36),
+                     g.BufferView(buffer=0, byteOffset=36, byteLength=36)],
+        accessors=[g.Accessor(bufferView=0, componentType=g.FLOAT, count=3, type=g.VEC3),
+                   g.Accessor(bufferView=1, componentType=g.FLOAT, count=3, type=g.VEC3)],
+        meshes=[g.Mesh(primitives=[g.Primitive(attributes=g.Attributes(POSITION=0, NORMAL=1))])],
+        nodes=[g.Node(mesh=0, scale=[1, 0, 1])],
+        scenes=[g.Scene(nodes=[0])],
+        scene=0,
+    )
+    doc.set_binary_blob(blob)
+    path = tmp_path / "flat.glb"
+    doc.save_binary(str(path))
+    mesh = gltf.read_mesh(path)
+    np.testing.assert_array_equal(mesh.positions[:, 1], [0, 0, 0])
+    # the cofactor of diag(1, 0, 1) is diag(0, 1, 0): a normal with a y part goes to +-y,
+    # one without goes to zero
+    np.testing.assert_allclose(mesh.normals, [[0, 1, 0], [0, -1, 0], [0, 0, 0]], atol=1e-7)

@@ -242,3 +242,28 @@ def test_replace_keeps_unchanged_arrays_and_allows_renaming_a_mesh_with_nan():
     with pytest.raises(MeshgenError, match=r"uvs\[1\] is not finite"):
         mesh.replace(uvs=[[0, 0], [np.nan, 0]] + [[0, 0]] * 6)
     assert mesh.replace(uvs=[[0, 0], [np.nan, 0]] + [[0, 0]] * 6, finite=False).uvs is not None
+
+
+def test_normal_matrix_is_the_inverse_transpose_up_to_a_positive_factor():
+    from meshgen.geometry import normal_matrix
+
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        linear = rng.normal(size=(3, 3))
+        expected = np.linalg.inv(linear).T * abs(np.linalg.det(linear))
+        assert np.allclose(normal_matrix(linear), expected)
+
+
+def test_a_flattening_transform_turns_normals_to_the_flat_side():
+    flat = cube().with_vertex_normals().transformed(scaling(1, 0, 1))
+    assert np.ptp(flat.positions[:, 1]) == 0
+    # every normal with any y part becomes +-Y; the side normals (no y part) become zero
+    lengths = np.linalg.norm(flat.normals, axis=1)
+    assert np.allclose(flat.normals[:, [0, 2]], 0) and np.allclose(lengths, 1)
+
+
+def test_a_zero_scale_collapses_the_mesh_and_zeroes_its_normals():
+    gone = sphere(1.0, 8, 4).transformed(scaling(0, 0, 0))
+    assert np.array_equal(gone.positions, np.zeros_like(gone.positions))
+    assert np.array_equal(gone.normals, np.zeros_like(gone.normals))
+    assert gone.triangle_count == sphere(1.0, 8, 4).triangle_count
