@@ -22,7 +22,7 @@ from meshgen.exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, 
 from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
-from meshgen.mesh import Mesh, vertex_normals
+from meshgen.mesh import Mesh, concatenate
 
 # accessor.componentType -> dtype; accessor.type -> components (glTF 2.0, 3.6.2)
 COMPONENT_TYPES = {
@@ -271,8 +271,8 @@ def _triangles(indices: np.ndarray, mode: int) -> np.ndarray:
 def read_gltf_mesh(path: Path) -> Mesh:
     """Every triangle primitive of the default scene, in world coordinates, as one Mesh.
 
-    Normals are kept when any part has them (parts without get smooth normals computed);
-    uvs only when every part has them.
+    Parts are merged by `meshgen.mesh.concatenate` (normals when any part has them, uvs
+    when all do).
     """
     gltf = GltfFile(path)
     parts: list[Mesh] = []
@@ -288,31 +288,9 @@ def read_gltf_mesh(path: Path) -> Mesh:
             parts.append(part)
     if not parts or sum(p.triangle_count for p in parts) == 0:
         raise gltf.error("no triangles to read (the scene draws no triangle mesh)")
-    return _merge(parts, _mesh_name(gltf, path))
+    return concatenate(parts, _mesh_name(gltf, path))
 
 
 def _mesh_name(gltf: GltfFile, path: Path) -> str:
     names = [m.get("name") for m in gltf.json.get("meshes", []) if m.get("name")]
     return names[0] if len(names) == 1 else path.stem
-
-
-def _merge(parts: list[Mesh], name: str) -> Mesh:
-    if len(parts) == 1:
-        only = parts[0]
-        return Mesh(only.positions, only.triangles, only.normals, only.uvs, name=name,
-                    finite=False)
-    offsets = np.cumsum([0] + [p.vertex_count for p in parts[:-1]])
-    positions = np.concatenate([p.positions for p in parts])
-    triangles = np.concatenate(
-        [p.triangles.astype(np.int64) + o for p, o in zip(parts, offsets)]
-    )
-    normals = None
-    if any(p.normals is not None for p in parts):
-        normals = np.concatenate([
-            p.normals if p.normals is not None else vertex_normals(p.positions, p.triangles)
-            for p in parts
-        ])
-    uvs = None
-    if all(p.uvs is not None for p in parts):
-        uvs = np.concatenate([p.uvs for p in parts])
-    return Mesh(positions, triangles, normals, uvs, name=name, finite=False)

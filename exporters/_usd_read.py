@@ -9,7 +9,7 @@ from pxr import Sdf, Usd, UsdGeom
 
 from meshgen.errors import MeshgenError
 from meshgen.geometry import transform_normals
-from meshgen.mesh import Mesh, vertex_normals
+from meshgen.mesh import Mesh, concatenate
 
 
 def open_stage(path: Path) -> Usd.Stage:
@@ -174,7 +174,8 @@ def _mesh_part(
 
 
 def read_stage_mesh(path: Path) -> Mesh:
-    """Every visible, non-guide Mesh prim of the stage, triangulated, in world space."""
+    """Every visible, non-guide Mesh prim of the stage, triangulated, in world space, merged by
+    `meshgen.mesh.concatenate`."""
     stage = open_stage(path)
     time = Usd.TimeCode.EarliestTime()
     cache = UsdGeom.XformCache(time)
@@ -194,17 +195,6 @@ def read_stage_mesh(path: Path) -> Mesh:
         )
     if not parts:
         raise MeshgenError("the stage has no Mesh prim to read", file=path)
-    offsets = np.cumsum([0] + [len(p[0]) for p in parts])
-    positions = np.concatenate([p[0] for p in parts])
-    triangles = np.concatenate([p[1] + off for p, off in zip(parts, offsets)])
-    normals = None
-    if any(p[2] is not None for p in parts):
-        normals = np.concatenate([
-            p[2] if p[2] is not None else vertex_normals(p[0], p[1]) for p in parts
-        ])
-    uvs = None
-    if all(p[3] is not None for p in parts):
-        uvs = np.concatenate([p[3] for p in parts])
     default = stage.GetDefaultPrim()
     name = default.GetName() if default else Path(path).stem
-    return Mesh(positions, triangles, normals, uvs, name=name, finite=False)
+    return concatenate([Mesh(*part, finite=False) for part in parts], name=name)

@@ -17,7 +17,7 @@ from meshgen.exporters.registry import Format, register
 
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
-from meshgen.mesh import Mesh
+from meshgen.mesh import Mesh, concatenate
 
 #: decimal digits after the point in OBJ and OFF text (trimesh's default is 8)
 TEXT_DIGITS = 9
@@ -61,7 +61,7 @@ def _piece(kw: dict) -> tuple[np.ndarray, np.ndarray, Any, Any]:
 
 
 def read_trimesh_file(path: Path) -> Mesh:
-    """Read an OBJ, STL, PLY or OFF file into one Mesh (all objects merged)."""
+    """Read an OBJ, STL, PLY or OFF file into one Mesh (all objects merged by `concatenate`)."""
     _trimesh()
     from trimesh.exchange.load import mesh_loaders
 
@@ -88,17 +88,8 @@ def read_trimesh_file(path: Path) -> Mesh:
     pieces = [p for p in pieces if len(p[0])]
     if not pieces:
         raise MeshgenError(f"no mesh data in this {file_type.upper()} file", file=path)
-    offsets = np.cumsum([0] + [len(p[0]) for p in pieces[:-1]])
-    positions = np.concatenate([p[0] for p in pieces])
-    triangles = np.concatenate([p[1] + off for p, off in zip(pieces, offsets)])
-    normals = None
-    if all(p[2] is not None for p in pieces):
-        normals = np.concatenate([p[2] for p in pieces])
-    uvs = None
-    if all(p[3] is not None for p in pieces):
-        uvs = np.concatenate([p[3] for p in pieces])
     try:
-        return Mesh(positions, triangles, normals, uvs, name=path.stem, finite=False)
+        return concatenate([Mesh(*piece, finite=False) for piece in pieces], name=path.stem)
     except MeshgenError as exc:
         raise MeshgenError(exc.message, file=path) from None
 

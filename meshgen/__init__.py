@@ -2,7 +2,7 @@
 
 from meshgen.bezier import bezier_patch_mesh, read_patch, teapot, tessellate
 from meshgen.errors import MeshgenError, ParameterError
-from meshgen.mesh import Mesh, WeldedTopology, vertex_normals
+from meshgen.mesh import Mesh, WeldedTopology, concatenate, vertex_normals
 from meshgen.shapes import box, cone, cube, cylinder, plane, sphere, torus
 
 __version__ = "0.1.0"
@@ -14,6 +14,7 @@ __all__ = [
     "WeldedTopology",
     "bezier_patch_mesh",
     "box",
+    "concatenate",
     "cone",
     "cube",
     "cylinder",

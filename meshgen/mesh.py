@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -341,6 +342,40 @@ class Mesh:
     def with_vertex_normals(self) -> Mesh:
         """This mesh with area-weighted smooth vertex normals (replacing any it has)."""
         return self.replace(normals=vertex_normals(self._positions, self._triangles))
+
+
+def concatenate(parts: Sequence[Mesh], name: str | None = None) -> Mesh:
+    """One mesh holding every part, in order (each part's vertices after the previous ones).
+
+    Normals are kept when any part has them: parts without get area-weighted smooth
+    normals (`vertex_normals`), which is what a renderer would give them, while dropping
+    every normal would lose the authored ones (hard edges) of the others. Texture
+    coordinates cannot be made up, so they are kept only when every part has them.
+    Values are not re-checked (each part was checked when it was made), so parts read
+    with ``finite=False`` merge too. `name` defaults to the first part's.
+    """
+    if not parts:
+        raise MeshgenError("nothing to concatenate: no meshes")
+    label = parts[0].name if name is None else name
+    if len(parts) == 1:
+        return parts[0].replace(name=label)
+    offsets = np.cumsum([0] + [p.vertex_count for p in parts[:-1]])
+    wide = offsets[-1] + parts[-1].vertex_count > 2**32 - 1
+    triangles = np.concatenate([
+        p.triangles.astype(np.int64 if wide else np.uint32) + (np.int64 if wide else np.uint32)(o)
+        for p, o in zip(parts, offsets)
+    ])
+    normals = None
+    if any(p.normals is not None for p in parts):
+        normals = np.concatenate([
+            p.normals if p.normals is not None else vertex_normals(p.positions, p.triangles)
+            for p in parts
+        ])
+    uvs = None
+    if all(p.uvs is not None for p in parts):
+        uvs = np.concatenate([p.uvs for p in parts])
+    return Mesh(np.concatenate([p.positions for p in parts]), triangles, normals, uvs,
+                name=label, finite=False, _owned=True)
 
 
 def _group(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -14,7 +14,7 @@ import numpy as np
 from meshgen import ops
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import require_file
-from meshgen.mesh import Mesh
+from meshgen.mesh import Mesh, concatenate
 from meshgen.ops.normals import MODES as NORMAL_MODES
 from meshgen.ops.repair import MAX_HOLE_EDGES
 from meshgen.ops.transform import UP_AXES
@@ -240,8 +240,7 @@ def loss_warnings(have: set[str], keeps: frozenset[str], format_name: str) -> li
 def flatten_scene(scene: Any) -> Mesh:
     """Every model of the scene placed by its world matrix at t = 0, as one mesh.
 
-    Normals are computed for meshes that have none when others have them; uvs are kept
-    only when every mesh has them.
+    Merged by `meshgen.mesh.concatenate` (normals when any mesh has them, uvs when all do).
     """
     placed: list[Mesh] = []
     for node, matrix in zip(scene.nodes(), scene.world_matrices(0.0)):
@@ -250,19 +249,7 @@ def flatten_scene(scene: Any) -> Mesh:
                 placed.append(model.mesh.transformed(matrix))
     if not placed:
         raise MeshgenError("the scene has no models to convert", file=scene.path)
-    any_normals = any(m.normals is not None for m in placed)
-    if any_normals:
-        placed = [m if m.normals is not None else m.with_vertex_normals() for m in placed]
-    all_uvs = all(m.uvs is not None for m in placed)
-    offsets = np.cumsum([0] + [m.vertex_count for m in placed[:-1]])
-    return Mesh(
-        np.concatenate([m.positions for m in placed]),
-        np.concatenate([m.triangles.astype(np.int64) + o for m, o in zip(placed, offsets)]),
-        np.concatenate([m.normals for m in placed]) if any_normals else None,
-        np.concatenate([m.uvs for m in placed]) if all_uvs else None,
-        name=scene.path.stem if scene.path else "scene",
-        finite=False,
-    )
+    return concatenate(placed, name=scene.path.stem if scene.path else "scene")
 
 
 def is_scene_input(source: Path, options: Options) -> bool:

@@ -267,3 +267,47 @@ def test_a_zero_scale_collapses_the_mesh_and_zeroes_its_normals():
     assert np.array_equal(gone.positions, np.zeros_like(gone.positions))
     assert np.array_equal(gone.normals, np.zeros_like(gone.normals))
     assert gone.triangle_count == sphere(1.0, 8, 4).triangle_count
+
+
+# -- concatenation -----------------------------------------------------------------------------
+
+
+def test_concatenate_offsets_the_indices_and_keeps_every_attribute_all_parts_have():
+    from meshgen import concatenate
+
+    a, b = sphere(1.0, 6, 4), sphere(2.0, 5, 3)
+    merged = concatenate([a, b], name="two")
+    assert merged.name == "two" and merged.vertex_count == a.vertex_count + b.vertex_count
+    np.testing.assert_array_equal(merged.triangles[a.triangle_count:],
+                                  b.triangles.astype(np.int64) + a.vertex_count)
+    np.testing.assert_array_equal(merged.positions[a.vertex_count:], b.positions)
+    np.testing.assert_array_equal(merged.normals, np.concatenate([a.normals, b.normals]))
+    np.testing.assert_array_equal(merged.uvs, np.concatenate([a.uvs, b.uvs]))
+    assert merged.area() == pytest.approx(a.area() + b.area())
+
+
+def test_concatenate_keeps_authored_normals_smooths_the_rest_and_drops_partial_uvs():
+    from meshgen import concatenate, vertex_normals
+
+    faceted = cube()  # no normals, no uvs
+    with_normals = sphere(1.0, 6, 4)
+    merged = concatenate([with_normals, faceted])
+    assert merged.name == with_normals.name
+    np.testing.assert_array_equal(merged.normals[: with_normals.vertex_count],
+                                  with_normals.normals)
+    np.testing.assert_array_equal(merged.normals[with_normals.vertex_count:],
+                                  vertex_normals(faceted.positions, faceted.triangles))
+    assert merged.uvs is None
+    assert concatenate([cube(), cube()]).normals is None
+
+
+def test_concatenate_takes_parts_holding_nan_and_refuses_nothing_at_all():
+    from meshgen import concatenate
+
+    positions = np.array(CUBE_POSITIONS, dtype=np.float32)
+    positions[0, 0] = np.nan
+    holed = Mesh(positions, CUBE_TRIANGLES, finite=False)
+    merged = concatenate([holed, cube()])
+    assert np.isnan(merged.positions[0, 0]) and merged.triangle_count == 24
+    with pytest.raises(MeshgenError, match="no meshes"):
+        concatenate([])
