@@ -5,10 +5,10 @@ from __future__ import annotations
 from functools import cached_property
 
 import numpy as np
-from meshgen.validation.topology import Topology, rotate_corners
 
 from meshgen import geometry
 from meshgen.mesh import Mesh
+from meshgen.topology import Topology, rotate_corners
 
 
 class MeshAnalysis:

@@ -120,10 +120,9 @@ def validate(mesh: Mesh, label: str, expect: str) -> Validation:
 
 
 def _closed(mesh: Mesh) -> bool:
-    from meshgen.ops import _topology
+    from meshgen.topology import closed
 
-    _, counts = _topology.edge_groups(mesh.welded().triangles)
-    return bool(len(counts)) and bool((counts == 2).all())
+    return closed(mesh.welded().triangles)
 
 
 def process_mesh(mesh: Mesh, options: Options, label: str = "") -> tuple[Mesh, list[str],

@@ -7,9 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from meshgen import topology
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
-from meshgen.ops import _topology
 
 MODES = ("smooth", "flat")
 
@@ -57,13 +57,12 @@ def _corner_links(welded: np.ndarray, face_unit: np.ndarray, cos_limit: float) -
     normals are within the angle; the corners of both faces at each end of that edge join.
     """
     m = len(welded)
-    edge_id, counts = _topology.edge_groups(welded)
-    # half-edge h of face f = h % m, slot k = h // m, from corner k to corner k+1
+    edge_id, counts = topology.edge_groups(welded)
+    # half-edge h = 3 f + k runs from corner h (of face f) to the next corner of f
     h = np.arange(3 * m)
-    face = h % m
-    slot = h // m
-    start = face * 3 + slot
-    end = face * 3 + (slot + 1) % 3
+    face = h // 3
+    start = h
+    end = topology.next_half(h)
     manifold = counts[edge_id] == 2
     order = np.argsort(edge_id[manifold], kind="stable")
     pairs = h[manifold][order].reshape(-1, 2)
@@ -109,7 +108,7 @@ def smooth_normals(mesh: Mesh, angle: float | None = None) -> tuple[Mesh, int]:
     face_unit = _unit(mesh.face_normals())
     links, sharp = _corner_links(welded, face_unit, cos_limit - 1e-12)
     corners = 3 * mesh.triangle_count
-    n_groups, group = _topology.components(corners, links)
+    n_groups, group = topology.components(corners, links)
     weights = np.repeat(face_unit, 3, axis=0) * corner_angles(mesh)[:, None]
     sums = np.stack(
         [np.bincount(group, weights=weights[:, k], minlength=n_groups) for k in range(3)], axis=1
@@ -144,9 +143,9 @@ def recompute_normals(mesh: Mesh, mode: str = "smooth", angle: float | None = No
         if not (math.isfinite(angle) and 0 < angle <= 180):
             raise ParameterError(f"angle must be in (0, 180] degrees, got {angle}")
     if mode == "flat":
-        out, sharp = flat_normals(mesh), _topology.unique_edge_count(
+        out, sharp = flat_normals(mesh), topology.topology_of(
             mesh.welded().triangles
-        )
+        ).edge_total
     else:
         out, sharp = smooth_normals(mesh, angle)
     return NormalsResult(out, mode, angle, mesh.vertex_count, out.vertex_count, sharp)

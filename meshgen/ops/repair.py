@@ -12,10 +12,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from meshgen import geometry
+from meshgen import geometry, topology
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh, vertex_normals
-from meshgen.ops import _topology
 
 #: holes with at most this many edges are candidates for closing
 MAX_HOLE_EDGES = 30
@@ -63,7 +62,7 @@ def duplicate_faces(triangles: np.ndarray) -> np.ndarray:
     """(M,) bool: faces using the same three vertices as an earlier face (either winding)."""
     if len(triangles) == 0:
         return np.zeros(0, dtype=bool)
-    _, first = np.unique(_topology.row_keys(np.sort(triangles, axis=1)), return_index=True)
+    _, first = np.unique(topology.row_keys(np.sort(triangles, axis=1)), return_index=True)
     duplicate = np.ones(len(triangles), dtype=bool)
     duplicate[first] = False
     return duplicate
@@ -79,7 +78,7 @@ def _reorient(positions: np.ndarray, tri: np.ndarray) -> np.ndarray:
     result = ms.current_mesh().face_matrix().astype(np.int64)
     flipped = ~_same_winding(result, tri)
     # MeshLab keeps the winding of the face it starts from; keep the majority's instead
-    n, label = _topology.face_components(tri)
+    n, label = topology.topology_of(tri).shells
     votes = np.bincount(label, weights=np.where(flipped, 1.0, -1.0), minlength=n)
     return flipped ^ (votes[label] > 0)
 
@@ -95,16 +94,15 @@ def _holes(positions: np.ndarray, tri: np.ndarray, max_edges: int, max_fraction:
     tuple[np.ndarray, np.ndarray, int]
 ):
     """Faces bordering the holes worth closing, the vertices of those holes, and their count."""
-    edge_id, counts = _topology.edge_groups(tri)
-    m = len(tri)
+    edge_id, counts = topology.edge_groups(tri)
     boundary = counts[edge_id] == 1
     if not boundary.any():
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64), 0
-    edges = _topology.half_edges(tri)[boundary]
-    faces = np.tile(np.arange(m), 3)[boundary]
+    edges = topology.half_edges(tri)[boundary]
+    faces = np.flatnonzero(boundary) // 3  # half-edge 3 t + k belongs to triangle t
     vertices, local = np.unique(edges, return_inverse=True)
     local = local.reshape(-1, 2)
-    n_loops, loop_of_vertex = _topology.components(len(vertices), local)
+    n_loops, loop_of_vertex = topology.components(len(vertices), local)
     loop = loop_of_vertex[local[:, 0]]
     edge_count = np.bincount(loop, minlength=n_loops)
     pos = np.asarray(positions, dtype=np.float64)
@@ -116,7 +114,7 @@ def _holes(positions: np.ndarray, tri: np.ndarray, max_edges: int, max_fraction:
     c = centre[loop]
     fan = 0.5 * np.linalg.norm(np.cross(pos[edges[:, 0]] - c, pos[edges[:, 1]] - c), axis=1)
     hole_area = np.bincount(loop, weights=fan, minlength=n_loops)
-    n_shells, shell = _topology.face_components(tri)
+    n_shells, shell = topology.topology_of(tri).shells
     a, b, cc = (pos[tri[:, k]] for k in range(3))
     shell_area = np.bincount(
         shell, weights=0.5 * np.linalg.norm(np.cross(b - a, cc - a), axis=1), minlength=n_shells
@@ -202,7 +200,7 @@ def repair(
     flipped = np.zeros(len(wtri), dtype=bool)
     added = np.zeros((0, 3), dtype=np.int64)
     holes = winding_flips = shells_inverted = 0
-    _, counts = _topology.edge_groups(wtri)
+    _, counts = topology.edge_groups(wtri)
     nonmanifold = int((counts > 2).sum())
     if not np.isfinite(wpos).all():
         notes.append("winding, holes and inside-out shells left alone: non-finite positions")
@@ -222,7 +220,7 @@ def repair(
         everything = np.concatenate([wtri, added])
         inverted = _inverted_shells(wpos, everything)
         if inverted.any():
-            _, shell = _topology.face_components(everything)
+            _, shell = topology.topology_of(everything).shells
             shells_inverted = int(len(np.unique(shell[inverted])))
             flipped ^= inverted[: len(wtri)]
             added = np.where(inverted[len(wtri):, None], added[:, ::-1], added)

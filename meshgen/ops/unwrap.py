@@ -6,9 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from meshgen import topology
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
-from meshgen.ops import _topology
 from meshgen.ops.weld import vertex_classes
 
 
@@ -31,7 +31,7 @@ class UnwrapResult:
 
 def _chart_count(uv_count: int, triangles: np.ndarray) -> int:
     """Number of uv islands: atlas vertices joined by triangle edges."""
-    n, label = _topology.components(
+    n, label = topology.components(
         uv_count, np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
     )
     return int(len(np.unique(label[triangles[:, 0]])))
@@ -78,8 +78,8 @@ def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
         name=mesh.name,
         finite=False,
     )
-    seams_before = _topology.seam_mask(mesh.triangles, welded.triangles)
-    seams_after = _topology.seam_mask(out.triangles, welded.triangles)
+    seams_before = topology.seam_mask(mesh.triangles, welded.triangles)
+    seams_after = topology.seam_mask(out.triangles, welded.triangles)
     per_position = np.bincount(np.asarray(vmapping, dtype=np.int64),
                                minlength=len(welded.positions))
     return UnwrapResult(

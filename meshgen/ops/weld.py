@@ -7,9 +7,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from meshgen import topology
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
-from meshgen.ops import _topology
 
 #: default tolerances for normals (unit vector components) and uvs
 NORMAL_TOLERANCE = 1e-3
@@ -69,7 +69,7 @@ def vertex_classes(
     good = np.flatnonzero(finite[first])
     tree = cKDTree(distinct[good])
     pairs = good[tree.query_pairs(1.0, p=np.inf, output_type="ndarray")]
-    _, group = _topology.components(len(distinct), pairs)
+    _, group = topology.components(len(distinct), pairs)
     label = group[inverse]
     # renumber classes by first appearance so the welded mesh keeps the input's vertex order
     _, representative = np.unique(label, return_index=True)

@@ -34,7 +34,7 @@ def test_flat_means_height_over_the_longest_edge_at_most_the_tolerance(length, r
     assume(abs(over_longest - tol) > 1e-9 * tol)
     assert bool(flat[0]) == (over_longest <= tol)
     # the bound on the edges only prunes work, never changes the answer
-    assert np.array_equal(geometry.flat_triangles(a, b, c, twice, tol, 2 * length), flat)
+    assert np.array_equal(geometry.flat_triangles(a, b, c, twice, tol, 2 * (length + height)), flat)
 
 
 def test_repair_removes_the_triangles_validation_calls_degenerate():

@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from meshgen.validation import Severity, topology, validate
-from meshgen.validation.topology import Topology
+from meshgen.validation import Severity, validate
 
+from meshgen import topology
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 from meshgen.shapes import sphere
+from meshgen.topology import Topology
 
 VERTICES = 7
 

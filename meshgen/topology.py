@@ -1,7 +1,12 @@
-"""Connectivity of a triangle set over welded vertices: the edge table, components, fans, loops.
+"""Half-edge connectivity of a triangle set: the edge table, components, fans, loops, shells.
+
+The one convention, for validation and the mesh operations alike: the half-edges of
+triangle t are numbered h = 3 t + k, k = 0, 1, 2, and half-edge h runs from corner k to
+corner k + 1 (mod 3), so half-edge numbers are the flat corner numbers of the (M, 3)
+triangle array and h // 3 is the triangle.
 
 Everything is built from one sort of the half-edges by undirected edge and reused by every
-check; no per-element Python loops. Index arrays are int64 (NumPy's own index type) and
+user; no per-element Python loops. Index arrays are int64 (NumPy's own index type) and
 gathers use np.take, which on this kind of data is several times faster than fancy indexing.
 """
 
@@ -25,6 +30,11 @@ def corner_of(h: np.ndarray) -> np.ndarray:
 def prev_half(h: np.ndarray) -> np.ndarray:
     """The half-edge before h in its triangle (corner k - 1 mod 3)."""
     return h - 1 + 3 * (corner_of(h) == 0)
+
+
+def next_half(h: np.ndarray) -> np.ndarray:
+    """The half-edge after h in its triangle (corner k + 1 mod 3)."""
+    return h + 1 - 3 * (corner_of(h) == 2)
 
 
 def rotate_corners(per_corner: np.ndarray) -> np.ndarray:
@@ -56,8 +66,9 @@ def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
 class Topology:
     """The edge table of triangles over `vertex_count` welded vertices, and what follows from it.
 
-    triangles: (F, 3) welded vertex indices, three distinct per triangle. Half-edges are
-    numbered h = 3 t + k (from corner k to corner k + 1). Attributes are computed on first
+    triangles: (F, 3) welded vertex indices (validation passes three distinct per triangle;
+    a collapsed one only makes an edge from a vertex to itself). Half-edges are numbered
+    h = 3 t + k (from corner k to corner k + 1). Attributes are computed on first
     use and kept.
     """
 
@@ -351,3 +362,89 @@ class Topology:
             loop_component[loop_of_edge] = self.component_of_triangle[self.boundary_halves // 3]
             np.add.at(result, loop_component, 1)
         return result
+
+    # -- per half-edge -------------------------------------------------------------------
+    @cached_property
+    def edge_of_half(self) -> np.ndarray:
+        """(H,) the undirected edge of each half-edge, numbered in (low, high) vertex order."""
+        edge = np.empty(self.half_edge_count, dtype=np.int64)
+        edge[self.order] = np.repeat(np.arange(self.edge_total), self.edge_count)
+        return edge
+
+    @cached_property
+    def shells(self) -> tuple[int, np.ndarray]:
+        """(count, label per triangle): triangles joined across edges that exactly two use."""
+        halves = np.arange(self.half_edge_count, dtype=np.int64)
+        two = np.take(self.edge_count, self.edge_of_half) == 2
+        neighbour = np.where(two, self.partner, halves) // 3
+        return _label_graph(neighbour, self.face_count)
+
+
+def topology_of(triangles: np.ndarray) -> Topology:
+    """The `Topology` of (M, 3) triangles over as many vertices as they reach."""
+    tri = np.asarray(triangles)
+    return Topology(tri, int(tri.max()) + 1 if tri.size else 0)
+
+
+def half_edges(triangles: np.ndarray) -> np.ndarray:
+    """(3M, 2) int64 directed edges: row h = 3 t + k runs from corner k to k + 1 of t."""
+    tri = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+    return np.stack([tri.reshape(-1), rotate_corners(tri).reshape(-1)], axis=1)
+
+
+def edge_groups(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Undirected edge of each half-edge (3M,) and how many half-edges share each edge."""
+    topo = topology_of(triangles)
+    return topo.edge_of_half, topo.edge_count
+
+
+def closed(triangles: np.ndarray) -> bool:
+    """Whether the triangles form closed shells: some edge, and every edge used twice."""
+    topo = topology_of(triangles)
+    return bool(topo.edge_total) and bool((topo.edge_count == 2).all())
+
+
+def seam_mask(triangles: np.ndarray, welded_triangles: np.ndarray) -> np.ndarray:
+    """Per welded edge (in `edge_groups` order): True where the render topology splits it.
+
+    `triangles` and `welded_triangles` are the same faces, in render and welded indices.
+    """
+    if len(triangles) == 0:
+        return np.zeros(0, dtype=bool)
+    welded_id, welded_count = edge_groups(welded_triangles)
+    render_id, render_count = edge_groups(triangles)
+    n_render = len(render_count)
+    # (welded edge, render edge) pairs: at most 3M each, so the product fits in int64
+    pairs = np.unique(welded_id * n_render + render_id)
+    copies = np.bincount(pairs // n_render, minlength=len(welded_count))
+    return copies > 1
+
+
+def row_keys(rows: np.ndarray) -> np.ndarray:
+    """One int64 per row of non-negative integers, equal exactly when the rows are equal.
+
+    Rows of k columns below n pack into one number when n**k fits in 63 bits; otherwise
+    the rows are ranked with a (slower) row-wise unique.
+    """
+    rows = np.asarray(rows, dtype=np.int64)
+    if rows.size == 0:
+        return np.zeros(len(rows), dtype=np.int64)
+    n = int(rows.max()) + 1
+    k = rows.shape[1]
+    if n ** k < 2**63:
+        keys = rows[:, 0].copy()
+        for j in range(1, k):
+            keys = keys * n + rows[:, j]
+        return keys
+    _, inverse = np.unique(rows, axis=0, return_inverse=True)
+    return inverse.reshape(-1).astype(np.int64)
+
+
+def components(count: int, pairs: np.ndarray) -> tuple[int, np.ndarray]:
+    """Connected components of `count` nodes joined by (K, 2) index pairs: (n, label per node)."""
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+    graph = coo_matrix(
+        (np.ones(len(pairs), dtype=np.int8), (pairs[:, 0], pairs[:, 1])), shape=(count, count)
+    )
+    n, labels = connected_components(graph, directed=False)
+    return int(n), labels
