@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from meshgen import geometry
+from meshgen import geometry, welding
 from meshgen.errors import MeshgenError
 
 FloatArray = np.ndarray
@@ -268,47 +268,23 @@ class Mesh:
     def welded(self, tolerance: float | None = None) -> WeldedTopology:
         """Merge vertices whose positions agree within `tolerance` (default relative to size).
 
-        Positions are snapped to a grid of cell `tolerance` and merged by cell, so two
-        points closer than the tolerance may in rare cases straddle a cell border; the
-        generators place shared points at identical or near-zero coordinates, which snap
-        to the same cell.
+        Two positions agree when every coordinate differs by at most the tolerance; chains
+        of agreeing positions merge into one (`meshgen.welding`, which never misses a pair
+        at a cell border). Non-finite positions never merge. Welded vertices come in the
+        welding's deterministic order, each at the position of one of its render vertices.
         """
         if tolerance in self._welded_cache:
             return self._welded_cache[tolerance]
         tol = self.default_weld_tolerance() if tolerance is None else float(tolerance)
         if not tol > 0:
             raise MeshgenError(f"weld tolerance must be > 0, got {tolerance}")
-        pos = self._positions.astype(np.float64)
         if self.vertex_count == 0:
             empty = np.zeros((0,), dtype=np.uint32)
-            result = WeldedTopology(pos.astype(np.float32), self._triangles, empty, tol)
+            result = WeldedTopology(self._positions, self._triangles, empty, tol)
             self._welded_cache[tolerance] = result
             return result
-        # per column: a reduction along axis 0 of an (N, 3) array is many times slower
-        low = np.array([self._positions[:, k].min() for k in range(3)], dtype=np.float64)
-        high = np.array([self._positions[:, k].max() for k in range(3)], dtype=np.float64)
-        all_finite = bool(np.isfinite(low).all() and np.isfinite(high).all())
-        if all_finite:  # NaN and inf carry through min/max, so this is the common fast path
-            finite = None
-            cells = np.rint((pos - low) / tol).astype(np.int64)
-        else:
-            finite = np.isfinite(pos).all(axis=1)
-            low = np.where(finite[:, None], pos, np.inf).min(axis=0)
-            low = np.where(np.isfinite(low), low, 0.0)
-            cells = np.rint((np.where(finite[:, None], pos, 0.0) - low) / tol).astype(np.int64)
-        span = np.array([cells[:, k].max() for k in range(3)]) + 1
-        if np.prod(span.astype(np.float64)) < 2**62:
-            keys = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
-            if finite is not None:  # a non-finite position never merges: a key of its own
-                keys = np.where(finite, keys, -1 - np.arange(len(keys)))
-            first, inverse = _group(keys)
-        else:
-            if finite is not None:
-                cells[~finite] = -1 - np.arange(int((~finite).sum()))[:, None]
-            _, first, inverse = np.unique(
-                cells, axis=0, return_index=True, return_inverse=True
-            )
-        inverse = inverse.reshape(-1).astype(np.uint32)
+        first, inverse = welding.close_classes(self._positions.astype(np.float64) / tol)
+        inverse = inverse.astype(np.uint32)
         welded_positions = _frozen(self._positions[first].copy())
         welded_triangles = _frozen(inverse[self._triangles])
         result = WeldedTopology(welded_positions, welded_triangles, _frozen(inverse), tol)
@@ -376,25 +352,6 @@ def concatenate(parts: Sequence[Mesh], name: str | None = None) -> Mesh:
         uvs = np.concatenate([p.uvs for p in parts])
     return Mesh(np.concatenate([p.positions for p in parts]), triangles, normals, uvs,
                 name=label, finite=False, _owned=True)
-
-
-def _group(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(first index of each distinct key in key order, group of every element).
-
-    What np.unique(keys, return_index=True, return_inverse=True) gives, without its extra
-    passes; a stable sort keeps each group's first occurrence first (and is the fastest
-    here: generated meshes' keys come nearly sorted).
-    """
-    order = np.argsort(keys, kind="stable")
-    ordered = keys[order]
-    starts = np.empty(len(keys), dtype=bool)
-    starts[0] = True
-    np.not_equal(ordered[1:], ordered[:-1], out=starts[1:])
-    group_of_sorted = np.cumsum(starts, dtype=np.int64) - 1
-    inverse = np.empty(len(keys), dtype=np.int64)
-    inverse[order] = group_of_sorted
-    first = order[starts]
-    return first, inverse
 
 
 def vertex_normals(positions: Any, triangles: Any) -> FloatArray:

@@ -5,9 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
-from meshgen import topology
+from meshgen import welding
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 
@@ -42,9 +41,9 @@ def vertex_classes(
 
     Returns (labels (N,) int64 numbered by first appearance, representatives (K,) int64).
     Two vertices are close when every position, normal and uv component differs by at most
-    its tolerance; classes are the connected groups of close vertices (a k-d tree finds the
-    pairs, so no grid cell border can keep two close vertices apart). Non-finite vertices
-    never merge.
+    its tolerance; classes are the connected groups of close vertices, found by
+    `meshgen.welding` (the welding `Mesh.welded` does on positions alone, so no cell
+    border keeps two close vertices apart). Non-finite vertices never merge.
     """
     tol = mesh.default_weld_tolerance() if tolerance is None else float(tolerance)
     for name, value in (("tolerance", tol), ("normal tolerance", normal_tolerance),
@@ -59,18 +58,7 @@ def vertex_classes(
         columns.append(_scaled(mesh.normals, normal_tolerance))
     if use_uvs and mesh.uvs is not None:
         columns.append(_scaled(mesh.uvs, uv_tolerance))
-    values = np.concatenate(columns, axis=1)
-    finite = np.isfinite(values).all(axis=1)
-    # exact duplicates first (cheap), then close pairs among the distinct rows
-    keys = np.where(finite[:, None], values, 0.0)
-    keys[~finite, 0] = -1.0 - np.arange(int((~finite).sum()))
-    distinct, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
-    inverse = inverse.reshape(-1)
-    good = np.flatnonzero(finite[first])
-    tree = cKDTree(distinct[good])
-    pairs = good[tree.query_pairs(1.0, p=np.inf, output_type="ndarray")]
-    _, group = topology.components(len(distinct), pairs)
-    label = group[inverse]
+    _, label = welding.close_classes(np.concatenate(columns, axis=1))
     # renumber classes by first appearance so the welded mesh keeps the input's vertex order
     _, representative = np.unique(label, return_index=True)
     order = np.argsort(representative, kind="stable")
