@@ -49,11 +49,11 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     span = np.array([int(cells[:, k].max()) + 3 for k in range(width)], dtype=np.int64)
     position_key = None
     if np.prod(span[:lead].astype(np.float64)) < 2.0**KEY_BITS:
-        position_key = _pack(cells[:, :lead] + 1, span[:lead])
+        position_key = _pack(cells[:, :lead], span[:lead], 1)
     if width == lead and position_key is not None:
         keys = position_key
     elif np.prod(span.astype(np.float64)) < 2.0**KEY_BITS:
-        keys = _pack(cells + 1, span)
+        keys = _pack(cells, span, 1)
     else:  # ranks in row order: leading columns first, as the packed keys
         keys = topology.row_keys(cells)
     if finite is not None:  # a non-finite row never merges: a key of its own, first
@@ -99,12 +99,15 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return first[kept], number[root][group]
 
 
-def _pack(cells: np.ndarray, span: np.ndarray) -> np.ndarray:
-    """One int64 per row of cells (each column below its span), in row order."""
+def _pack(cells: np.ndarray, span: np.ndarray, pad: int = 0) -> np.ndarray:
+    """One int64 per row of cells (each column plus `pad` below its span), in row order."""
     keys = cells[:, 0].copy()
+    shift = pad
     for k in range(1, cells.shape[1]):
         keys *= int(span[k])
         keys += cells[:, k]
+        shift = shift * int(span[k]) + pad
+    keys += shift
     return keys
 
 
