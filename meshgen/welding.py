@@ -37,16 +37,20 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
     columns = [values[:, k] for k in range(width)]  # per column: reductions along axis 0 are slow
     low = np.array([c.min() for c in columns])
-    finite = None  # all rows finite: NaN and inf carry through min
-    if not (np.isfinite(low).all() and np.isfinite([c.max() for c in columns]).all()):
+    high = np.array([c.max() for c in columns])
+    finite = None  # all rows finite: NaN and inf carry through min and max
+    if not (np.isfinite(low).all() and np.isfinite(high).all()):
         finite = np.isfinite(values).all(axis=1)
-        low = values[finite].min(axis=0) if finite.any() else np.zeros(width)
+        kept = values[finite]
+        low = kept.min(axis=0) if len(kept) else np.zeros(width)
+        high = kept.max(axis=0) if len(kept) else np.zeros(width)
         values = np.where(finite[:, None], values, low)
     scaled = values - low
     cells = np.floor(scaled).astype(np.int64)  # one cell: every coordinate differs by < 1
     lead = min(width, 3)
-    # padded by one cell on each side, so that a neighbour's key offset never wraps
-    span = np.array([int(cells[:, k].max()) + 3 for k in range(width)], dtype=np.int64)
+    # padded by one cell on each side, so that a neighbour's key offset never wraps (the
+    # largest cell is floor(high - low), the same subtraction as the highest row's)
+    span = np.floor(high - low).astype(np.int64) + 3
     position_key = None
     if np.prod(span[:lead].astype(np.float64)) < 2.0**KEY_BITS:
         position_key = _pack(cells[:, :lead], span[:lead], 1)
@@ -59,9 +63,13 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     if finite is not None:  # a non-finite row never merges: a key of its own, first
         keys = np.where(finite, keys, -1 - np.arange(n))
     first, group, order, starts = _group(keys)
-    usable = np.flatnonzero(keys[first] >= 0)  # the cells of finite rows, last in key order
+    # the cells of finite rows, last in key order
+    usable = np.arange(len(first)) if finite is None else np.flatnonzero(keys[first] >= 0)
     if position_key is None:
         candidate = usable
+    elif width == lead:  # the cells are the position cells
+        cell_key = keys[first[usable]] if finite is not None else keys[first]
+        candidate = usable[_neighbours(cell_key, span)]
     else:
         # cells that share their position cell with another, or whose position cell has an
         # occupied neighbour (the keys sort by the position columns first)
