@@ -103,3 +103,16 @@ def test_many_columns_join_only_when_every_column_is_close():
     values = np.array([[0, 0, 0, 0, 0], [0.5, 0, 0, 0, 0.9], [0.5, 0, 0, 0, 3.0]])
     _, inverse = welding.close_classes(values)
     assert inverse[0] == inverse[1] != inverse[2]
+
+
+@settings(max_examples=200, deadline=None)
+@given(clusters(), st.data())
+def test_extra_columns_as_for_normals_and_uvs_also_match_the_reference(eighths, data):
+    """Positions share a cell or neighbour cells while the other columns may differ."""
+    extra = np.array(data.draw(st.lists(
+        st.tuples(st.integers(0, 20), st.integers(0, 20)),
+        min_size=len(eighths), max_size=len(eighths),
+    )), dtype=np.int64)
+    rows = np.concatenate([eighths, extra], axis=1)
+    _, inverse = welding.close_classes(rows / 8.0)
+    assert same(as_classes(inverse), reference(rows))
