@@ -8,7 +8,8 @@ import numpy as np
 from pxr import Sdf, Usd, UsdGeom
 
 from meshgen.errors import MeshgenError
-from meshgen.mesh import Mesh, vertex_normals
+from meshgen.geometry import transform_normals
+from meshgen.mesh import Mesh, concatenate
 
 
 def open_stage(path: Path) -> Usd.Stage:
@@ -165,24 +166,16 @@ def _mesh_part(
         linear, offset = world[:3, :3], world[3, :3]  # USD matrices act on row vectors
         positions = (positions.astype(np.float64) @ linear + offset).astype(np.float32)
         det = np.linalg.det(linear)
-        if vertex_normal is not None:
-            # normals transform by the inverse transpose; the cofactor matrix is that times
-            # det, and stays defined for a flattening (singular) scale
-            a = linear.T  # the column-vector form
-            cofactor = np.stack(
-                [np.cross(a[:, 1], a[:, 2]), np.cross(a[:, 2], a[:, 0]),
-                 np.cross(a[:, 0], a[:, 1])], axis=1,
-            )
-            n = vertex_normal.astype(np.float64) @ (cofactor.T * (-1.0 if det < 0 else 1.0))
-            length = np.linalg.norm(n, axis=1, keepdims=True)
-            vertex_normal = np.divide(n, length, out=n, where=length > 0).astype(np.float32)
+        if vertex_normal is not None:  # the column-vector form of the map: linear.T
+            vertex_normal = transform_normals(vertex_normal, linear.T).astype(np.float32)
         if det < 0:
             triangles = triangles[:, [0, 2, 1]]
     return positions, triangles, vertex_normal, vertex_uv
 
 
 def read_stage_mesh(path: Path) -> Mesh:
-    """Every visible, non-guide Mesh prim of the stage, triangulated, in world space."""
+    """Every visible, non-guide Mesh prim of the stage, triangulated, in world space, merged by
+    `meshgen.mesh.concatenate`."""
     stage = open_stage(path)
     time = Usd.TimeCode.EarliestTime()
     cache = UsdGeom.XformCache(time)
@@ -202,17 +195,6 @@ def read_stage_mesh(path: Path) -> Mesh:
         )
     if not parts:
         raise MeshgenError("the stage has no Mesh prim to read", file=path)
-    offsets = np.cumsum([0] + [len(p[0]) for p in parts])
-    positions = np.concatenate([p[0] for p in parts])
-    triangles = np.concatenate([p[1] + off for p, off in zip(parts, offsets)])
-    normals = None
-    if any(p[2] is not None for p in parts):
-        normals = np.concatenate([
-            p[2] if p[2] is not None else vertex_normals(p[0], p[1]) for p in parts
-        ])
-    uvs = None
-    if all(p[3] is not None for p in parts):
-        uvs = np.concatenate([p[3] for p in parts])
     default = stage.GetDefaultPrim()
     name = default.GetName() if default else Path(path).stem
-    return Mesh(positions, triangles, normals, uvs, name=name, finite=False)
+    return concatenate([Mesh(*part, finite=False) for part in parts], name=name)

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from meshgen import geometry, welding
 from meshgen.errors import MeshgenError
 
 FloatArray = np.ndarray
@@ -190,8 +192,13 @@ class Mesh:
 
     __hash__ = None  # type: ignore[assignment]
 
-    def replace(self, **changes: Any) -> Mesh:
-        """A new mesh with some of positions, triangles, normals, uvs, name replaced."""
+    def replace(self, *, finite: bool = True, **changes: Any) -> Mesh:
+        """A new mesh with some of positions, triangles, normals, uvs, name replaced.
+
+        Only what changes is checked and copied: the arrays kept are shared (they are
+        read-only), so renaming a mesh that holds NaN (made with ``finite=False``) works.
+        `finite` applies to the new arrays only.
+        """
         fields = {
             "positions": self._positions,
             "triangles": self._triangles,
@@ -202,37 +209,46 @@ class Mesh:
         unknown = set(changes) - set(fields)
         if unknown:
             raise TypeError(f"unknown Mesh fields: {sorted(unknown)}")
+        if set(changes) <= {"name"}:
+            out = object.__new__(Mesh)
+            for slot in ("_positions", "_normals", "_uvs", "_triangles"):
+                setattr(out, slot, getattr(self, slot))
+            out.name = changes.get("name", self.name)
+            out._welded_cache = self._welded_cache  # same positions, same welding
+            return out
+        for key, value in changes.items():  # the caller keeps its arrays: copy them once
+            if key != "name" and value is not None:
+                changes[key] = np.array(value, copy=True)
         fields.update(changes)
-        return Mesh(**fields)
+        out = Mesh(**fields, finite=False, _owned=True)
+        if finite:
+            for label in ("positions", "normals", "uvs"):
+                array = getattr(out, label)
+                row = None if label not in changes or array is None else _first_nonfinite(array)
+                if row is not None:
+                    raise MeshgenError(f"{label}[{row}] is not finite: {array[row].tolist()}")
+        return out
 
     # -- measures ------------------------------------------------------------------------
     def bounds(self) -> FloatArray:
-        """(2, 3) float64: the minimum and maximum corner; zeros for an empty mesh."""
-        if self.vertex_count == 0:
-            return np.zeros((2, 3))
-        # per column: a reduction along axis 0 of an (N, 3) array is many times slower
-        columns = [self._positions[:, k] for k in range(3)]
-        return np.array([[c.min() for c in columns], [c.max() for c in columns]],
-                        dtype=np.float64)
+        """(2, 3) float64: the minimum and maximum finite corner; zeros when there is none."""
+        box = geometry.bounds(self._positions)
+        return np.zeros((2, 3)) if box is None else box
 
     def diagonal(self) -> float:
         """Length of the bounding box diagonal."""
-        low, high = self.bounds()
-        return float(np.linalg.norm(high - low))
+        return geometry.diagonal(geometry.bounds(self._positions))
 
     def _corners(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        pos = self._positions.astype(np.float64)
-        tri = self._triangles
-        return pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
+        return geometry.corners(self._positions, self._triangles.T)
 
     def face_normals(self) -> FloatArray:
         """(M, 3) float64 unnormalised face normals (length = twice the area)."""
-        a, b, c = self._corners()
-        return np.cross(b - a, c - a)
+        return geometry.face_normals(*self._corners()).T
 
     def triangle_areas(self) -> FloatArray:
         """(M,) float64 area of each triangle."""
-        return 0.5 * np.linalg.norm(self.face_normals(), axis=1)
+        return 0.5 * geometry.double_areas(geometry.face_normals(*self._corners()))
 
     def area(self) -> float:
         """Total surface area."""
@@ -241,7 +257,7 @@ class Mesh:
     def signed_volume(self) -> float:
         """Signed enclosed volume (positive when a closed mesh faces out)."""
         a, b, c = self._corners()
-        return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+        return float(np.einsum("ij,ij->j", a, np.cross(b, c, axis=0)).sum() / 6.0)
 
     # -- derived meshes ------------------------------------------------------------------
     def default_weld_tolerance(self) -> float:
@@ -252,47 +268,23 @@ class Mesh:
     def welded(self, tolerance: float | None = None) -> WeldedTopology:
         """Merge vertices whose positions agree within `tolerance` (default relative to size).
 
-        Positions are snapped to a grid of cell `tolerance` and merged by cell, so two
-        points closer than the tolerance may in rare cases straddle a cell border; the
-        generators place shared points at identical or near-zero coordinates, which snap
-        to the same cell.
+        Two positions agree when every coordinate differs by at most the tolerance; chains
+        of agreeing positions merge into one (`meshgen.welding`, which never misses a pair
+        at a cell border). Non-finite positions never merge. Welded vertices come in the
+        welding's deterministic order, each at the position of one of its render vertices.
         """
         if tolerance in self._welded_cache:
             return self._welded_cache[tolerance]
         tol = self.default_weld_tolerance() if tolerance is None else float(tolerance)
         if not tol > 0:
             raise MeshgenError(f"weld tolerance must be > 0, got {tolerance}")
-        pos = self._positions.astype(np.float64)
         if self.vertex_count == 0:
             empty = np.zeros((0,), dtype=np.uint32)
-            result = WeldedTopology(pos.astype(np.float32), self._triangles, empty, tol)
+            result = WeldedTopology(self._positions, self._triangles, empty, tol)
             self._welded_cache[tolerance] = result
             return result
-        # per column: a reduction along axis 0 of an (N, 3) array is many times slower
-        low = np.array([self._positions[:, k].min() for k in range(3)], dtype=np.float64)
-        high = np.array([self._positions[:, k].max() for k in range(3)], dtype=np.float64)
-        all_finite = bool(np.isfinite(low).all() and np.isfinite(high).all())
-        if all_finite:  # NaN and inf carry through min/max, so this is the common fast path
-            finite = None
-            cells = np.rint((pos - low) / tol).astype(np.int64)
-        else:
-            finite = np.isfinite(pos).all(axis=1)
-            low = np.where(finite[:, None], pos, np.inf).min(axis=0)
-            low = np.where(np.isfinite(low), low, 0.0)
-            cells = np.rint((np.where(finite[:, None], pos, 0.0) - low) / tol).astype(np.int64)
-        span = np.array([cells[:, k].max() for k in range(3)]) + 1
-        if np.prod(span.astype(np.float64)) < 2**62:
-            keys = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
-            if finite is not None:  # a non-finite position never merges: a key of its own
-                keys = np.where(finite, keys, -1 - np.arange(len(keys)))
-            first, inverse = _group(keys)
-        else:
-            if finite is not None:
-                cells[~finite] = -1 - np.arange(int((~finite).sum()))[:, None]
-            _, first, inverse = np.unique(
-                cells, axis=0, return_index=True, return_inverse=True
-            )
-        inverse = inverse.reshape(-1).astype(np.uint32)
+        first, inverse = welding.close_classes(self._positions.astype(np.float64) / tol)
+        inverse = inverse.astype(np.uint32)
         welded_positions = _frozen(self._positions[first].copy())
         welded_triangles = _frozen(inverse[self._triangles])
         result = WeldedTopology(welded_positions, welded_triangles, _frozen(inverse), tol)
@@ -302,8 +294,11 @@ class Mesh:
     def transformed(self, matrix: Any) -> Mesh:
         """The mesh moved by a 4x4 affine matrix (column vectors, p' = M p).
 
-        Normals go through the inverse transpose and are renormalised; a mirroring
-        matrix (negative determinant) reverses the winding so faces still face out.
+        Normals go through `geometry.normal_matrix` (the cofactor matrix) and are
+        renormalised, so a singular matrix works too: a zero scale collapses the positions
+        and zeroes the normals, a flattening one turns every normal to the flat side's. A
+        mirroring matrix (negative determinant) reverses the winding so faces still face
+        out.
         """
         m = np.asarray(matrix, dtype=np.float64)
         if m.shape != (4, 4) or not np.isfinite(m).all():
@@ -311,18 +306,12 @@ class Mesh:
         if not np.allclose(m[3], [0.0, 0.0, 0.0, 1.0]):
             raise MeshgenError("a transform must be affine (last row 0 0 0 1)")
         linear = m[:3, :3]
-        det = float(np.linalg.det(linear))
-        if abs(det) < 1e-300:
-            raise MeshgenError("a transform must not be singular (determinant 0)")
         pos = self._positions.astype(np.float64) @ linear.T + m[:3, 3]
         normals = None
         if self._normals is not None:
-            normal_matrix = np.linalg.inv(linear).T
-            n = self._normals.astype(np.float64) @ normal_matrix.T
-            length = np.linalg.norm(n, axis=1, keepdims=True)
-            normals = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+            normals = geometry.transform_normals(self._normals, linear)
         tri = self._triangles
-        if det < 0:
+        if np.linalg.det(linear) < 0:
             tri = tri[:, [0, 2, 1]]
         return Mesh(pos, tri, normals, self._uvs, name=self.name, finite=False)
 
@@ -331,23 +320,38 @@ class Mesh:
         return self.replace(normals=vertex_normals(self._positions, self._triangles))
 
 
-def _group(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(first index of each distinct key in key order, group of every element).
+def concatenate(parts: Sequence[Mesh], name: str | None = None) -> Mesh:
+    """One mesh holding every part, in order (each part's vertices after the previous ones).
 
-    What np.unique(keys, return_index=True, return_inverse=True) gives, without its extra
-    passes; a stable sort keeps each group's first occurrence first (and is the fastest
-    here: generated meshes' keys come nearly sorted).
+    Normals are kept when any part has them: parts without get area-weighted smooth
+    normals (`vertex_normals`), which is what a renderer would give them, while dropping
+    every normal would lose the authored ones (hard edges) of the others. Texture
+    coordinates cannot be made up, so they are kept only when every part has them.
+    Values are not re-checked (each part was checked when it was made), so parts read
+    with ``finite=False`` merge too. `name` defaults to the first part's.
     """
-    order = np.argsort(keys, kind="stable")
-    ordered = keys[order]
-    starts = np.empty(len(keys), dtype=bool)
-    starts[0] = True
-    np.not_equal(ordered[1:], ordered[:-1], out=starts[1:])
-    group_of_sorted = np.cumsum(starts, dtype=np.int64) - 1
-    inverse = np.empty(len(keys), dtype=np.int64)
-    inverse[order] = group_of_sorted
-    first = order[starts]
-    return first, inverse
+    if not parts:
+        raise MeshgenError("nothing to concatenate: no meshes")
+    label = parts[0].name if name is None else name
+    if len(parts) == 1:
+        return parts[0].replace(name=label)
+    offsets = np.cumsum([0] + [p.vertex_count for p in parts[:-1]])
+    wide = offsets[-1] + parts[-1].vertex_count > 2**32 - 1
+    triangles = np.concatenate([
+        p.triangles.astype(np.int64 if wide else np.uint32) + (np.int64 if wide else np.uint32)(o)
+        for p, o in zip(parts, offsets)
+    ])
+    normals = None
+    if any(p.normals is not None for p in parts):
+        normals = np.concatenate([
+            p.normals if p.normals is not None else vertex_normals(p.positions, p.triangles)
+            for p in parts
+        ])
+    uvs = None
+    if all(p.uvs is not None for p in parts):
+        uvs = np.concatenate([p.uvs for p in parts])
+    return Mesh(np.concatenate([p.positions for p in parts]), triangles, normals, uvs,
+                name=label, finite=False, _owned=True)
 
 
 def vertex_normals(positions: Any, triangles: Any) -> FloatArray:

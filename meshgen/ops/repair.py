@@ -12,12 +12,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from meshgen import geometry, topology
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh, vertex_normals
-from meshgen.ops import _topology
 
-#: a triangle whose height is below this fraction of its longest edge is degenerate
-DEGENERATE_RATIO = 1e-6
 #: holes with at most this many edges are candidates for closing
 MAX_HOLE_EDGES = 30
 #: ... and only if their area is at most this fraction of their shell's area
@@ -47,19 +45,16 @@ class RepairResult:
         )
 
 
-def degenerate_faces(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    """(M,) bool: a repeated vertex, or a height under DEGENERATE_RATIO of the longest edge."""
+def degenerate_faces(positions: np.ndarray, triangles: np.ndarray, tolerance: float) -> (
+    np.ndarray
+):
+    """(M,) bool: a repeated vertex, a non-finite corner, or zero area at `tolerance`
+    (`geometry.flat_triangles`, the test validation reports DEGENERATE_TRIANGLES by)."""
     tri = np.asarray(triangles, dtype=np.int64)
     repeated = (tri[:, 0] == tri[:, 1]) | (tri[:, 1] == tri[:, 2]) | (tri[:, 2] == tri[:, 0])
-    pos = np.asarray(positions, dtype=np.float64)
-    a, b, c = pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]
-    twice_area = np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    longest = np.max(
-        np.stack([np.linalg.norm(b - a, axis=1), np.linalg.norm(c - b, axis=1),
-                  np.linalg.norm(a - c, axis=1)]), axis=0
-    )
-    # height = twice_area / longest edge
-    flat = twice_area <= DEGENERATE_RATIO * longest**2
+    a, b, c = geometry.corners(positions, tri.T)
+    twice_area = geometry.double_areas(geometry.face_normals(a, b, c))
+    flat = geometry.flat_triangles(a, b, c, twice_area, tolerance)
     return repeated | flat | ~np.isfinite(twice_area)
 
 
@@ -67,7 +62,7 @@ def duplicate_faces(triangles: np.ndarray) -> np.ndarray:
     """(M,) bool: faces using the same three vertices as an earlier face (either winding)."""
     if len(triangles) == 0:
         return np.zeros(0, dtype=bool)
-    _, first = np.unique(_topology.row_keys(np.sort(triangles, axis=1)), return_index=True)
+    _, first = np.unique(topology.row_keys(np.sort(triangles, axis=1)), return_index=True)
     duplicate = np.ones(len(triangles), dtype=bool)
     duplicate[first] = False
     return duplicate
@@ -83,7 +78,7 @@ def _reorient(positions: np.ndarray, tri: np.ndarray) -> np.ndarray:
     result = ms.current_mesh().face_matrix().astype(np.int64)
     flipped = ~_same_winding(result, tri)
     # MeshLab keeps the winding of the face it starts from; keep the majority's instead
-    n, label = _topology.face_components(tri)
+    n, label = topology.topology_of(tri).shells
     votes = np.bincount(label, weights=np.where(flipped, 1.0, -1.0), minlength=n)
     return flipped ^ (votes[label] > 0)
 
@@ -99,16 +94,15 @@ def _holes(positions: np.ndarray, tri: np.ndarray, max_edges: int, max_fraction:
     tuple[np.ndarray, np.ndarray, int]
 ):
     """Faces bordering the holes worth closing, the vertices of those holes, and their count."""
-    edge_id, counts = _topology.edge_groups(tri)
-    m = len(tri)
+    edge_id, counts = topology.edge_groups(tri)
     boundary = counts[edge_id] == 1
     if not boundary.any():
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64), 0
-    edges = _topology.half_edges(tri)[boundary]
-    faces = np.tile(np.arange(m), 3)[boundary]
+    edges = topology.half_edges(tri)[boundary]
+    faces = np.flatnonzero(boundary) // 3  # half-edge 3 t + k belongs to triangle t
     vertices, local = np.unique(edges, return_inverse=True)
     local = local.reshape(-1, 2)
-    n_loops, loop_of_vertex = _topology.components(len(vertices), local)
+    n_loops, loop_of_vertex = topology.components(len(vertices), local)
     loop = loop_of_vertex[local[:, 0]]
     edge_count = np.bincount(loop, minlength=n_loops)
     pos = np.asarray(positions, dtype=np.float64)
@@ -120,7 +114,7 @@ def _holes(positions: np.ndarray, tri: np.ndarray, max_edges: int, max_fraction:
     c = centre[loop]
     fan = 0.5 * np.linalg.norm(np.cross(pos[edges[:, 0]] - c, pos[edges[:, 1]] - c), axis=1)
     hole_area = np.bincount(loop, weights=fan, minlength=n_loops)
-    n_shells, shell = _topology.face_components(tri)
+    n_shells, shell = topology.topology_of(tri).shells
     a, b, cc = (pos[tri[:, k]] for k in range(3))
     shell_area = np.bincount(
         shell, weights=0.5 * np.linalg.norm(np.cross(b - a, cc - a), axis=1), minlength=n_shells
@@ -196,7 +190,7 @@ def repair(
     wtri = topo.triangles.astype(np.int64)
     render = mesh.triangles.astype(np.int64)
 
-    degenerate = degenerate_faces(wpos, wtri)
+    degenerate = degenerate_faces(wpos, wtri, topo.tolerance)
     keep = ~degenerate
     duplicate = np.zeros(len(wtri), dtype=bool)
     duplicate[keep] = duplicate_faces(wtri[keep])
@@ -206,7 +200,7 @@ def repair(
     flipped = np.zeros(len(wtri), dtype=bool)
     added = np.zeros((0, 3), dtype=np.int64)
     holes = winding_flips = shells_inverted = 0
-    _, counts = _topology.edge_groups(wtri)
+    _, counts = topology.edge_groups(wtri)
     nonmanifold = int((counts > 2).sum())
     if not np.isfinite(wpos).all():
         notes.append("winding, holes and inside-out shells left alone: non-finite positions")
@@ -226,7 +220,7 @@ def repair(
         everything = np.concatenate([wtri, added])
         inverted = _inverted_shells(wpos, everything)
         if inverted.any():
-            _, shell = _topology.face_components(everything)
+            _, shell = topology.topology_of(everything).shells
             shells_inverted = int(len(np.unique(shell[inverted])))
             flipped ^= inverted[: len(wtri)]
             added = np.where(inverted[len(wtri):, None], added[:, ::-1], added)
