@@ -46,7 +46,7 @@ def _unmirrored(uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     a neighbour nested in a concave chart: `_repacked` places the charts anew). Returns
     `uvs` itself when no chart is mirrored.
     """
-    count, label = _topology.components(
+    count, label = topology.components(
         len(uvs), np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
     )
     corners = uvs.astype(np.float64)[triangles]
