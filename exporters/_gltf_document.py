@@ -15,7 +15,7 @@ from urllib.parse import quote
 import numpy as np
 import pygltflib as g
 
-from meshgen import __version__
+from meshgen import __version__, geometry
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 
@@ -129,13 +129,11 @@ class Document:
         if len(rows) == 0:
             raise MeshgenError(f"cannot write an empty {label} accessor to glTF")
         low = high = None
-        if bounds:
+        # a float64 sum of float32 data cannot overflow: it is finite iff every value is
+        finite = math.isfinite(float(np.sum(rows, dtype=np.float64)))
+        if bounds and finite:
             cast = float if component == FLOAT else int
-            low, high = ([cast(v) for v in side] for side in _column_bounds(rows))
-            finite = all(map(math.isfinite, low + high))  # NaN and inf reach min or max
-        else:
-            # a float64 sum of float32 data cannot overflow: it is finite iff every value is
-            finite = math.isfinite(float(np.sum(rows, dtype=np.float64)))
+            low, high = ([cast(v) for v in side] for side in geometry.bounds(rows))
         if component == FLOAT and not finite:
             raise MeshgenError(f"{label} contains values that are not finite")
         view = self.buffer_view(array, target)
@@ -280,24 +278,4 @@ class Document:
             total += 8 + self.length + pad
         pieces[0] = struct.pack("<4sII", GLB_MAGIC, 2, total)
         return pieces
-
-
-def _column_bounds(rows: np.ndarray, block: int = 1024) -> tuple[np.ndarray, np.ndarray]:
-    """Per-column min and max of an (N, K) array.
-
-    NumPy's `.min(axis=0)` over a narrow (N, 3) array is slow (it walks the short axis
-    innermost); viewing the rows as (N / block, K * block) makes the reduction run along
-    long contiguous rows, then the block partial results are folded.
-    """
-    n, k = rows.shape
-    whole = n - n % block
-    if whole == 0:
-        return rows.min(axis=0), rows.max(axis=0)
-    wide = np.ascontiguousarray(rows[:whole]).reshape(-1, k * block)
-    low = wide.min(axis=0).reshape(block, k).min(axis=0)
-    high = wide.max(axis=0).reshape(block, k).max(axis=0)
-    if whole < n:
-        low = np.minimum(low, rows[whole:].min(axis=0))
-        high = np.maximum(high, rows[whole:].max(axis=0))
-    return low, high
 

@@ -23,6 +23,7 @@ from meshgen.scenes.orientation import axis_angle_quaternions
 from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Translate
 from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdShade, Vt
 
+from meshgen import geometry
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 
@@ -84,11 +85,9 @@ def author_mesh(stage: Usd.Stage, path: Sdf.Path | str, mesh: Mesh) -> UsdGeom.M
         Vt.IntArray.FromNumpy(np.full(len(triangles), 3, dtype=np.int32))
     )
     prim.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(triangles.reshape(-1).view(np.int32)))
-    if len(positions):
-        low, high = positions.min(axis=0), positions.max(axis=0)
-    else:
-        low = high = np.zeros(3, dtype=np.float32)
-    prim.CreateExtentAttr(Vt.Vec3fArray.FromNumpy(np.stack([low, high]).astype(np.float32)))
+    box = geometry.bounds(positions)
+    extent = np.zeros((2, 3)) if box is None else box
+    prim.CreateExtentAttr(Vt.Vec3fArray.FromNumpy(extent.astype(np.float32)))
     prim.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
     prim.CreateOrientationAttr(UsdGeom.Tokens.rightHanded)
     primvars = UsdGeom.PrimvarsAPI(prim)
