@@ -11,16 +11,18 @@ from __future__ import annotations
 
 import base64
 import binascii
+import io
 import json
 import struct
 from pathlib import Path
 from typing import Any
-from urllib.parse import unquote
+from urllib.parse import unquote_to_bytes
 
 import numpy as np
 from meshgen.exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
 from scipy.spatial.transform import Rotation
 
+from meshgen.confine import Confinement, check_regular, read_regular, shorten
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh, vertex_normals
 
@@ -40,15 +42,34 @@ MODE_NAMES = {0: "points", 1: "lines", 2: "line loop", 3: "line strip"}
 UNDECODABLE = ("KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_meshopt_compression")
 
 
-class GltfFile:
-    """A parsed glTF file: its JSON, its buffers on demand, and accessor decoding."""
+#: the most elements an accessor without a bufferView may declare (its values are zeros, so
+#: nothing in the file bounds them; 2**24 is 16.7 million, far above any real sparse use)
+MAX_ZERO_ELEMENTS = 1 << 24
+#: the most pixels an image named by the file may declare before it is decoded (Pillow's
+#: own decompression-bomb threshold is 89.5 million; this is the same order)
+MAX_IMAGE_PIXELS = 1 << 27
+#: what malformed JSON values make Python and NumPy raise; each is turned into MeshgenError
+_MALFORMED = (KeyError, TypeError, ValueError, IndexError, AttributeError, OverflowError,
+              RecursionError)
 
-    def __init__(self, path: Path) -> None:
+
+def pointer(*parts: object) -> str:
+    """A JSON pointer (RFC 6901) to an element: pointer("accessors", 0, "count")."""
+    return "".join("/" + str(p).replace("~", "~0").replace("/", "~1") for p in parts)
+
+
+class GltfFile:
+    """A parsed glTF file: its JSON, its buffers on demand, and accessor decoding.
+
+    Every value read from the JSON is checked for its type and range before use, and every
+    declared size against the bytes present, so a hostile file gives one MeshgenError that
+    names the file and the JSON pointer of the element, before anything large is allocated.
+    """
+
+    def __init__(self, path: Path, allow_outside: bool = False) -> None:
         self.path = path
-        try:
-            data = path.read_bytes()
-        except OSError as exc:
-            raise MeshgenError(f"cannot read: {exc.strerror}", file=path) from None
+        self.confinement = Confinement(path, allow_outside)
+        data = read_regular(path)
         self.glb_bin: memoryview | None = None
         if data[:4] == GLB_MAGIC:
             self.json = self._parse_glb(data)
@@ -56,17 +77,22 @@ class GltfFile:
             self.json = self._parse_json(data)
         if not isinstance(self.json, dict):
             raise self.error("the JSON is not a glTF object")
-        version = str(self.json.get("asset", {}).get("version", ""))
+        asset = self.json.get("asset", {})
+        if not isinstance(asset, dict):
+            raise self.error(f"asset must be an object, not {shorten(asset)}", pointer("asset"))
+        version = str(asset.get("version", ""))
         if not version.startswith("2."):
-            raise self.error(f"only glTF 2.x can be read, this file says version {version!r}")
-        for name in self.json.get("extensionsRequired", []):
+            raise self.error(f"only glTF 2.x can be read, this file says version "
+                             f"{shorten(version)}", pointer("asset", "version"))
+        for k, name in enumerate(self.top("extensionsRequired")):
             if name in UNDECODABLE:
                 raise self.error(f"the geometry is compressed with {name}, which meshgen cannot "
-                                 "decode; decompress it first (e.g. gltf-transform)")
+                                 "decode; decompress it first (e.g. gltf-transform)",
+                                 pointer("extensionsRequired", k))
         self._buffers: dict[int, memoryview] = {}
 
     def error(self, message: str, element: str | None = None) -> MeshgenError:
-        """A MeshgenError naming this file and the glTF element."""
+        """A MeshgenError naming this file and the glTF element (a JSON pointer)."""
         return MeshgenError(message, file=self.path, element=element)
 
     def _parse_json(self, data: bytes) -> Any:
@@ -74,6 +100,8 @@ class GltfFile:
             return json.loads(data.decode("utf-8-sig"))
         except (UnicodeDecodeError, json.JSONDecodeError) as exc:
             raise self.error(f"not a .glb and not glTF JSON: {exc}") from None
+        except RecursionError:
+            raise self.error("the JSON is nested too deeply to be a glTF file") from None
 
     def _parse_glb(self, data: bytes) -> Any:
         # GLB layout (glTF 2.0, section 4.4): 12-byte header, then chunks of length + type
@@ -99,86 +127,159 @@ class GltfFile:
             raise self.error("the .glb has no JSON chunk")
         return document
 
-    def item(self, kind: str, index: Any) -> dict:
-        """json[kind][index], or a clear error naming the missing element."""
-        items = self.json.get(kind, [])
-        if not isinstance(index, int) or not 0 <= index < len(items):
-            raise self.error(f"refers to {kind}[{index}], which does not exist", kind)
-        return items[index]
+    # -- checked access to the JSON ------------------------------------------------------
 
-    def buffer(self, index: int) -> memoryview:
-        """The bytes of buffers[index]: the GLB chunk, a data: URI or a file beside this one."""
+    def array(self, value: Any, where: str) -> list:
+        """`value` as a JSON array (absent: empty), or an error naming its pointer."""
+        if value is None:
+            return []
+        if not isinstance(value, list):
+            raise self.error(f"must be an array, not {shorten(value)}", where)
+        return value
+
+    def obj(self, value: Any, where: str, required: bool = False) -> dict:
+        """`value` as a JSON object (absent: empty unless required), else an error."""
+        if value is None and not required:
+            return {}
+        if not isinstance(value, dict):
+            raise self.error(f"must be an object, not {shorten(value)}", where)
+        return value
+
+    def top(self, kind: str) -> list:
+        """The top-level array json[kind] (absent: empty)."""
+        return self.array(self.json.get(kind), pointer(kind))
+
+    def integer(self, value: Any, where: str, minimum: int = 0,
+                maximum: int | None = None) -> int:
+        """A JSON integer in [minimum, maximum], else an error naming `where`."""
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.error(f"must be an integer, not {shorten(value)}", where)
+        if value < minimum or (maximum is not None and value > maximum):
+            top = "" if maximum is None else f" and at most {maximum:,}"
+            raise self.error(f"must be at least {minimum}{top}, got {shorten(value)}", where)
+        return value
+
+    def numbers(self, value: Any, length: int, where: str) -> np.ndarray:
+        """A JSON array of `length` finite numbers as float64, else an error naming `where`."""
+        if (not isinstance(value, list) or len(value) != length
+                or not all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                           for x in value)):
+            raise self.error(f"must be an array of {length} numbers, not {shorten(value)}", where)
+        array = np.asarray(value, dtype=np.float64)
+        if not np.isfinite(array).all():
+            raise self.error(f"holds a value that is not finite: {shorten(value)}", where)
+        return array
+
+    def item(self, kind: str, index: Any, where: str | None = None) -> dict:
+        """json[kind][index] (an object), or a clear error naming the reference."""
+        items = self.top(kind)
+        if (isinstance(index, bool) or not isinstance(index, int)
+                or not 0 <= index < len(items)):
+            raise self.error(f"refers to {kind}[{shorten(index)}], which does not exist",
+                             where or pointer(kind))
+        return self.obj(items[index], pointer(kind, index), required=True)
+
+    # -- bytes -----------------------------------------------------------------------------
+
+    def buffer(self, index: int, where: str | None = None) -> memoryview:
+        """The bytes of buffers[index]: the GLB chunk, a data: URI or a file beside this one.
+
+        A file is opened only inside this file's folder (meshgen.confine) and only when it
+        is a regular file holding at least the declared byteLength.
+        """
         if index in self._buffers:
             return self._buffers[index]
-        buf = self.item("buffers", index)
+        buf = self.item("buffers", index, where)
         uri = buf.get("uri")
-        element = f"buffers[{index}]"
+        declared = self.integer(buf.get("byteLength"), pointer("buffers", index, "byteLength"),
+                                minimum=1)
+        element = pointer("buffers", index, "uri")
         if uri is None:
             if self.glb_bin is None:
-                raise self.error("buffer has no uri and the file has no GLB binary chunk", element)
+                raise self.error("buffer has no uri and the file has no GLB binary chunk",
+                                 pointer("buffers", index))
             data = self.glb_bin
+        elif not isinstance(uri, str):
+            raise self.error(f"must be a string, not {shorten(uri)}", element)
         elif uri.startswith("data:"):
-            try:
-                data = memoryview(base64.b64decode(uri.split(",", 1)[1], validate=False))
-            except (IndexError, binascii.Error) as exc:
-                raise self.error(f"bad data: URI ({exc})", element) from None
+            data = memoryview(self._data_uri(uri, element))
         else:
-            target = self.path.parent / unquote(uri)
-            try:
-                data = memoryview(target.read_bytes())
-            except OSError as exc:
-                raise MeshgenError(f"buffer file {uri!r} cannot be read: {exc.strerror}",
-                                   file=self.path, element=element) from None
-        declared = int(buf.get("byteLength", 0))
+            target = self.confinement.resolve(uri, "buffer")
+            size = check_regular(target, f"buffer {shorten(uri)}", self.path)
+            if size < declared:
+                raise self.error(f"buffer file {shorten(uri)} holds {size:,} bytes, byteLength "
+                                 f"says {declared:,}", element)
+            data = memoryview(read_regular(target, f"buffer {shorten(uri)}",
+                                           max_bytes=max(declared, size), referrer=self.path))
         if len(data) < declared:
-            raise self.error(f"buffer holds {len(data)} bytes, byteLength says {declared}",
-                             element)
+            raise self.error(f"buffer holds {len(data):,} bytes, byteLength says {declared:,}",
+                             pointer("buffers", index, "byteLength"))
+        data = data[:declared]
         self._buffers[index] = data
         return data
 
-    def _strided(self, view_index: int, byte_offset: int, dtype: np.dtype, count: int,
-                 width: int, element: str) -> np.ndarray:
-        view = self.item("bufferViews", view_index)
-        data = self.buffer(view.get("buffer"))
-        start = int(view.get("byteOffset", 0)) + byte_offset
+    def _data_uri(self, uri: str, element: str) -> bytes:
+        header, comma, payload = uri.partition(",")
+        if not comma:
+            raise self.error("bad data: URI (no comma before the data)", element)
+        try:
+            if header.endswith(";base64"):
+                return base64.b64decode(payload, validate=False)
+            return unquote_to_bytes(payload)
+        except (binascii.Error, ValueError) as exc:
+            raise self.error(f"bad data: URI ({exc})", element) from None
+
+    def _strided(self, view_index: Any, byte_offset: int, dtype: np.dtype, count: int,
+                 width: int, where: str) -> np.ndarray:
+        view = self.item("bufferViews", view_index, where)
+        base = pointer("bufferViews", view_index)
+        data = self.buffer(view.get("buffer"), base + "/buffer")
+        view_offset = self.integer(view.get("byteOffset", 0), base + "/byteOffset")
+        view_length = self.integer(view.get("byteLength"), base + "/byteLength", minimum=1)
+        if view_offset + view_length > len(data):
+            raise self.error(f"bufferView ends at byte {view_offset + view_length:,}, its "
+                             f"buffer has {len(data):,}", base + "/byteLength")
         item = dtype.itemsize * width
-        stride = int(view.get("byteStride", 0)) or item
+        stride = self.integer(view.get("byteStride", 0), base + "/byteStride", maximum=252) \
+            or item
+        if stride < item:
+            raise self.error(f"byteStride {stride} is less than one element ({item} bytes)",
+                             base + "/byteStride")
+        start = view_offset + byte_offset
         end = start + stride * (count - 1) + item if count else start
-        view_end = int(view.get("byteOffset", 0)) + int(view.get("byteLength", 0))
-        if end > view_end or view_end > len(data) or stride < item:
-            raise self.error(f"data runs past its bufferView {view_index}", element)
+        if end > view_offset + view_length:
+            raise self.error(f"{count:,} elements of {item} bytes run past the end of "
+                             f"bufferView {view_index}", where)
+        if start % dtype.itemsize or stride % dtype.itemsize:
+            data = memoryview(bytes(data))  # unaligned: NumPy reads a copy of the bytes
         array = np.ndarray(
             (count, width), dtype=dtype, buffer=data, offset=start, strides=(stride, dtype.itemsize)
         )
         return array.copy()
 
-    def accessor(self, index: int) -> np.ndarray:
+    def accessor(self, index: Any, where: str | None = None) -> np.ndarray:
         """Accessor `index` as a (count, width) array; float32 for floats and normalized ints."""
-        acc = self.item("accessors", index)
-        element = f"accessors[{index}]"
-        try:
-            dtype = COMPONENT_TYPES[acc["componentType"]]
-            width = WIDTHS[acc["type"]]
-            count = int(acc["count"])
-        except KeyError as exc:
-            raise self.error(f"unknown or missing {exc}", element) from None
+        acc = self.item("accessors", index, where)
+        at = pointer("accessors", index)
+        dtype = self._component(acc.get("componentType"), at + "/componentType")
+        kind = acc.get("type")
+        if not isinstance(kind, str) or kind not in WIDTHS:
+            raise self.error(f"unknown accessor type {shorten(kind)}", at + "/type")
+        width = WIDTHS[kind]
+        count = self.integer(acc.get("count"), at + "/count", minimum=1)
         if "bufferView" in acc:
-            values = self._strided(acc["bufferView"], int(acc.get("byteOffset", 0)), dtype,
-                                   count, width, element)
+            offset = self.integer(acc.get("byteOffset", 0), at + "/byteOffset")
+            values = self._strided(acc["bufferView"], offset, dtype, count, width,
+                                   at + "/count")
         else:
+            if count > MAX_ZERO_ELEMENTS:
+                raise self.error(f"{count:,} elements with no bufferView, over the limit of "
+                                 f"{MAX_ZERO_ELEMENTS:,}", at + "/count")
             values = np.zeros((count, width), dtype=dtype)
-        sparse = acc.get("sparse")
-        if sparse:
-            n = int(sparse["count"])
-            idx = sparse["indices"]
-            rows = self._strided(idx["bufferView"], int(idx.get("byteOffset", 0)),
-                                 COMPONENT_TYPES[idx["componentType"]], n, 1, element)[:, 0]
-            vals = sparse["values"]
-            if rows.size and int(rows.max()) >= count:
-                raise self.error("sparse index out of range", element)
-            values[rows.astype(np.int64)] = self._strided(
-                vals["bufferView"], int(vals.get("byteOffset", 0)), dtype, n, width, element
-            )
+        if "sparse" in acc:
+            self._sparse(acc, at, values, dtype, width, count)
         if acc.get("normalized") and dtype.kind in "iu":
             # normalized integers (glTF 2.0, 3.11): unsigned c / (2^n - 1),
             # signed max(c / (2^(n-1) - 1), -1)
@@ -186,74 +287,201 @@ class GltfFile:
             values = np.maximum(values.astype(np.float64) / top, -1.0).astype(np.float32)
         return values
 
-    def node_matrix(self, node: dict) -> np.ndarray:
-        """A node's local 4x4: `matrix` (column-major) or T.R.S."""
+    def _component(self, value: Any, where: str) -> np.dtype:
+        if isinstance(value, bool) or not isinstance(value, int) or value not in COMPONENT_TYPES:
+            raise self.error(f"unknown componentType {shorten(value)}", where)
+        return COMPONENT_TYPES[value]
+
+    def _sparse(self, acc: dict, at: str, values: np.ndarray, dtype: np.dtype, width: int,
+                count: int) -> None:
+        where = at + "/sparse"
+        sparse = self.obj(acc["sparse"], where, required=True)
+        n = self.integer(sparse.get("count"), where + "/count", minimum=1, maximum=count)
+        if "indices" not in sparse or "values" not in sparse:
+            raise self.error("a sparse accessor needs both indices and values", where)
+        idx = self.obj(sparse["indices"], where + "/indices", required=True)
+        vals = self.obj(sparse["values"], where + "/values", required=True)
+        index_type = self._component(idx.get("componentType"), where + "/indices/componentType")
+        if index_type.kind != "u":
+            raise self.error("sparse indices must be unsigned integers",
+                             where + "/indices/componentType")
+        rows = self._strided(idx.get("bufferView"),
+                             self.integer(idx.get("byteOffset", 0), where + "/indices/byteOffset"),
+                             index_type, n, 1, where + "/indices")[:, 0]
+        if int(rows.max()) >= count:
+            raise self.error(f"sparse index {int(rows.max())} out of range for {count} elements",
+                             where + "/indices")
+        values[rows.astype(np.int64)] = self._strided(
+            vals.get("bufferView"),
+            self.integer(vals.get("byteOffset", 0), where + "/values/byteOffset"),
+            dtype, n, width, where + "/values",
+        )
+
+    # -- the node tree -----------------------------------------------------------------------
+
+    def node_matrix(self, node: dict, index: int) -> np.ndarray:
+        """A node's local 4x4: `matrix` (column-major) or T.R.S, each checked."""
+        at = pointer("nodes", index)
         if "matrix" in node:
-            return np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
+            return self.numbers(node["matrix"], 16, at + "/matrix").reshape(4, 4).T
         m = np.eye(4)
         if "rotation" in node:
-            m[:3, :3] = Rotation.from_quat(np.asarray(node["rotation"], float)).as_matrix()
+            quat = self.numbers(node["rotation"], 4, at + "/rotation")
+            norm = float(np.linalg.norm(quat))
+            if not norm > 0:
+                raise self.error("rotation must be a unit quaternion, not all zeros",
+                                 at + "/rotation")
+            m[:3, :3] = Rotation.from_quat(quat / norm).as_matrix()
         if "scale" in node:
-            m[:3, :3] = m[:3, :3] @ np.diag(np.asarray(node["scale"], float))
+            m[:3, :3] = m[:3, :3] @ np.diag(self.numbers(node["scale"], 3, at + "/scale"))
         if "translation" in node:
-            m[:3, 3] = node["translation"]
+            m[:3, 3] = self.numbers(node["translation"], 3, at + "/translation")
         return m
 
-    def instances(self) -> list[tuple[int, np.ndarray]]:
-        """(mesh index, world matrix) of every mesh drawn by the default scene."""
-        nodes = self.json.get("nodes", [])
-        scenes = self.json.get("scenes", [])
+    def instances(self) -> list[tuple[int, np.ndarray, str]]:
+        """(mesh index, world matrix, pointer) of every mesh drawn by the default scene.
+
+        The tree is walked with an explicit stack and each node is visited once (glTF
+        nodes have at most one parent), so a chain of any length takes linear time.
+        """
+        nodes = self.top("nodes")
+        scenes = self.top("scenes")
         if scenes:
-            roots = self.item("scenes", self.json.get("scene", 0)).get("nodes", [])
+            scene = self.json.get("scene", 0)
+            root_at = pointer("scenes", scene, "nodes")
+            roots = self.array(self.item("scenes", scene, pointer("scene")).get("nodes"),
+                               root_at)
         elif nodes:
-            children = {c for node in nodes for c in node.get("children", [])}
+            children: set[Any] = set()
+            for i in range(len(nodes)):
+                node = self.item("nodes", i)
+                children.update(c for c in self._children(node, i) if isinstance(c, int))
             roots = [i for i in range(len(nodes)) if i not in children]
+            root_at = pointer("nodes")
         else:  # a file of bare meshes
-            return [(i, np.eye(4)) for i in range(len(self.json.get("meshes", [])))]
-        out: list[tuple[int, np.ndarray]] = []
-        stack = [(root, np.eye(4), ()) for root in reversed(roots)]
+            return [(i, np.eye(4), pointer("meshes", i))
+                    for i in range(len(self.top("meshes")))]
+        out: list[tuple[int, np.ndarray, str]] = []
+        seen: set[int] = set()
+        stack = [(root, np.eye(4), root_at) for root in reversed(roots)]
         while stack:
-            index, parent, seen = stack.pop()
+            index, parent, where = stack.pop()
+            node = self.item("nodes", index, where)
             if index in seen:
-                raise self.error(f"node {index} is its own ancestor", "nodes")
-            node = self.item("nodes", index)
-            world = parent @ self.node_matrix(node)
+                raise self.error(f"node {index} is reached twice (its own ancestor, or a "
+                                 "child of two parents)", where)
+            seen.add(index)
+            world = parent @ self.node_matrix(node, index)
             if "mesh" in node:
-                out.append((node["mesh"], world))
-            for child in reversed(node.get("children", [])):
-                stack.append((child, world, (*seen, index)))
+                out.append((node["mesh"], world, pointer("nodes", index, "mesh")))
+            for child in reversed(self._children(node, index)):
+                stack.append((child, world, pointer("nodes", index, "children")))
         return out
 
-    def primitive(self, mesh_index: int, k: int, primitive: dict) -> Mesh:
+    def _children(self, node: dict, index: int) -> list:
+        value = node.get("children", [])
+        if not isinstance(value, list):
+            raise self.error(f"must be an array, not {shorten(value)}",
+                             pointer("nodes", index, "children"))
+        return value
+
+    # -- geometry ----------------------------------------------------------------------------
+
+    def primitive(self, mesh_index: int, k: int, primitive: Any) -> Mesh:
         """One triangle primitive as a Mesh (uvs back to the lower-left origin)."""
-        element = f"meshes[{mesh_index}].primitives[{k}]"
+        element = pointer("meshes", mesh_index, "primitives", k)
+        if not isinstance(primitive, dict):
+            raise self.error(f"must be an object, not {shorten(primitive)}", element)
         mode = primitive.get("mode", TRIANGLES)
-        if mode not in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN):
-            raise self.error(f"draws {MODE_NAMES.get(mode, mode)}, not triangles", element)
-        attributes = primitive.get("attributes", {})
+        if mode not in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN) or isinstance(mode, bool):
+            name = MODE_NAMES.get(mode, shorten(mode)) if isinstance(mode, int) else shorten(mode)
+            raise self.error(f"draws {name}, not triangles", element + "/mode")
+        attributes = self.obj(primitive.get("attributes"), element + "/attributes")
+        at = element + "/attributes"
         if "POSITION" not in attributes:
-            raise self.error("primitive has no POSITION", element)
-        positions = self.accessor(attributes["POSITION"]).astype(np.float32, copy=False)
+            raise self.error("primitive has no POSITION", at)
+        positions = self.accessor(attributes["POSITION"], at + "/POSITION")
         normals = uvs = None
         if "NORMAL" in attributes:
-            normals = self.accessor(attributes["NORMAL"]).astype(np.float32, copy=False)
+            normals = self.accessor(attributes["NORMAL"], at + "/NORMAL")
         if "TEXCOORD_0" in attributes:
-            uvs = self.accessor(attributes["TEXCOORD_0"]).astype(np.float32, copy=False)
+            uvs = self.accessor(attributes["TEXCOORD_0"], at + "/TEXCOORD_0")
+            if uvs.shape[1] != 2 or len(uvs) != len(positions):
+                raise self.error(f"TEXCOORD_0 has {len(uvs)} x {uvs.shape[1]} values for "
+                                 f"{len(positions)} vertices", at + "/TEXCOORD_0")
+            uvs = uvs.astype(np.float32)
             if EXACT_V_ATTRIBUTE in attributes:
-                uvs[:, 1] = self.accessor(attributes[EXACT_V_ATTRIBUTE])[:, 0]
+                exact = self.accessor(attributes[EXACT_V_ATTRIBUTE], at + "/" + EXACT_V_ATTRIBUTE)
+                if exact.shape != (len(uvs), 1):
+                    raise self.error(f"{EXACT_V_ATTRIBUTE} needs one value per vertex",
+                                     at + "/" + EXACT_V_ATTRIBUTE)
+                uvs[:, 1] = exact[:, 0]
             else:
                 uvs[:, 1] = np.float32(1.0) - uvs[:, 1]
         if "indices" in primitive:
-            indices = self.accessor(primitive["indices"])[:, 0]
-            if indices.dtype.kind not in "u":
-                raise self.error("indices must be unsigned integers", element)
+            indices = self.accessor(primitive["indices"], element + "/indices")
+            if indices.dtype.kind not in "u" or indices.shape[1] != 1:
+                raise self.error("indices must be one unsigned integer each", element + "/indices")
+            indices = indices[:, 0]
         else:
             indices = np.arange(len(positions), dtype=np.uint32)
         triangles = _triangles(indices.astype(np.int64), mode)
         try:
-            return Mesh(positions, triangles, normals, uvs, finite=False)
+            return Mesh(positions.astype(np.float32), triangles,
+                        None if normals is None else normals.astype(np.float32), uvs,
+                        finite=False)
         except MeshgenError as exc:
             raise self.error(exc.message, element) from None
+
+    def check_images(self) -> None:
+        """Every image the file names must be inside its folder, regular and decodable.
+
+        The mesh does not use them, but a file whose texture is missing, truncated or a
+        decompression bomb must not pass a conversion: images are decoded fully once here
+        (after a pixel-count check on the header, before any pixels are decoded).
+        """
+        for k in range(len(self.top("images"))):
+            at = pointer("images", k)
+            image = self.item("images", k)
+            if "uri" in image:
+                uri = image["uri"]
+                if not isinstance(uri, str):
+                    raise self.error(f"must be a string, not {shorten(uri)}", at + "/uri")
+                if uri.startswith("data:"):
+                    data = self._data_uri(uri, at + "/uri")
+                else:
+                    data = self.confinement.read_bytes(uri, "image")
+            elif "bufferView" in image:
+                view = self.item("bufferViews", image["bufferView"], at + "/bufferView")
+                base = pointer("bufferViews", image["bufferView"])
+                buf = self.buffer(view.get("buffer"), base + "/buffer")
+                offset = self.integer(view.get("byteOffset", 0), base + "/byteOffset")
+                length = self.integer(view.get("byteLength"), base + "/byteLength", minimum=1)
+                if offset + length > len(buf):
+                    raise self.error("the image's bufferView runs past its buffer", base)
+                data = bytes(buf[offset:offset + length])
+            else:
+                raise self.error("an image needs a uri or a bufferView", at)
+            decode_image(data, self, at)
+
+
+def decode_image(data: bytes, gltf: GltfFile, where: str) -> None:
+    """Decode `data` fully (so truncation shows), refusing more than MAX_IMAGE_PIXELS."""
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(io.BytesIO(data)) as image:
+            width, height = image.size
+            if width * height > MAX_IMAGE_PIXELS:
+                raise gltf.error(f"image of {width} x {height} pixels, over the limit of "
+                                 f"{MAX_IMAGE_PIXELS:,}", where)
+            image.load()
+    except MeshgenError:
+        raise
+    except (UnidentifiedImageError, OSError, ValueError, SyntaxError,
+            Image.DecompressionBombError) as exc:
+        raise gltf.error(f"the image cannot be decoded ({shorten(str(exc), 120)})",
+                         where) from None
 
 
 def _triangles(indices: np.ndarray, mode: int) -> np.ndarray:
@@ -268,32 +496,47 @@ def _triangles(indices: np.ndarray, mode: int) -> np.ndarray:
     return np.stack([indices[i + 1], indices[i + 2], np.full(count, indices[0])], axis=1)
 
 
-def read_gltf_mesh(path: Path) -> Mesh:
+def read_gltf_mesh(path: Path, *, allow_outside: bool = False) -> Mesh:
     """Every triangle primitive of the default scene, in world coordinates, as one Mesh.
 
     Normals are kept when any part has them (parts without get smooth normals computed);
-    uvs only when every part has them.
+    uvs only when every part has them. Buffers and images are read only from this file's
+    folder unless `allow_outside`; the images are decoded once so a corrupt one fails here.
     """
-    gltf = GltfFile(path)
+    try:
+        with np.errstate(all="ignore"):
+            return _read(path, allow_outside)
+    except MeshgenError:
+        raise
+    except _MALFORMED as exc:  # a shape of JSON the checks above did not foresee
+        raise MeshgenError(f"malformed glTF ({type(exc).__name__}: {shorten(str(exc), 120)})",
+                           file=path) from None
+
+
+def _read(path: Path, allow_outside: bool) -> Mesh:
+    gltf = GltfFile(path, allow_outside)
     parts: list[Mesh] = []
-    for mesh_index, world in gltf.instances():
-        mesh = gltf.item("meshes", mesh_index)
-        for k, primitive in enumerate(mesh.get("primitives", [])):
+    for mesh_index, world, where in gltf.instances():
+        mesh = gltf.item("meshes", mesh_index, where)
+        primitives = gltf.array(mesh.get("primitives"), pointer("meshes", mesh_index,
+                                                                "primitives"))
+        for k, primitive in enumerate(primitives):
             part = gltf.primitive(mesh_index, k, primitive)
             if not np.array_equal(world, np.eye(4)):
                 try:
                     part = part.transformed(world)
                 except MeshgenError as exc:
-                    raise gltf.error(exc.message, f"meshes[{mesh_index}]") from None
+                    raise gltf.error(exc.message, pointer("meshes", mesh_index)) from None
             parts.append(part)
     if not parts or sum(p.triangle_count for p in parts) == 0:
         raise gltf.error("no triangles to read (the scene draws no triangle mesh)")
+    gltf.check_images()
     return _merge(parts, _mesh_name(gltf, path))
 
 
 def _mesh_name(gltf: GltfFile, path: Path) -> str:
-    names = [m.get("name") for m in gltf.json.get("meshes", []) if m.get("name")]
-    return names[0] if len(names) == 1 else path.stem
+    names = [m.get("name") for m in gltf.top("meshes") if isinstance(m, dict) and m.get("name")]
+    return names[0] if len(names) == 1 and isinstance(names[0], str) else path.stem
 
 
 def _merge(parts: list[Mesh], name: str) -> Mesh:

@@ -43,9 +43,12 @@ def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_AS
     _write(scene_document(scene, doc, aspect_ratio), path)
 
 
-def read_mesh(path: str | Path) -> Mesh:
-    """Read a .glb/.gltf (meshgen's or another tool's) as one mesh in world coordinates."""
-    return read_gltf_mesh(Path(path))
+def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
+    """Read a .glb/.gltf (meshgen's or another tool's) as one mesh in world coordinates.
+
+    Buffers and images it names are read only from its folder unless `allow_outside`.
+    """
+    return read_gltf_mesh(Path(path), allow_outside=allow_outside)
 
 
 def _document(path: Path) -> Document:

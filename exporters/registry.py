@@ -11,7 +11,7 @@ from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import require_file
 from meshgen.mesh import Mesh
 
-MeshReader = Callable[[Path], Mesh]
+MeshReader = Callable[..., Mesh]
 MeshWriter = Callable[[Mesh, Path], None]
 SceneWriter = Callable[[Any, Path], None]
 
@@ -86,15 +86,19 @@ def format_for(path: str | Path, name: str | None = None) -> Format:
     return fmt
 
 
-def read_mesh(path: str | Path, format: str | None = None) -> Mesh:
-    """Read a mesh with the format chosen by extension (or by `format`)."""
+def read_mesh(path: str | Path, format: str | None = None, **options: Any) -> Mesh:
+    """Read a mesh with the format chosen by extension (or by `format`).
+
+    `options` go to the format's reader as keywords (e.g. allow_outside=True for the
+    readers that follow references to other files).
+    """
     path = Path(path)
     if path.is_dir():
         raise MeshgenError("is a folder, not a file", file=path)
     fmt = format_for(path, format)
     if fmt.read_mesh is None:
         raise MeshgenError(f"meshgen cannot read {fmt.name} files", file=path)
-    return fmt.read_mesh(require_file(path))
+    return fmt.read_mesh(require_file(path), **options)
 
 
 def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:
