@@ -147,7 +147,8 @@ class GltfFile:
 
     def top(self, kind: str) -> list:
         """The top-level array json[kind] (absent: empty)."""
-        return self.array(self.json.get(kind), pointer(kind))
+        value = self.json.get(kind)
+        return value if isinstance(value, list) else self.array(value, pointer(kind))
 
     def integer(self, value: Any, where: str, minimum: int = 0,
                 maximum: int | None = None) -> int:
@@ -172,14 +173,20 @@ class GltfFile:
             raise self.error(f"holds a value that is not finite: {shorten(value)}", where)
         return array
 
-    def item(self, kind: str, index: Any, where: str | None = None) -> dict:
-        """json[kind][index] (an object), or a clear error naming the reference."""
+    def item(self, kind: str, index: Any, where: str | tuple | None = None) -> dict:
+        """json[kind][index] (an object), or a clear error naming the reference.
+
+        `where` is the pointer of the reference, or its parts (joined only for an error).
+        """
         items = self.top(kind)
         if (isinstance(index, bool) or not isinstance(index, int)
                 or not 0 <= index < len(items)):
+            if isinstance(where, tuple):
+                where = pointer(*where)
             raise self.error(f"refers to {kind}[{shorten(index)}], which does not exist",
                              where or pointer(kind))
-        return self.obj(items[index], pointer(kind, index), required=True)
+        value = items[index]
+        return value if isinstance(value, dict) else self.obj(value, pointer(kind, index), True)
 
     # -- bytes -----------------------------------------------------------------------------
 
@@ -319,8 +326,10 @@ class GltfFile:
 
     # -- the node tree -----------------------------------------------------------------------
 
-    def node_matrix(self, node: dict, index: int) -> np.ndarray:
-        """A node's local 4x4: `matrix` (column-major) or T.R.S, each checked."""
+    def node_matrix(self, node: dict, index: int) -> np.ndarray | None:
+        """A node's local 4x4: `matrix` (column-major) or T.R.S, each checked; None if none."""
+        if not any(key in node for key in ("matrix", "rotation", "scale", "translation")):
+            return None
         at = pointer("nodes", index)
         if "matrix" in node:
             return self.numbers(node["matrix"], 16, at + "/matrix").reshape(4, 4).T
@@ -348,16 +357,16 @@ class GltfFile:
         scenes = self.top("scenes")
         if scenes:
             scene = self.json.get("scene", 0)
-            root_at = pointer("scenes", scene, "nodes")
+            root_at: tuple = ("scenes", scene, "nodes")
             roots = self.array(self.item("scenes", scene, pointer("scene")).get("nodes"),
-                               root_at)
+                               pointer(*root_at))
         elif nodes:
             children: set[Any] = set()
             for i in range(len(nodes)):
                 node = self.item("nodes", i)
                 children.update(c for c in self._children(node, i) if isinstance(c, int))
             roots = [i for i in range(len(nodes)) if i not in children]
-            root_at = pointer("nodes")
+            root_at = ("nodes",)
         else:  # a file of bare meshes
             return [(i, np.eye(4), pointer("meshes", i))
                     for i in range(len(self.top("meshes")))]
@@ -369,13 +378,14 @@ class GltfFile:
             node = self.item("nodes", index, where)
             if index in seen:
                 raise self.error(f"node {index} is reached twice (its own ancestor, or a "
-                                 "child of two parents)", where)
+                                 "child of two parents)", pointer(*where))
             seen.add(index)
-            world = parent @ self.node_matrix(node, index)
+            local = self.node_matrix(node, index)
+            world = parent if local is None else parent @ local
             if "mesh" in node:
                 out.append((node["mesh"], world, pointer("nodes", index, "mesh")))
             for child in reversed(self._children(node, index)):
-                stack.append((child, world, pointer("nodes", index, "children")))
+                stack.append((child, world, ("nodes", index, "children")))
         return out
 
     def _children(self, node: dict, index: int) -> list:
