@@ -13,6 +13,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from meshgen.confine import read_regular, shorten
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh, vertex_normals
 from meshgen.shapes import _grid
@@ -34,6 +35,9 @@ _NORMAL_MERGE = 1e-10
 
 #: Samples evaluated per block: bounds the float64 temporaries to a few hundred MB.
 _BLOCK_SAMPLES = 1 << 20
+
+#: The largest `.patch` file read (the teapot's is 11 kB; a million patches fit in 64 MB).
+MAX_PATCH_BYTES = 64 << 20
 
 _INT = re.compile(r"[+-]?\d+")
 _FLOAT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
@@ -60,9 +64,12 @@ def _fields(text: str) -> list[str]:
 
 def _count(fields: list[str], what: str, file: str | None, line: int) -> int:
     if len(fields) != 1 or not _INT.fullmatch(fields[0]):
-        shown = ", ".join(fields)
+        # the values are not quoted: a file that is no .patch at all (a password file, a
+        # key) must not have its first line printed
+        numeric = sum(1 for f in fields if _FLOAT.fullmatch(f))
         raise MeshgenError(
-            f"expected the {what} (one whole number), found {len(fields)} value(s): {shown!r}",
+            f"expected the {what} (one whole number), found {len(fields)} value(s), "
+            f"{numeric} of them numbers",
             file=file,
             line=line,
         )
@@ -123,7 +130,8 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
         for field in fields:
             if not _INT.fullmatch(field):
                 raise MeshgenError(
-                    f"patch {k + 1}: index {field!r} is not a whole number", file=name, line=number
+                    f"patch {k + 1}: index {shorten(field, 24)} is not a whole number",
+                    file=name, line=number,
                 )
         patch_rows.append([int(f) for f in fields])
         patch_lines.append(number)
@@ -157,7 +165,7 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
                     finite = True
                 problem = "is not a number" if finite else "is not finite"
                 raise MeshgenError(
-                    f"control point {k + 1}: {'xyz'[axis]} = {field!r} {problem}",
+                    f"control point {k + 1}: {'xyz'[axis]} = {shorten(field, 24)} {problem}",
                     file=name,
                     line=number,
                 )
@@ -192,17 +200,20 @@ def parse_patch(text: str, *, file: str | Path | None = None) -> PatchSet:
     return PatchSet(patches, points)
 
 
-def read_patch(path: str | Path) -> PatchSet:
-    """Read a `.patch` file (docs/formats.md section 2) into patch indices and control points."""
+def read_patch(path: str | Path, *, max_bytes: int = MAX_PATCH_BYTES) -> PatchSet:
+    """Read a `.patch` file (docs/formats.md section 2) into patch indices and control points.
+
+    Only a regular file of at most `max_bytes` is read (a FIFO or a device such as
+    /dev/zero is refused before it is opened); errors never quote a line that is not a
+    patch file's.
+    """
     path = Path(path)
+    data = read_regular(path, max_bytes=max_bytes)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise MeshgenError("no such file", file=path) from None
+        text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise MeshgenError(f"not a text file: {exc.reason}", file=path) from None
-    except OSError as exc:
-        raise MeshgenError(f"cannot read: {exc.strerror}", file=path) from None
+        raise MeshgenError(f"not a text file: {exc.reason} at byte {exc.start}",
+                           file=path) from None
     return parse_patch(text, file=path)
 
 
@@ -579,7 +590,9 @@ def patch_mesh_from_args(args: list[str], **options: Any) -> Mesh:
         )
     text = args[-1].strip()
     if not _INT.fullmatch(text) or int(text) < 1:
-        raise ParameterError(f"tessellation level must be a whole number >= 1, got {args[-1]!r}")
+        raise ParameterError(
+            f"tessellation level must be a whole number >= 1, got {shorten(args[-1])}"
+        )
     level = int(text)
     if len(args) == 1:
         return teapot(level, **options)
