@@ -2,29 +2,150 @@
 
 from __future__ import annotations
 
+import contextlib
+import os
+import re
+import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 from pxr import Sdf, Usd, UsdGeom
 
+from meshgen.confine import Confinement, check_regular, shorten
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh, vertex_normals
 
+#: the C++ context usd-core puts before each message: "Error in 'pxrInternal_...::Open'
+#: at line 1287 in file /path/stage.cpp : 'the message'"
+_CPP_CONTEXT = re.compile(r"(?:Error|Warning|Coding Error|Runtime Error) in '[^']*' at line "
+                          r"\d+ in file [^:]*:\s*")
 
-def open_stage(path: Path) -> Usd.Stage:
-    """Open a stage from disk afresh (a layer still cached from an earlier open is reloaded)."""
-    identifier = str(Path(path).resolve())
+
+def usd_message(exc: BaseException | str) -> str:
+    """usd-core's error text for people: the C++ function, line and source file cut off."""
     try:
-        cached = Sdf.Layer.Find(identifier)
-        if cached is not None:
-            cached.Reload(force=True)
-        stage = Usd.Stage.Open(identifier, Usd.Stage.LoadAll)
-    except Exception as exc:  # pxr raises Tf.ErrorException, whose text spans many lines
-        first = str(exc).strip().splitlines()
-        detail = first[-1].strip() if first else type(exc).__name__
-        raise MeshgenError(f"not a readable USD file ({detail})", file=path) from None
+        text = exc if isinstance(exc, str) else str(exc)
+    except Exception:  # pxr's exception text itself may not decode (non-UTF-8 input)
+        return "usd-core could not parse it"
+    lines = []
+    for line in text.splitlines():
+        line = _CPP_CONTEXT.sub("", line).strip().strip("'").strip()
+        if line and line not in lines:
+            lines.append(line)
+    if not lines:
+        return "usd-core gave no reason"
+    text = "; ".join(lines)
+    return text if len(text) <= 300 else text[:280] + f"... ({len(text) - 280} more characters)"
+
+
+@contextlib.contextmanager
+def quiet_stderr() -> Iterator[list[str]]:
+    """Keep usd-core's C++ diagnostics (printed straight to file descriptor 2) off the
+    terminal; the yielded list receives what it printed, for an error message."""
+    captured: list[str] = []
+    try:
+        saved = os.dup(2)
+    except OSError:  # no stderr to redirect
+        yield captured
+        return
+    with tempfile.TemporaryFile() as sink:
+        os.dup2(sink.fileno(), 2)
+        try:
+            yield captured
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            sink.seek(0)
+            captured.append(sink.read(1 << 16).decode("utf-8", "replace"))
+
+
+def _check_text(path: Path) -> None:
+    """A .usda (or text .usd) must be UTF-8: usd-core's own error for it cannot be shown."""
+    with open(path, "rb") as handle:
+        head = handle.read(8)
+        if not head.startswith(b"#usda"):
+            return
+        data = head + handle.read()
+    try:
+        data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise MeshgenError(f"not UTF-8 text: byte {data[exc.start]:#04x} at offset "
+                           f"{exc.start}", file=path, line=line) from None
+
+
+def _open_layer(identifier: str, file: Path) -> Sdf.Layer:
+    try:
+        layer = Sdf.Layer.FindOrOpen(identifier)
+    except Exception as exc:  # pxr raises Tf.ErrorException
+        raise MeshgenError(f"not a readable USD file ({usd_message(exc)})", file=file) from None
+    if layer is None:
+        raise MeshgenError("not a readable USD file", file=file)
+    return layer
+
+
+def check_layers(path: Path, allow_outside: bool = False) -> None:
+    """Every layer the stage would compose (subLayers, references, payloads, recursively)
+    must be a regular file inside the folder of the layer that names it.
+
+    Each layer is opened alone (Sdf, no composition) and its dependencies are checked
+    before usd-core may open them, so a FIFO or a file elsewhere is refused, not followed.
+    A layer inside a .usdz package counts as its package file.
+    """
+    root = Path(path).resolve()
+    pending: list[tuple[str, Path]] = [(str(root), root)]
+    seen: set[str] = set()
+    while pending:
+        identifier, file = pending.pop()
+        if identifier in seen:
+            continue
+        seen.add(identifier)
+        layer = _open_layer(identifier, file)
+        rule = Confinement(file, allow_outside)
+        for reference in layer.GetCompositionAssetDependencies():
+            what = f"layer {shorten(reference)}"  # for check_regular
+            absolute = layer.ComputeAbsolutePath(reference)
+            if "[" in absolute:  # in a package: "/folder/m.usdz[inner.usdc]"
+                if "[" not in reference and "[" in identifier:
+                    pending.append((absolute, file))  # beside the referrer in its package
+                    continue
+                target = rule.resolve(reference.split("[", 1)[0], "layer")
+                check_regular(target, what, file)
+                pending.append((absolute, target))
+                continue
+            target = rule.resolve(reference, "layer")
+            check_regular(target, what, file)
+            _check_text(target)
+            pending.append((str(target), target))
+
+
+def open_stage(path: Path, allow_outside: bool = False) -> Usd.Stage:
+    """Open a stage from disk afresh (a layer still cached from an earlier open is reloaded).
+
+    The root layer and every layer it names are checked first (check_layers); usd-core's
+    messages are translated, its C++ diagnostics kept off the terminal.
+    """
+    identifier = str(Path(path).resolve())
+    check_regular(path)
+    _check_text(path)
+    with quiet_stderr() as printed:
+        try:
+            cached = Sdf.Layer.Find(identifier)
+            if cached is not None:
+                cached.Reload(force=True)
+        except Exception as exc:
+            raise MeshgenError(f"not a readable USD file ({usd_message(exc)})",
+                               file=path) from None
+        check_layers(Path(path), allow_outside)
+        try:
+            stage = Usd.Stage.Open(identifier, Usd.Stage.LoadAll)
+        except Exception as exc:  # pxr raises Tf.ErrorException, whose text spans many lines
+            raise MeshgenError(f"not a readable USD file ({usd_message(exc)})",
+                               file=path) from None
     if stage is None:
-        raise MeshgenError("not a readable USD file", file=path)
+        detail = usd_message("".join(printed))
+        raise MeshgenError(f"not a readable USD file ({detail})", file=path)
     return stage
 
 
@@ -68,11 +189,31 @@ def _per_corner(
     return values[indices]
 
 
+def _numbers(value: object, width: int, what: str, where: str, path: Path) -> np.ndarray:
+    """A USD array value as (N, width) float32, or an error naming the prim and attribute."""
+    try:
+        array = np.asarray(value, dtype=np.float32)
+    except (ValueError, TypeError):
+        raise MeshgenError(f"{what} must hold numbers, not {shorten(type(value).__name__)}",
+                           file=path, element=where) from None
+    if array.ndim == 1 and array.size == 0:
+        array = array.reshape(0, width)
+    if array.ndim != 2 or array.shape[1] != width:
+        raise MeshgenError(f"{what} must hold {width}-component values, got shape "
+                           f"{array.shape}", file=path, element=where)
+    return array
+
+
 def _primvar(
     mesh: UsdGeom.Mesh, names: tuple[str, ...], role_type: Sdf.ValueTypeName | None,
-    time: Usd.TimeCode,
+    time: Usd.TimeCode, width: int, path: Path,
 ) -> tuple[np.ndarray, str] | None:
-    """(flattened values, interpolation) of the first authored primvar among `names`."""
+    """(flattened values, interpolation) of the first authored primvar among `names`.
+
+    Indexed primvars have their indices checked against the values first (usd-core
+    would only warn and drop them).
+    """
+    where = str(mesh.GetPath())
     api = UsdGeom.PrimvarsAPI(mesh)
     candidates = [api.GetPrimvar(n) for n in names]
     if role_type is not None:
@@ -81,21 +222,42 @@ def _primvar(
         ]
     for pv in candidates:
         if pv and pv.HasValue():
-            value = pv.ComputeFlattened(time)
-            if value is None:
-                continue
-            return np.asarray(value, dtype=np.float32), pv.GetInterpolation()
+            what = str(pv.GetName())
+            values = _numbers(pv.Get(time), width, what, where, path)
+            if pv.IsIndexed():
+                indices = np.asarray(pv.GetIndices(time), dtype=np.int64)
+                if len(indices) and (indices.min() < 0 or indices.max() >= len(values)):
+                    bad = int(indices.min() if indices.min() < 0 else indices.max())
+                    raise MeshgenError(
+                        f"{what}:indices holds {bad}, out of range for {len(values)} values",
+                        file=path, element=where,
+                    )
+                values = values[indices]
+            return values, pv.GetInterpolation()
     return None
 
 
-def _normals(mesh: UsdGeom.Mesh, time: Usd.TimeCode) -> tuple[np.ndarray, str] | None:
-    found = _primvar(mesh, ("normals",), None, time)
+def _normals(mesh: UsdGeom.Mesh, time: Usd.TimeCode, path: Path
+             ) -> tuple[np.ndarray, str] | None:
+    found = _primvar(mesh, ("normals",), None, time, 3, path)
     if found is not None:
         return found
     attr = mesh.GetNormalsAttr()
     if attr.HasValue():
-        return np.asarray(attr.Get(time), dtype=np.float32), mesh.GetNormalsInterpolation()
+        return (_numbers(attr.Get(time), 3, "normals", str(mesh.GetPath()), path),
+                mesh.GetNormalsInterpolation())
     return None
+
+
+def _integers(value: object, what: str, where: str, path: Path) -> np.ndarray:
+    try:
+        array = np.asarray(value, dtype=np.int64)
+    except (ValueError, TypeError, OverflowError):
+        raise MeshgenError(f"{what} must hold integers", file=path, element=where) from None
+    if array.ndim != 1:
+        raise MeshgenError(f"{what} must be a flat array of integers", file=path,
+                           element=where)
+    return array
 
 
 def _triangulate(counts: np.ndarray) -> np.ndarray:
@@ -117,9 +279,12 @@ def _mesh_part(
     points = mesh.GetPointsAttr().Get(time)
     counts = mesh.GetFaceVertexCountsAttr().Get(time)
     indices = mesh.GetFaceVertexIndicesAttr().Get(time)
-    points = np.zeros((0, 3), np.float32) if points is None else np.asarray(points, np.float32)
-    counts = np.zeros(0, np.int64) if counts is None else np.asarray(counts, np.int64)
-    indices = np.zeros(0, np.int64) if indices is None else np.asarray(indices, np.int64)
+    points = np.zeros((0, 3), np.float32) if points is None else _numbers(
+        points, 3, "points", where, path)
+    counts = np.zeros(0, np.int64) if counts is None else _integers(
+        counts, "faceVertexCounts", where, path)
+    indices = np.zeros(0, np.int64) if indices is None else _integers(
+        indices, "faceVertexIndices", where, path)
     if (counts < 0).any() or counts.sum() != len(indices):
         raise MeshgenError(
             f"faceVertexCounts sum to {int(counts.sum())} but there are {len(indices)} "
@@ -131,8 +296,9 @@ def _mesh_part(
             f"face vertex index {bad} out of range for {len(points)} points",
             file=path, element=where,
         )
-    normals = _normals(mesh, time)
-    uvs = _primvar(mesh, ("st", "st0", "UVMap"), Sdf.ValueTypeNames.TexCoord2fArray, time)
+    normals = _normals(mesh, time, path)
+    uvs = _primvar(mesh, ("st", "st0", "UVMap"), Sdf.ValueTypeNames.TexCoord2fArray, time, 2,
+                   path)
     corners = _triangulate(counts)
     per_vertex = all(
         found is None or found[1] in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying)
@@ -181,25 +347,37 @@ def _mesh_part(
     return positions, triangles, vertex_normal, vertex_uv
 
 
-def read_stage_mesh(path: Path) -> Mesh:
-    """Every visible, non-guide Mesh prim of the stage, triangulated, in world space."""
-    stage = open_stage(path)
+def read_stage_mesh(path: Path, *, allow_outside: bool = False) -> Mesh:
+    """Every visible, non-guide Mesh prim of the stage, triangulated, in world space.
+
+    Layers are read only from the root layer's folder unless `allow_outside` (see
+    check_layers); a malformed prim gives a MeshgenError naming its path.
+    """
+    stage = open_stage(path, allow_outside)
     time = Usd.TimeCode.EarliestTime()
     cache = UsdGeom.XformCache(time)
     parts = []
-    for prim in stage.Traverse(Usd.TraverseInstanceProxies(Usd.PrimDefaultPredicate)):
-        if not prim.IsA(UsdGeom.Mesh):
-            continue
-        imageable = UsdGeom.Imageable(prim)
-        if imageable.ComputeVisibility(time) == UsdGeom.Tokens.invisible:
-            continue
-        if imageable.ComputePurpose() == UsdGeom.Tokens.guide:
-            continue
-        world = np.array(cache.GetLocalToWorldTransform(prim), dtype=np.float64)
-        parts.append(
-            _mesh_part(UsdGeom.Mesh(prim), None if np.array_equal(world, np.eye(4)) else world,
-                       time, path)
-        )
+    where = "/"
+    with quiet_stderr(), np.errstate(all="ignore"):
+        try:
+            for prim in stage.Traverse(Usd.TraverseInstanceProxies(Usd.PrimDefaultPredicate)):
+                where = str(prim.GetPath())
+                if not prim.IsA(UsdGeom.Mesh):
+                    continue
+                imageable = UsdGeom.Imageable(prim)
+                if imageable.ComputeVisibility(time) == UsdGeom.Tokens.invisible:
+                    continue
+                if imageable.ComputePurpose() == UsdGeom.Tokens.guide:
+                    continue
+                world = np.array(cache.GetLocalToWorldTransform(prim), dtype=np.float64)
+                parts.append(_mesh_part(
+                    UsdGeom.Mesh(prim), None if np.array_equal(world, np.eye(4)) else world,
+                    time, path))
+        except MeshgenError:
+            raise
+        except Exception as exc:  # Tf.ErrorException (a RuntimeError), or a value's wrong type
+            detail = usd_message(exc)
+            raise MeshgenError(f"malformed prim ({detail})", file=path, element=where) from None
     if not parts:
         raise MeshgenError("the stage has no Mesh prim to read", file=path)
     offsets = np.cumsum([0] + [len(p[0]) for p in parts])

@@ -212,19 +212,20 @@ def write_scene(
         _save_new_stage(tmp, author)
 
 
-def read_mesh(path: str | Path) -> Mesh:
+def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     """Read every visible Mesh of a stage as one triangulated Mesh in world space.
 
     Polygons are fan-triangulated; normals (primvars:normals or normals) and st are kept
     when present; faceVarying/uniform/constant primvars split vertices where they differ.
     Meshes without normals among ones with get area-weighted ones; uvs are kept only
-    when every mesh has them.
+    when every mesh has them. Layers it composes are read only from its folder unless
+    `allow_outside`.
     """
     path = Path(path)
     _check_suffix(path)
     if not path.is_file():
         raise MeshgenError("no such file", file=path)
-    return read_stage_mesh(path)
+    return read_stage_mesh(path, allow_outside=allow_outside)
 
 
 register(
