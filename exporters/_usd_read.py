@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import contextlib
+import mmap
 import os
 import re
 import tempfile
+import zipfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -75,6 +77,92 @@ def _check_text(path: Path) -> None:
                            f"{exc.start}", file=path, line=line) from None
 
 
+#: sections of a crate (.usdc) whose first value is a count and that hold a compressed
+#: block, with the offset of that block's compressed size in the section
+_CRATE_BLOCKS = {b"TOKENS": 16, b"FIELDS": 8, b"FIELDSETS": 8, b"SPECS": 8}
+#: LZ4, which crate blocks use, expands at most about 255 times (lz4 block format)
+_LZ4_RATIO = 255
+
+
+def check_crate(data: bytes | memoryview, file: Path, inner: str = "") -> None:
+    """Refuse a .usdc whose table of contents or block sizes exceed the bytes present.
+
+    usd-core allocates what a crate declares before it checks the bounds (a flipped byte
+    in the section count made it allocate 3.7 GB for a 2 kB file), so the declared sizes
+    are checked here first. Layout (pxr/usd/sdf/crateFile.cpp): an 88-byte bootstrap
+    ("PXR-USDC", version, int64 tocOffset at byte 16); at tocOffset a uint64 section
+    count, then 32-byte sections (16-byte name, int64 start, int64 size).
+    """
+    where = f"crate {inner} " if inner else "crate "
+    size = len(data)
+
+    def fail(message: str) -> MeshgenError:
+        return MeshgenError(f"not a readable USD file ({where}{message})", file=file)
+
+    if size < 96:
+        raise fail(f"truncated: {size} bytes")
+    toc = int.from_bytes(data[16:24], "little", signed=True)
+    if not 88 <= toc <= size - 8:
+        raise fail(f"table of contents at byte {toc:,}, outside the {size:,} bytes")
+    count = int.from_bytes(data[toc:toc + 8], "little")
+    if count > (size - toc - 8) // 32:
+        raise fail(f"declares {count:,} sections, more than its {size:,} bytes hold")
+    for k in range(count):
+        at = toc + 8 + 32 * k
+        name = bytes(data[at:at + 16]).split(b"\0", 1)[0]
+        start = int.from_bytes(data[at + 16:at + 24], "little", signed=True)
+        length = int.from_bytes(data[at + 24:at + 32], "little", signed=True)
+        if start < 0 or length < 0 or start + length > size:
+            raise fail(f"section {k} runs past the end of the file")
+        offset = _CRATE_BLOCKS.get(name)
+        if offset is None or length < offset + 8:
+            continue
+        items = int.from_bytes(data[start:start + 8], "little")
+        packed = int.from_bytes(data[start + offset:start + offset + 8], "little")
+        if packed > length or items > _LZ4_RATIO * 8 * (length + 8):
+            raise fail(f"section {name.decode('ascii', 'replace')} declares more data than "
+                       "it holds")
+        if name == b"TOKENS":
+            unpacked = int.from_bytes(data[start + 8:start + 16], "little")
+            if unpacked > _LZ4_RATIO * (packed + 16) or items > unpacked:
+                raise fail("section TOKENS declares more data than it holds")
+
+
+def _check_crates(path: Path) -> None:
+    """check_crate on a .usdc, or on every crate stored in a .usdz package.
+
+    A package's members are checked where usd-core maps them: the raw stored bytes after
+    each local header (the CRC is not checked, as usd-core does not check it either).
+    """
+    with open(path, "rb") as handle:
+        head = handle.read(8)
+        if head != b"PXR-USDC" and head[:4] != b"PK\x03\x04":
+            return
+        if os.fstat(handle.fileno()).st_size == 0:
+            return
+        with mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ) as data:
+            if head == b"PXR-USDC":
+                with memoryview(data) as view:
+                    check_crate(view, path)
+                return
+            try:
+                members = zipfile.ZipFile(path).infolist()
+            except (zipfile.BadZipFile, OSError, ValueError, EOFError):
+                return  # not a readable zip: usd-core's own refusal names it
+            for info in members:
+                at = info.header_offset
+                if info.compress_type != zipfile.ZIP_STORED or data[at:at + 4] != b"PK\x03\x04":
+                    continue  # usd-core reads only stored members; it refuses the rest itself
+                start = at + 30 + int.from_bytes(data[at + 26:at + 28], "little") + \
+                    int.from_bytes(data[at + 28:at + 30], "little")
+                view = memoryview(data)[start:start + info.file_size]
+                try:
+                    if bytes(view[:8]) == b"PXR-USDC":
+                        check_crate(view, path, shorten(info.filename, 60))
+                finally:
+                    view.release()
+
+
 def _open_layer(identifier: str, file: Path) -> Sdf.Layer:
     try:
         layer = Sdf.Layer.FindOrOpen(identifier)
@@ -83,6 +171,28 @@ def _open_layer(identifier: str, file: Path) -> Sdf.Layer:
     if layer is None:
         raise MeshgenError("not a readable USD file", file=file)
     return layer
+
+
+def _dependencies(layer: Sdf.Layer) -> list[str]:
+    """The asset paths of a layer's subLayers, references and payloads (variants included).
+
+    Walked spec by spec: Sdf.Layer.GetCompositionAssetDependencies aborts the process on
+    some corrupt crates (a fatal "invalid SdfPrimSpec"), a missing spec here is skipped.
+    """
+    found = [str(p) for p in layer.subLayerPaths]
+    paths: list[Sdf.Path] = []
+    layer.Traverse(Sdf.Path.absoluteRootPath, paths.append)
+    for path in paths:
+        if not (path.IsPrimPath() or path.IsPrimVariantSelectionPath()):
+            continue
+        spec = layer.GetPrimAtPath(path)
+        if not spec:
+            continue
+        for ops in (spec.referenceList, spec.payloadList):
+            for items in (ops.explicitItems, ops.prependedItems, ops.appendedItems,
+                          ops.addedItems):
+                found.extend(item.assetPath for item in items if item.assetPath)
+    return list(dict.fromkeys(found))
 
 
 def check_layers(path: Path, allow_outside: bool = False) -> None:
@@ -101,9 +211,11 @@ def check_layers(path: Path, allow_outside: bool = False) -> None:
         if identifier in seen:
             continue
         seen.add(identifier)
+        if "[" not in identifier:
+            _check_crates(file)
         layer = _open_layer(identifier, file)
         rule = Confinement(file, allow_outside)
-        for reference in layer.GetCompositionAssetDependencies():
+        for reference in _dependencies(layer):
             what = f"layer {shorten(reference)}"  # for check_regular
             absolute = layer.ComputeAbsolutePath(reference)
             if "[" in absolute:  # in a package: "/folder/m.usdz[inner.usdc]"
