@@ -1,9 +1,10 @@
-"""OBJ, STL, PLY and OFF meshes, read and written through trimesh's exchange modules.
+"""OBJ, STL, PLY and OFF meshes, written through trimesh's exchange modules and read by
+them after meshgen's strict checks (OFF by meshgen's own reader, exporters/off.py).
 
-trimesh already reads and writes these formats well, so meshgen only maps them onto
-its Mesh: OBJ keeps positions, normals and texture coordinates (as decimal text, 9
-digits after the point); binary PLY keeps all three as float32 exactly; STL keeps
-positions only (one copy per triangle corner); OFF keeps positions and triangles.
+trimesh writes these formats well, so meshgen only maps them onto its Mesh: OBJ keeps
+positions, normals and texture coordinates (as decimal text, 9 digits after the point);
+binary PLY keeps all three as float32 exactly; STL keeps positions only (one copy per
+triangle corner); OFF keeps positions and triangles. No writer takes NaN or infinity.
 """
 
 from __future__ import annotations
@@ -13,8 +14,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from meshgen.exporters._finite import require_finite
+from meshgen.exporters._strict import check_obj, check_ply
+from meshgen.exporters.off import read_off
 from meshgen.exporters.registry import Format, register
 
+from meshgen.confine import read_regular, shorten
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
@@ -60,30 +65,46 @@ def _piece(kw: dict) -> tuple[np.ndarray, np.ndarray, Any, Any]:
     return vertices, faces.astype(np.int64), normals, uvs
 
 
-def read_trimesh_file(path: Path) -> Mesh:
-    """Read an OBJ, STL, PLY or OFF file into one Mesh (all objects merged)."""
-    _trimesh()
-    from trimesh.exchange.load import mesh_loaders
+def read_trimesh_file(path: Path, *, allow_outside: bool = False) -> Mesh:
+    """Read an OBJ, STL or PLY file into one Mesh (all objects merged).
 
+    PLY headers and OBJ faces are checked first (meshgen.exporters._strict). An OBJ's
+    `mtllib` is never opened (no material is read), so `allow_outside` changes nothing
+    here; it is accepted so that every reader takes the same options.
+    """
+    del allow_outside
+    path = Path(path)
     file_type = path.suffix.lower().lstrip(".")
-    loader = mesh_loaders[file_type]
+    data = read_regular(path)
+    if not data.strip():
+        raise MeshgenError("the file is empty", file=path)
     try:
-        with open(path, "rb") as handle:
-            data = handle.read()
-        if not data.strip():
-            raise MeshgenError("the file is empty", file=path)
-        stream = io.BytesIO(data)
-        if file_type in ("obj", "off"):
-            try:
-                text = data.decode("utf-8")
-            except UnicodeDecodeError:  # comments and names in an older 8-bit encoding
-                text = data.decode("latin-1")
-            stream = io.StringIO(text)
-        loaded = loader(stream, file_type=file_type)
+        with np.errstate(all="ignore"):
+            return _read_checked(path, file_type, data)
     except MeshgenError:
         raise
     except Exception as exc:  # trimesh raises many kinds on garbage
-        raise MeshgenError(f"not a readable {file_type.upper()} file ({exc})", file=path) from None
+        raise MeshgenError(f"not a readable {file_type.upper()} file "
+                           f"({type(exc).__name__}: {shorten(str(exc), 120)})",
+                           file=path) from None
+
+
+def _read_checked(path: Path, file_type: str, data: bytes) -> Mesh:
+    _trimesh()
+    from trimesh.exchange.load import mesh_loaders
+
+    loader = mesh_loaders[file_type]
+    stream: io.IOBase = io.BytesIO(data)
+    if file_type == "ply":
+        check_ply(data, path)
+    if file_type == "obj":
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError:  # comments and names in an older 8-bit encoding
+            text = data.decode("latin-1")
+        check_obj(text, path)
+        stream = io.StringIO(text)
+    loaded = loader(stream, file_type=file_type)
     pieces = [_piece(kw) for kw in _geometries(loaded)]
     pieces = [p for p in pieces if len(p[0])]
     if not pieces:
@@ -105,8 +126,9 @@ def read_trimesh_file(path: Path) -> Mesh:
 
 def write_trimesh_file(mesh: Mesh, path: Path) -> None:
     """Write a Mesh as OBJ, STL, PLY or OFF (by extension), atomically."""
-    trimesh = _trimesh()
     file_type = path.suffix.lower().lstrip(".")
+    require_finite(mesh, path, f"an .{file_type}" if file_type == "obj" else f"a .{file_type}")
+    trimesh = _trimesh()
     visual = None
     if mesh.uvs is not None and file_type in ("obj", "ply"):
         visual = trimesh.visual.TextureVisuals(uv=mesh.uvs)
@@ -167,7 +189,7 @@ for _name, _ext, _text, _keeps in (
         Format(
             name=_name,
             extensions=(_ext,),
-            read_mesh=read_trimesh_file,
+            read_mesh=read_off if _name == "off" else read_trimesh_file,
             write_mesh=write_trimesh_file,
             description=_text,
             keeps=frozenset(_keeps),

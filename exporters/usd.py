@@ -58,6 +58,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from meshgen.exporters._finite import require_finite
 from meshgen.exporters._usd_read import read_stage_mesh
 from meshgen.exporters._usd_write import (
     MAX_TIME_SAMPLES,
@@ -154,6 +155,7 @@ def write_mesh(mesh: Mesh, path: str | Path) -> None:
     """Write one mesh as a stage: an Xform (the defaultPrim) holding one Mesh."""
     path = Path(path)
     suffix = _check_suffix(path)
+    require_finite(mesh, path, f"a {suffix}")
     name = mesh.name or path.stem
 
     def author(stage: Usd.Stage) -> None:
@@ -185,6 +187,8 @@ def write_scene(
     """
     path = Path(path)
     suffix = _check_suffix(path)
+    for mesh in getattr(scene, "meshes", list)():
+        require_finite(mesh, path, f"a {suffix}")
     if not tolerance > 0:
         raise MeshgenError(f"path tolerance must be > 0, got {tolerance}")
     if suffix == ".usdz":

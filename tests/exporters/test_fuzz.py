@@ -140,7 +140,7 @@ def _check_outcome(path: Path) -> None:
 
 
 @pytest.mark.parametrize("case", list(SEEDS))
-@settings(max_examples=40, deadline=None, derandomize=True,
+@settings(max_examples=60, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(changes=st.lists(mutation, min_size=1, max_size=3), target=st.integers(0, 1))
 def test_a_mutated_file_reads_as_a_mesh_or_gives_meshgen_error(case, changes, target):
