@@ -9,6 +9,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import IO
 
+from meshgen.confine import check_regular
 from meshgen.errors import MeshgenError
 
 
@@ -29,6 +30,8 @@ def require_file(path: str | Path) -> Path:
     if path.is_dir():
         raise MeshgenError("is a folder, not a file", file=path)
     if not path.is_file():
+        if os.path.lexists(path) and path.exists():  # a FIFO, a device, a socket
+            check_regular(path)
         raise MeshgenError("no such file", file=path)
     return path
 
