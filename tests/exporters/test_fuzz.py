@@ -22,23 +22,10 @@ from meshgen import exporters
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 from meshgen.shapes import box
+from tests.exporters._hostile_support import ASCII_PLY
 
 WRITTEN = (".3d", ".glb", ".gltf", ".usda", ".usdc", ".usdz", ".obj", ".stl", ".ply", ".off")
 
-ASCII_PLY = b"""ply
-format ascii 1.0
-element vertex 3
-property float x
-property float y
-property float z
-element face 1
-property list uchar int vertex_indices
-end_header
-0 0 0
-1 0 0
-0 1 0
-3 0 1 2
-"""
 
 ASCII_STL = b"""solid t
 facet normal 0 0 1

@@ -19,6 +19,7 @@ from meshgen.exporters._gltf_read import MAX_ZERO_ELEMENTS
 from meshgen import exporters
 from meshgen.errors import MeshgenError
 from meshgen.shapes import box
+from tests.exporters._hostile_support import refused
 
 
 @pytest.fixture
@@ -34,13 +35,7 @@ def valid(tmp_path: Path) -> tuple[Path, dict]:
 def _refused(path: Path, doc: dict | None, *expected: str) -> MeshgenError:
     if doc is not None:
         path.write_text(json.dumps(doc))
-    with pytest.raises(MeshgenError) as caught:
-        gltf.read_mesh(path)
-    text = str(caught.value)
-    assert str(path) in text
-    for piece in expected:
-        assert piece in text, text
-    return caught.value
+    return refused(gltf.read_mesh, path, *expected)
 
 
 def test_the_valid_file_reads(valid):

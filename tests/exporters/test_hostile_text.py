@@ -13,20 +13,10 @@ from meshgen import exporters
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 from meshgen.shapes import box
+from tests.exporters._hostile_support import PLY_BODY, PLY_HEADER, refused
 
 OFF = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
 
-PLY_HEADER = """ply
-format ascii 1.0
-element vertex {n}
-property float x
-property float y
-property float z
-element face 1
-property list uchar int vertex_indices
-end_header
-"""
-PLY_BODY = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
 
 OBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n{faces}\n"
 
@@ -38,15 +28,7 @@ def _write(tmp_path: Path, name: str, text: str | bytes) -> Path:
 
 
 def _refused(path: Path, *expected: str, line: int | None = None) -> MeshgenError:
-    with pytest.raises(MeshgenError) as caught:
-        exporters.read_mesh(path)
-    text = str(caught.value)
-    assert str(path) in text
-    if line is not None:
-        assert caught.value.line == line, text
-    for piece in expected:
-        assert piece in text, text
-    return caught.value
+    return refused(exporters.read_mesh, path, *expected, line=line)
 
 
 def test_a_valid_off_triangle_reads(tmp_path):

@@ -12,6 +12,7 @@ from meshgen.exporters._usd_read import usd_message
 
 from meshgen.errors import MeshgenError
 from meshgen.shapes import box
+from tests.exporters._hostile_support import refused
 
 TRIANGLE = """#usda 1.0
 (
@@ -36,14 +37,7 @@ def folder(tmp_path: Path) -> Path:
 
 
 def _refused(path: Path, *expected: str) -> str:
-    with pytest.raises(MeshgenError) as caught:
-        usd.read_mesh(path)
-    text = str(caught.value)
-    assert str(path) in text
-    for piece in expected:
-        assert piece in text, text
-    assert "pxrInternal" not in text and ".cpp" not in text
-    return text
+    return str(refused(usd.read_mesh, path, *expected))
 
 
 def _layer_with(folder: Path, metadata: str, body: str = "") -> Path:
