@@ -7,7 +7,6 @@ import mmap
 import os
 import re
 import tempfile
-import zipfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -145,22 +144,25 @@ def _check_crates(path: Path) -> None:
                 with memoryview(data) as view:
                     check_crate(view, path)
                 return
-            try:
-                members = zipfile.ZipFile(path).infolist()
-            except (zipfile.BadZipFile, OSError, ValueError, EOFError):
-                return  # not a readable zip: usd-core's own refusal names it
-            for info in members:
-                at = info.header_offset
-                if info.compress_type != zipfile.ZIP_STORED or data[at:at + 4] != b"PK\x03\x04":
-                    continue  # usd-core reads only stored members; it refuses the rest itself
-                start = at + 30 + int.from_bytes(data[at + 26:at + 28], "little") + \
-                    int.from_bytes(data[at + 28:at + 30], "little")
-                view = memoryview(data)[start:start + info.file_size]
-                try:
-                    if bytes(view[:8]) == b"PXR-USDC":
-                        check_crate(view, path, shorten(info.filename, 60))
-                finally:
-                    view.release()
+            _check_package(data, path)
+
+
+def _check_package(data: mmap.mmap, path: Path) -> None:
+    """check_crate on each stored crate of a .usdz, found as usd-core finds them: walking
+    the local file headers from the start (zip APPNOTE 4.3.7: signature, method at +8,
+    compressed size at +18, name and extra lengths at +26 and +28, then the data)."""
+    at, size = 0, len(data)
+    while at + 30 <= size and data[at:at + 4] == b"PK\x03\x04":
+        method = int.from_bytes(data[at + 8:at + 10], "little")
+        packed = int.from_bytes(data[at + 18:at + 22], "little")
+        name_length = int.from_bytes(data[at + 26:at + 28], "little")
+        start = at + 30 + name_length + int.from_bytes(data[at + 28:at + 30], "little")
+        name = bytes(data[at + 30:at + 30 + name_length]).decode("utf-8", "replace")
+        end = min(start + packed, size)
+        if method == 0 and data[start:start + 8] == b"PXR-USDC":
+            with memoryview(data) as whole, whole[start:end] as view:
+                check_crate(view, path, shorten(name, 60))
+        at = start + packed
 
 
 def _open_layer(identifier: str, file: Path) -> Sdf.Layer:

@@ -174,3 +174,26 @@ def test_cpp_diagnostics_do_not_reach_stderr(folder, capfd):
     with pytest.raises(MeshgenError):
         usd.read_mesh(path)
     assert capfd.readouterr().err == ""
+
+
+def _crate_with_huge_section_count(folder: Path) -> bytes:
+    path = folder / "seed.usdc"
+    usd.write_mesh(box(1.0, 1.0, 1.0), path)
+    data = bytearray(path.read_bytes())
+    toc = int.from_bytes(data[16:24], "little")
+    data[toc:toc + 8] = (117_178_119).to_bytes(8, "little")  # usd-core would take 3.7 GB
+    path.unlink()
+    return bytes(data)
+
+
+def test_a_crate_declaring_more_sections_than_its_bytes_is_refused_first(folder):
+    path = folder / "m.usdc"
+    path.write_bytes(_crate_with_huge_section_count(folder))
+    _refused(path, "declares 117,178,119 sections")
+
+
+def test_the_crate_inside_a_usdz_is_checked_too(folder):
+    path = folder / "m.usdz"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED) as package:
+        package.writestr("box.usdc", _crate_with_huge_section_count(folder))
+    _refused(path, "crate 'box.usdc' declares 117,178,119 sections")
