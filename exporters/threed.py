@@ -75,8 +75,12 @@ def write_threed(mesh: Mesh, path: str | Path) -> None:
 # -- reading ------------------------------------------------------------------------------
 
 
-def read_threed(path: str | Path) -> Mesh:
-    """Read a `.3d` file into a Mesh (positions, normals, uvs float32; triangles uint32)."""
+def read_threed(path: str | Path, *, allow_outside: bool = False) -> Mesh:
+    """Read a `.3d` file into a Mesh (positions, normals, uvs float32; triangles uint32).
+
+    A `.3d` names no other file; `allow_outside` is accepted as every reader takes it.
+    """
+    del allow_outside
     path = Path(path)
     try:
         data = path.read_bytes()

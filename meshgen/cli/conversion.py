@@ -108,6 +108,12 @@ class Validation:
         return next((n for c, _, n in self.findings if c == code), 0)
 
 
+def _reader_options(options: Options) -> dict[str, bool]:
+    """Keywords for the mesh readers: allow_outside only when the user lifted the rule, so
+    that a reader which follows no references need not take it."""
+    return {"allow_outside": True} if options.allow_outside else {}
+
+
 def validate(mesh: Mesh, label: str, expect: str) -> Validation:
     """Validate a mesh with validation.validate and keep the gist (picklable, printable)."""
     from meshgen import validation
@@ -295,7 +301,7 @@ def read_scene(source: Path, options: Options, notes: list[str],
         return mesh
 
     def loader(path: Path) -> Mesh:
-        return processed(exporters.read_mesh(path), path)
+        return processed(exporters.read_mesh(path, **_reader_options(options)), path)
 
     def generator(args: list[str], path: Path) -> Mesh:
         return processed(course_mesh(args, path), path)
@@ -464,7 +470,8 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
             outcome.vertices, outcome.triangles, outcome.meshes = (
                 flat.vertex_count, flat.triangle_count, 1)
     else:
-        mesh = exporters.read_mesh(source, format=options.from_format)
+        mesh = exporters.read_mesh(source, format=options.from_format,
+                                   **_reader_options(options))
         mesh, notes, reports = process_mesh(mesh, options)
         outcome.notes.extend(notes)
         outcome.reports.extend(reports)

@@ -200,3 +200,35 @@ def test_an_image_outside_the_folder_is_refused(valid, tmp_path):
     (tmp_path / "t.png").write_bytes(_png())
     doc["images"] = [{"uri": "../t.png"}]
     _refused(path, doc, "image '../t.png' is outside the folder")
+
+
+def test_convert_refuses_an_outside_buffer_unless_allowed(valid, tmp_path, capsys):
+    from meshgen.cli import main
+
+    path, doc = valid
+    (path.parent / "b.bin").rename(tmp_path / "b.bin")
+    doc["buffers"][0]["uri"] = "../b.bin"
+    path.write_text(json.dumps(doc))
+    out = tmp_path / "o.glb"
+    assert main(["convert", str(path), str(out)]) == 1
+    assert "outside the folder" in capsys.readouterr().err
+    assert not out.exists()
+    assert main(["convert", "--allow-outside", str(path), str(out)]) == 0
+    assert gltf.read_mesh(out).triangle_count == 12
+
+
+def test_every_reader_takes_allow_outside(valid):
+    readers = {fmt.name: fmt.read_mesh for fmt in exporters.formats() if fmt.read_mesh}
+    assert {"gltf", "3d", "obj", "stl", "ply", "off", "usd"} <= set(readers)
+    path, _ = valid
+    off = path.parent / "t.off"
+    off.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    for name in readers:
+        target = path if name == "gltf" else path.with_suffix(
+            ".usda" if name == "usd" else f".{name}")
+        if name not in ("gltf", "off"):
+            exporters.write_mesh(box(1.0, 1.0, 1.0), target)
+        if name == "off":
+            target = off
+        mesh = exporters.read_mesh(target, allow_outside=True)
+        assert mesh.triangle_count >= 1, name
