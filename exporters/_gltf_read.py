@@ -63,7 +63,8 @@ class GltfFile:
 
     Every value read from the JSON is checked for its type and range before use, and every
     declared size against the bytes present, so a hostile file gives one MeshgenError that
-    names the file and the JSON pointer of the element, before anything large is allocated.
+    names the file and the JSON pointer of the element, before anything large is allocated
+    (the limits are in docs/safety.md).
     """
 
     def __init__(self, path: Path, allow_outside: bool = False) -> None:

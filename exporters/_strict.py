@@ -3,7 +3,7 @@ body, and face indices against the data they name, so nothing is dropped or inve
 
 trimesh's loaders accept a PLY header that declares 99,999,999,999 vertices over three
 lines, and OBJ faces whose texture indices name `vt` lines that do not exist (dropping
-the uvs without a word). Each check names the line it refuses.
+the uvs without a word). Each check names the line it refuses (docs/safety.md lists them).
 """
 
 from __future__ import annotations

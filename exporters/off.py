@@ -1,4 +1,4 @@
-"""A strict reader for OFF meshes (docs/formats.md has the writers' side; trimesh writes them).
+"""A strict reader for OFF meshes (its checks are listed in docs/safety.md; trimesh writes OFF).
 
 OFF (Geomview's Object File Format): an `OFF` line, a line `vertices faces edges`, one
 line of x y z per vertex (extra columns, such as colours, ignored), one line per face

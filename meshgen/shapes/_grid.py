@@ -73,7 +73,7 @@ def budget(vertices: int, max_vertices: int | None) -> None:
 
     Under the default cap the whole run (arrays times WORKING_FACTOR) must fit in the
     available memory; a cap given explicitly (--max-vertices) accepts that risk, and then
-    only the arrays themselves must fit.
+    only the arrays themselves must fit (docs/safety.md, Generators).
     """
     cap = MAX_VERTICES if max_vertices is None else int(max_vertices)
     if cap < 1:
