@@ -1,6 +1,9 @@
-"""File formats, one module each, registered by extension for `read_mesh` and `write_mesh`."""
+"""File formats, one module each, looked up by extension for `read_mesh` and `write_mesh`.
 
-from meshgen.exporters import gltf, preview, threed, trimesh_io, usd  # noqa: F401  (each registers itself)
+Importing this package loads no format: the registry imports a format's module (and its
+libraries) the first time that format is read or written (see registry.BUILT_IN).
+"""
+
 from meshgen.exporters.registry import (
     Format,
     format_for,

@@ -1,7 +1,14 @@
-"""The format registry: each format module registers its extensions, reader and writer once."""
+"""The format registry: which formats exist, by extension, and the module that implements each.
+
+The registry knows every built-in format's name, extensions and module without importing
+it; a format module (and the libraries behind it: trimesh, pygltflib, usd-core, pyrender)
+is imported the first time one of its formats is looked up, and registers its `Format`
+(reader, writer, what it keeps) then. So `meshgen sphere 1 10 10 s.3d` never loads USD.
+"""
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -41,26 +48,63 @@ class Format:
     keeps: frozenset[str] = MESH_ATTRIBUTES
 
 
+#: every built-in format: name -> (the module that registers it on import, its extensions);
+#: in the order `formats()` lists them
+BUILT_IN: dict[str, tuple[str, tuple[str, ...]]] = {
+    "3d": ("meshgen.exporters.threed", (".3d",)),
+    "gltf": ("meshgen.exporters.gltf", (".gltf", ".glb")),
+    "usd": ("meshgen.exporters.usd", (".usda", ".usdc", ".usdz", ".usd")),
+    "png": ("meshgen.exporters.preview", (".png",)),
+    "gif": ("meshgen.exporters.preview", (".gif",)),
+    "mp4": ("meshgen.exporters.preview", (".mp4",)),
+    "obj": ("meshgen.exporters.trimesh_io", (".obj",)),
+    "stl": ("meshgen.exporters.trimesh_io", (".stl",)),
+    "ply": ("meshgen.exporters.trimesh_io", (".ply",)),
+    "off": ("meshgen.exporters.trimesh_io", (".off",)),
+}
+_BUILT_IN_BY_EXTENSION = {ext: name for name, (_, exts) in BUILT_IN.items() for ext in exts}
+
 _BY_NAME: dict[str, Format] = {}
 _BY_EXTENSION: dict[str, Format] = {}
 
 
 def register(fmt: Format) -> Format:
-    """Add a format to the registry (its name and extensions must be new)."""
+    """Add a format to the registry (its name and extensions must be new).
+
+    A built-in format must register exactly the extensions BUILT_IN lists for it.
+    """
     if fmt.name in _BY_NAME:
         raise ValueError(f"format {fmt.name!r} registered twice")
+    if fmt.name in BUILT_IN and set(BUILT_IN[fmt.name][1]) != set(fmt.extensions):
+        raise ValueError(f"format {fmt.name!r} registers {fmt.extensions}, the registry lists "
+                         f"{BUILT_IN[fmt.name][1]}")
     for ext in fmt.extensions:
-        if ext in _BY_EXTENSION:
-            raise ValueError(f"extension {ext!r} already belongs to {_BY_EXTENSION[ext].name}")
+        owner = _BUILT_IN_BY_EXTENSION.get(ext, fmt.name)
+        if ext in _BY_EXTENSION or owner != fmt.name:
+            raise ValueError(f"extension {ext!r} already belongs to "
+                             f"{_BY_EXTENSION[ext].name if ext in _BY_EXTENSION else owner}")
     _BY_NAME[fmt.name] = fmt
     for ext in fmt.extensions:
         _BY_EXTENSION[ext] = fmt
     return fmt
 
 
+def _load(name: str) -> Format | None:
+    """The registered format `name`, importing its built-in module first if need be."""
+    if name not in _BY_NAME and name in BUILT_IN:
+        importlib.import_module(BUILT_IN[name][0])
+        if name not in _BY_NAME:
+            raise ValueError(f"{BUILT_IN[name][0]} did not register the format {name!r}")
+    return _BY_NAME.get(name)
+
+
+def _names() -> list[str]:
+    return [*BUILT_IN, *(name for name in _BY_NAME if name not in BUILT_IN)]
+
+
 def formats() -> list[Format]:
-    """Every registered format, in registration order."""
-    return list(_BY_NAME.values())
+    """Every format: the built-in ones (each module imported), then any registered later."""
+    return [fmt for fmt in map(_load, _names()) if fmt is not None]
 
 
 def _suffix(path: Path) -> str:
@@ -71,14 +115,16 @@ def format_for(path: str | Path, name: str | None = None) -> Format:
     """The format named `name`, or the one that owns the extension of `path`."""
     if name is not None:
         key = name.lower().lstrip(".")
-        fmt = _BY_NAME.get(key) or _BY_EXTENSION.get("." + key)
+        fmt = _BY_NAME.get(key) or _BY_EXTENSION.get("." + key) or _load(
+            key if key in BUILT_IN else _BUILT_IN_BY_EXTENSION.get("." + key, key)
+        )
         if fmt is None:
-            raise ParameterError(f"unknown format {name!r}; known: {', '.join(_BY_NAME)}")
+            raise ParameterError(f"unknown format {name!r}; known: {', '.join(_names())}")
         return fmt
     ext = _suffix(Path(path))
-    fmt = _BY_EXTENSION.get(ext)
+    fmt = _BY_EXTENSION.get(ext) or _load(_BUILT_IN_BY_EXTENSION.get(ext, ""))
     if fmt is None:
-        known = ", ".join(sorted(_BY_EXTENSION))
+        known = ", ".join(sorted({*_BUILT_IN_BY_EXTENSION, *_BY_EXTENSION}))
         raise ParameterError(
             f"no format for extension {ext or '(none)'!r}; known extensions: {known}",
             file=path,

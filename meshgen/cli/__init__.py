@@ -2,6 +2,12 @@
 
 Each sub-command lives in its own module of this package with `register(subparsers)`;
 add a module to COMMANDS to add a command. Only this package prints.
+
+Start-up is part of the interface (a Makefile rule may call meshgen once per file): the
+command modules import at their top only what building the parser needs, and each
+command imports its libraries (NumPy, the format modules, trimesh, USD, pyrender) when
+it runs. `meshgen --version` answers before any of that, and tests/test_startup.py checks
+which libraries each command loads.
 """
 
 from __future__ import annotations
@@ -32,8 +38,16 @@ class UsageError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
+    """Raises UsageError; an epilog may be a function, called only when the help is shown
+    (so that a command's help can cite a library module without every start-up loading it)."""
+
     def error(self, message: str) -> None:  # type: ignore[override]
         raise UsageError(f"{self.prog}: {message}")
+
+    def format_help(self) -> str:
+        if callable(self.epilog):
+            self.epilog = self.epilog()
+        return super().format_help()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -51,6 +65,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 ok, 1 failure, 2 usage error)."""
+    if list(sys.argv[1:] if argv is None else argv) == ["--version"]:
+        # what the parser's --version action prints, without importing every command
+        print(f"meshgen {__version__}")
+        return 0
     parser = build_parser()
     try:
         args, extra = parser.parse_known_args(argv)

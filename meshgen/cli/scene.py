@@ -6,24 +6,15 @@ import argparse
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from meshgen.cli._inputs import add_scene_options, load_scene
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
-from meshgen.scenes import (
-    CatmullRomPath,
-    Light,
-    Material,
-    Model,
-    Node,
-    Rotate,
-    Scale,
-    Scene,
-    Spin,
-    Translate,
-    write_scene_xml,
-)
-from meshgen.scenes.transforms import Transform
+
+if TYPE_CHECKING:  # the scenes package (and SciPy behind it) loads when a command runs
+    from meshgen.scenes import Light, Model, Node, Scene
+    from meshgen.scenes.transforms import Transform
 
 #: children shown per group before "... N more" (unless --all)
 SHOWN_CHILDREN = 12
@@ -78,6 +69,8 @@ def _v(values: tuple[float, ...] | list[float]) -> str:
 
 
 def _transform(tr: Transform) -> str:
+    from meshgen.scenes import CatmullRomPath, Rotate, Scale, Spin, Translate
+
     if isinstance(tr, Translate):
         return f"translate {_v(tr.offset)}"
     if isinstance(tr, Rotate):
@@ -103,6 +96,8 @@ def _light(light: Light) -> str:
 
 
 def _model(model: Model, folder: Path) -> str:
+    from meshgen.scenes import Material
+
     parts = [f"model {model.file}"]
     if model.mesh is not None:
         mesh = model.mesh
@@ -220,6 +215,8 @@ def _place(path: Path, folder: Path, out: Path, used: dict[Path, Path]) -> Path:
 def run_build(args: argparse.Namespace) -> int:
     """Write the scene's models (and copy the scene and its textures) into DIR."""
     from meshgen import exporters
+    from meshgen.scenes import write_scene_xml
+
     source = Path(args.scene)
     scene = load_scene(Path(args.scene), args)
     folder = source.parent.resolve()

@@ -26,7 +26,7 @@ def register(sub: argparse._SubParsersAction) -> None:
             "and textured as `meshgen render` draws it, with the scene's animations playing "
             "in real time, seen from the scene's camera (or a framing one). Needs an X "
             "display with OpenGL; without one, use `meshgen render`.", 79),
-        epilog="controls:\n" + _controls(),
+        epilog=lambda: "controls:\n" + _controls(),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("input", metavar="IN", help="mesh file (any readable format) or scene .xml")

@@ -305,7 +305,7 @@ def test_stale_temporaries_of_ours_are_swept_and_others_kept(tmp_path, capsys):
 
 def fake_ply_writer(monkeypatch, fail_on):
     """A PLY writer that starts writing and is interrupted (KeyboardInterrupt) on some files."""
-    real = registry._BY_EXTENSION[".ply"]
+    real = registry.format_for("x.ply")
 
     def write_mesh(mesh, path):
         if Path(path).stem in fail_on:

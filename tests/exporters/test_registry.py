@@ -1,0 +1,54 @@
+"""The format registry: built-in formats are known by extension before their module loads."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+from meshgen.exporters import registry
+
+from meshgen.errors import ParameterError
+
+
+def test_every_built_in_format_registers_what_the_registry_lists():
+    listed = {name: set(exts) for name, (_, exts) in registry.BUILT_IN.items()}
+    found = {fmt.name: set(fmt.extensions) for fmt in registry.formats()}
+    assert found == listed
+    for name, (module, _) in registry.BUILT_IN.items():
+        fmt = registry.format_for("x", name)
+        assert sys.modules[module].__name__ == module
+        assert fmt.read_mesh is not None or fmt.write_mesh is not None or fmt.write_scene
+
+
+def test_looking_up_an_extension_imports_only_that_format_module(tmp_path):
+    probe = (
+        "import json, sys\n"
+        "from meshgen.exporters import format_for\n"
+        "fmt = format_for('a/b.3D')\n"
+        "print(json.dumps([fmt.name, sorted(m for m in sys.modules "
+        "if m.startswith('meshgen.exporters.'))]))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=60)
+    assert done.returncode == 0, done.stderr
+    name, modules = json.loads(done.stdout)
+    assert name == "3d"
+    assert modules == ["meshgen.exporters._decimal", "meshgen.exporters.registry",
+                       "meshgen.exporters.threed"]
+
+
+def test_an_unknown_extension_names_every_known_one():
+    with pytest.raises(ParameterError) as caught:
+        registry.format_for("model.xyz")
+    text = str(caught.value)
+    assert "'.xyz'" in text and "model.xyz" in text
+    for exts in (e for _, e in registry.BUILT_IN.values()):
+        assert all(ext in text for ext in exts)
+
+
+def test_a_format_cannot_take_a_built_in_extension():
+    with pytest.raises(ValueError, match="already belongs to gltf"):
+        registry.register(registry.Format(name="mine", extensions=(".glb",)))
+    assert "mine" not in registry._BY_NAME

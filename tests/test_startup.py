@@ -1,0 +1,76 @@
+"""Start-up: which libraries each command loads, checked in a fresh interpreter.
+
+The time a command takes to start is a benchmark (benchmarks/bench_startup.py); what is
+tested here is the cause of a slow start: importing a library the command does not use.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+#: libraries that take from a tenth of a second to a second to import, each needed by only
+#: a few commands
+HEAVY = ("trimesh", "scipy", "pxr", "pygltflib", "pyrender", "pymeshlab", "xatlas")
+
+_PROBE = """
+import json, sys
+from meshgen.cli import main
+try:
+    code = main(sys.argv[1:])
+except SystemExit as exc:  # --help exits from inside the parser
+    code = exc.code
+print(json.dumps({"code": code, "modules": sorted({m.split('.')[0] for m in sys.modules})}))
+"""
+
+
+def loaded(*args: str, cwd) -> tuple[int, set[str], str]:
+    """(exit code, top-level packages imported, stdout) of `meshgen ARGS` in a new process."""
+    done = subprocess.run([sys.executable, "-c", _PROBE, *args], capture_output=True,
+                          text=True, cwd=cwd, timeout=120)
+    assert done.returncode == 0, done.stderr
+    *printed, last = done.stdout.strip().splitlines()
+    report = json.loads(last)
+    return report["code"], set(report["modules"]), "\n".join(printed)
+
+
+def test_version_loads_neither_numpy_nor_any_format(tmp_path):
+    code, modules, out = loaded("--version", cwd=tmp_path)
+    assert code == 0 and out.startswith("meshgen ")
+    assert not modules & {"numpy", *HEAVY}, modules & {"numpy", *HEAVY}
+
+
+def test_version_prints_what_the_parser_would(tmp_path):
+    from meshgen import __version__
+    from meshgen.cli import build_parser
+
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["--version"])
+    _, _, out = loaded("--version", cwd=tmp_path)
+    assert out == f"meshgen {__version__}"
+
+
+def test_generating_a_3d_file_loads_no_heavy_library(tmp_path):
+    code, modules, out = loaded("sphere", "1", "10", "10", str(tmp_path / "s.3d"), cwd=tmp_path)
+    assert code == 0 and (tmp_path / "s.3d").stat().st_size > 0, out
+    assert not modules & set(HEAVY), modules & set(HEAVY)
+
+
+def test_help_loads_no_heavy_library(tmp_path):
+    code, modules, out = loaded("--help", cwd=tmp_path)
+    assert code == 0 and "convert" in out and "validate" in out
+    assert not modules & set(HEAVY), modules & set(HEAVY)
+
+
+def test_reading_a_3d_file_loads_no_other_format(tmp_path):
+    from meshgen.exporters import write_mesh
+
+    from meshgen import sphere
+
+    write_mesh(sphere(1.0, 8, 8), tmp_path / "s.3d")
+    code, modules, out = loaded("info", str(tmp_path / "s.3d"), cwd=tmp_path)
+    assert code == 0 and "triangles" in out
+    assert not modules & set(HEAVY), modules & set(HEAVY)
