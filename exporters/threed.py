@@ -20,7 +20,7 @@ import re
 from pathlib import Path
 
 import numpy as np
-from meshgen.exporters._decimal import format_floats, format_ints, parse_numbers
+from meshgen.exporters._decimal import format_rows, parse_numbers, read_rows
 from meshgen.exporters.registry import Format, register
 
 from meshgen.errors import MeshgenError
@@ -48,16 +48,18 @@ def mesh_to_bytes(mesh: Mesh) -> bytes:
         mesh = mesh.with_vertex_normals()
     uvs = mesh.uvs if mesh.uvs is not None else np.zeros((mesh.vertex_count, 2), np.float32)
     count = b"%d\n" % mesh.vertex_count
+    # one index a line, then each line end made the comma that follows each index
+    indices = format_rows(mesh.triangles.reshape(-1, 1)).replace(b"\n", b",")
     return b"".join(
         [
-            format_ints(mesh.triangles, b","),
+            indices,
             b"\n",
             count,
-            format_floats(mesh.positions, 3),
+            format_rows(mesh.positions),
             count,
-            format_floats(mesh.normals, 3),
+            format_rows(mesh.normals),
             count,
-            format_floats(uvs, 2),
+            format_rows(uvs),
         ]
     )
 
@@ -100,63 +102,51 @@ class _NotPlainError(Exception):
 
 
 def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
-    """Files exactly as meshgen writes them (single spaces, LF, no blank lines), in bulk.
+    """Files laid out as meshgen writes them (single spaces, LF, no blank lines), in bulk.
 
     Anything unexpected, including every kind of error, raises _NotPlainError, so that the
     careful path finds and names the line.
     """
-    end = data.find(b"\n")
-    if end < 0 or not data.isascii():
+    if not data.isascii():
         raise _NotPlainError
-    raw = np.frombuffer(data, dtype=np.uint8)
+    newlines = np.flatnonzero(np.frombuffer(data, dtype=np.uint8) == ord("\n"))
+    if newlines.size < 4 or newlines[-1] != len(data) - 1:
+        raise _NotPlainError
     # line 1: indices, each followed by a comma (the last comma may be missing)
-    line = raw[:end]
-    commas = np.flatnonzero(line == ord(","))
-    stops = np.append(commas, end) if end and line[-1] != ord(",") else commas
-    index, bad, whole = parse_numbers(raw, 0, stops)
-    if index.size % 3 or not whole.all():
-        raise _NotPlainError
-    # the rest: tokens separated by exactly one space or newline
-    tail = raw[end + 1 :]
-    seps = np.flatnonzero(tail <= ord(" "))  # every whitespace or control byte
-    if tail.size and tail[-1] != ord("\n"):
-        seps = np.append(seps, tail.size)
-    if seps.size == 0 or seps[0] == 0 or (np.diff(seps) == 1).any():
-        raise _NotPlainError
-    kinds = tail[seps[:-1]]
-    newline = np.append(kinds == ord("\n"), True)
-    if not ((kinds == ord(" ")) | newline[:-1]).all():
-        raise _NotPlainError
-    line_ends = np.flatnonzero(newline)  # token index of the last token of each line
-    per_line = np.diff(np.concatenate([[-1], line_ends]))
-    values, bad, whole = parse_numbers(raw, end + 1, seps + (end + 1))
-    if bad.any() or not np.isfinite(values).all():
-        raise _NotPlainError
+    line = data[: newlines[0]]
+    tokens = line.count(b",") + (1 if line and not line.endswith(b",") else 0)
+    index = read_rows(line.replace(b",", b"\n"), 1, np.uint32) if tokens else None
+    if index is None:
+        index = np.zeros((0, 1), np.uint32)
+    if len(index) != tokens or tokens % 3:
+        raise _NotPlainError  # also an empty index (two commas in a row): no row for it
+    view = memoryview(data)
     blocks = []
-    line_no, token = 0, 0
+    cursor = 1  # which newline ends the count line
     count = None
     for _, width, _ in _SECTIONS:
-        if line_no >= per_line.size or per_line[line_no] != 1 or not whole[token]:
+        if cursor >= newlines.size:
             raise _NotPlainError
-        n = int(values[token])
-        if count is not None and n != count:
+        start, stop = newlines[cursor - 1] + 1, newlines[cursor]
+        text = data[start:stop]
+        if not text.isdigit() or (count is not None and int(text) != count):
             raise _NotPlainError
-        count = n
-        rows = per_line[line_no + 1 : line_no + 1 + n]
-        if rows.size != n or (rows != width).any():
+        count = int(text)
+        if cursor + count >= newlines.size:
             raise _NotPlainError
-        blocks.append(values[token + 1 : token + 1 + n * width].reshape(n, width))
-        line_no += 1 + n
-        token += 1 + n * width
-    if line_no != per_line.size:
+        end = newlines[cursor + count] + 1
+        rows = read_rows(view[stop + 1 : end], width, np.float32) if count else None
+        rows = np.zeros((0, width), np.float32) if rows is None and not count else rows
+        if rows is None or len(rows) != count or not np.isfinite(rows).all():
+            raise _NotPlainError  # a blank line, a short row, NaN, or beyond float32
+        blocks.append(rows)
+        cursor += count + 1
+    if cursor != newlines.size:
         raise _NotPlainError
-    if index.size and index.max() >= count:
+    if index.size and int(index.max()) >= count:
         raise _NotPlainError
-    with np.errstate(over="ignore"):
-        positions, normals, uvs = (block.astype(np.float32) for block in blocks)
-    if not all(np.isfinite(a).all() for a in (positions, normals, uvs)):
-        raise _NotPlainError  # a number beyond the float32 range
-    return positions, index.astype(np.uint32).reshape(-1, 3), normals, uvs
+    positions, normals, uvs = blocks
+    return positions, index.reshape(-1, 3), normals, uvs
 
 
 _TEXT_BYTES = bytes(range(32, 127)) + b"\t\n\r\x0b\x0c"

@@ -333,3 +333,35 @@ def test_written_file_replaces_the_old_one(tmp_path):
     write_threed(mesh, target)
     assert_identical(read_threed(target), mesh)
     assert leftovers(tmp_path) == []
+
+
+@settings(max_examples=30, deadline=None)
+@given(meshes())
+def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one(mesh):
+    from meshgen.exporters import threed
+
+    text = mesh_to_bytes(mesh)
+    bulk = Mesh(*threed._parse_fast(text))  # raises _NotPlainError if it declines
+    careful = Mesh(*threed._parse_careful(text, None))
+    assert_identical(bulk, mesh)
+    assert_identical(careful, mesh)
+
+
+@pytest.mark.parametrize("change", [
+    pytest.param(lambda t: t.replace(b"\n0 1 0\n", b"\n0 1\n", 1), id="short-row"),
+    pytest.param(lambda t: t.replace(b"\n0 1 0\n", b"\n0 1 0 0\n", 1), id="long-row"),
+    pytest.param(lambda t: t.replace(b"\n0 1 0\n", b"\n0 nan 0\n", 1), id="nan"),
+    pytest.param(lambda t: t.replace(b"\n0 1 0\n", b"\n0 1e39 0\n", 1), id="beyond-float32"),
+    pytest.param(lambda t: t.replace(b"2,3,", b"2,,3,", 1), id="empty-index"),
+    pytest.param(lambda t: t.replace(b"2,3,", b"2,-3,", 1), id="negative-index"),
+    pytest.param(lambda t: t.replace(b"\n8\n", b"\n9\n", 1), id="count"),
+    pytest.param(lambda t: t + b"1 0\n", id="trailing-row"),
+])
+def test_the_bulk_path_declines_what_the_careful_path_must_judge(change):
+    from meshgen.exporters import threed
+
+    text = change(SEED_TEXT)
+    assert text != SEED_TEXT
+    with pytest.raises(threed._NotPlainError):
+        threed._parse_fast(text)
+    error_of(text)  # and the careful path refuses it, naming the file
