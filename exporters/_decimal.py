@@ -64,7 +64,8 @@ def format_rows(values: np.ndarray) -> bytes:
 
     def rows(start: int) -> bytes:
         part = values[start : start + _ROWS_PER_TASK]
-        table = pa.table([pa.array(part[:, j]) for j in range(part.shape[1])], names=names)
+        table = pa.Table.from_arrays([_to_arrow(pa, part[:, j]) for j in range(part.shape[1])],
+                                     names=names)
         sink = pa.BufferOutputStream()
         csv.write_csv(table, sink, options)
         return sink.getvalue().to_pybytes()
@@ -102,8 +103,27 @@ def read_rows(data: bytes | memoryview, width: int, dtype: type) -> np.ndarray |
         for j, column in enumerate(table.columns):
             if column.null_count:
                 return None
-            out[:, j] = column.to_numpy()
+            row = 0
+            for chunk in column.chunks:
+                out[row : row + len(chunk), j] = _from_arrow(chunk)
+                row += len(chunk)
     return out
+
+
+# Arrays cross between NumPy and Arrow as raw buffers: pyarrow's own conversions
+# (pa.array, to_numpy) import pandas when it is installed, a second of start-up.
+
+
+def _to_arrow(pa: Any, column: np.ndarray) -> Any:
+    data = np.ascontiguousarray(column)
+    kind = {np.dtype(np.float32): pa.float32(), np.dtype(np.uint32): pa.uint32()}[data.dtype]
+    return pa.Array.from_buffers(kind, len(data), [None, pa.py_buffer(data)])
+
+
+def _from_arrow(chunk: Any) -> np.ndarray:
+    dtype = np.dtype(np.float64 if str(chunk.type) == "double" else np.uint32)
+    return np.frombuffer(chunk.buffers()[1], dtype=dtype, count=len(chunk),
+                         offset=chunk.offset * dtype.itemsize)
 
 
 # -- reading ------------------------------------------------------------------------------

@@ -13,8 +13,8 @@ import sys
 import pytest
 
 #: libraries that take from a tenth of a second to a second to import, each needed by only
-#: a few commands
-HEAVY = ("trimesh", "scipy", "pxr", "pygltflib", "pyrender", "pymeshlab", "xatlas")
+#: a few commands (pandas by none: pyarrow's own array conversions would import it)
+HEAVY = ("trimesh", "scipy", "pxr", "pygltflib", "pyrender", "pymeshlab", "xatlas", "pandas")
 
 _PROBE = """
 import json, sys
