@@ -1,10 +1,14 @@
-"""Bezier tessellation: the vectorized teapot against per-sample Python evaluation, same run."""
+"""Bezier tessellation: the vectorized teapot against per-sample Python evaluation, same run.
+
+Each pair is timed with the same warm-up and repeats, the baseline first; the 1 s bound
+of the issue is a budget row (a target), not a comparison.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
-from benchmarks.harness import Result, best_time
+from benchmarks.harness import Result, compare, scaled
 from meshgen.bezier import BEZIER_MATRIX, teapot, teapot_patches
 
 TOPIC = "bezier"
@@ -62,33 +66,34 @@ def run() -> list[Result]:
     """Teapot at levels 16, 64, 256 against the per-sample baseline timed in this run."""
     patches, points = teapot_patches()
     results = []
-    for level, target in ((16, None), (64, 50.0)):
-        fast = best_time(lambda level=level: teapot(level), repeat=5)
-        slow = best_time(lambda level=level: per_sample_python(patches, points, level),
-                         repeat=1, warmup=0)
+    for level, target in scaled(((16, None), (64, 50.0)), ((2, None), (4, 50.0))):
+        fast, slow = compare(lambda level=level: teapot(level),
+                             lambda level=level: per_sample_python(patches, points, level),
+                             repeat=2, warmup=1)
         triangles = teapot(level).triangle_count
         results.append(Result(
             TOPIC, f"teapot level {level} ({triangles:,} triangles), vectorized", fast,
             "per-sample Python evaluation", slow, target=target,
         ))
 
-    level = 256
+    level = scaled(256, 8)
     mesh = teapot(level)
-    fast = best_time(lambda: teapot(level), repeat=3)
     # the per-sample baseline would take about a minute here: time 1 of the 32 patches
     # (every patch costs the same per sample) and scale by 32
-    one = best_time(lambda: per_sample_python(patches[:1], points, level), repeat=1, warmup=0)
+    fast, one = compare(lambda: teapot(level),
+                        lambda: per_sample_python(patches[:1], points, level),
+                        repeat=2, warmup=1)
     results.append(Result(
         TOPIC, f"teapot level {level} ({mesh.triangle_count:,} triangles), vectorized", fast,
-        "per-sample Python, 1 of 32 patches timed x32", one * len(patches),
+        "per-sample Python, 1 of 32 patches timed x32", one.best * len(patches),
     ))
-    floor = best_time(lambda: memory_floor(mesh.vertex_count, mesh.triangle_count), repeat=5)
+    fast, floor = compare(lambda: teapot(level),
+                          lambda: memory_floor(mesh.vertex_count, mesh.triangle_count),
+                          repeat=5, warmup=1)
     results.append(Result(
         TOPIC, f"teapot level {level}, vectorized", fast,
         "memory floor: writing the output arrays once", floor,
     ))
-    results.append(Result(
-        TOPIC, f"teapot level {level}, vectorized", fast,
-        "budget: 1 s (the issue's bound, fixed, not measured)", 1.0, target=2.0,
-    ))
+    # the issue's bound is 1 s; the benchmark asks for half of it, as it did before
+    results.append(Result.budget(TOPIC, f"teapot level {level}, vectorized", fast, 0.5))
     return results

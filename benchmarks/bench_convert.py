@@ -12,20 +12,15 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-from benchmarks.harness import Result
+from benchmarks.bench_startup import meshgen_command
+from benchmarks.harness import SMOKE, Result, scaled
 
-FILES = 200
-LOOP_FILES = int(os.environ.get("MESHGEN_BENCH_LOOP_FILES", "30"))
-
-
-def _meshgen() -> str:
-    here = Path(sys.executable).parent / "meshgen"
-    return str(here) if here.exists() else shutil.which("meshgen") or "meshgen"
+FILES = scaled(200, 4)
+LOOP_FILES = scaled(int(os.environ.get("MESHGEN_BENCH_LOOP_FILES", "30")), 2)
 
 
 def _generate(folder: Path) -> None:
@@ -74,16 +69,17 @@ def _loop(meshgen: str, src: Path, out: Path, count: int) -> float:
 
 
 def run() -> list[Result]:
-    meshgen = _meshgen()
+    meshgen = meshgen_command()
     count = max(1, min(LOOP_FILES, FILES))
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         src = root / "in"
         _generate(src)
-        _batch(meshgen, src, root / "warm", 2)  # page cache and bytecode warm for everyone
+        if not SMOKE:  # page cache and bytecode warm for everyone
+            _batch(meshgen, src, root / "warm", 2)
         # interleaved, best of two each: the machine's other load shifts between runs
         times: dict[int, list[float]] = {1: [], 2: []}
-        for jobs in (2, 1, 2, 1):
+        for jobs in (2, 1) if SMOKE else (2, 1, 2, 1):
             times[jobs].append(_batch(meshgen, src, root / f"j{jobs}", jobs))
         two, one = min(times[2]) / FILES, min(times[1]) / FILES
         loop = _loop(meshgen, src, root / "loop", count) / count

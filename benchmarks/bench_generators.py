@@ -4,7 +4,8 @@ Baselines, timed in the same run: trimesh.creation's equivalent plus the vertex 
 does not make (trimesh has no stacks for cones and cylinders and no subdivided box, so
 those rows compare unlike work and carry no target), and the memory floor: allocating and
 filling as many bytes as the mesh's arrays hold. Targets: the sphere at least 100x faster
-than trimesh; every generator within 10x of the floor in time and in peak memory.
+than trimesh; every generator within 10x of the floor in time and in peak memory. Every
+pair is timed with the same warm-up and repeats, the baseline first.
 """
 
 from __future__ import annotations
@@ -12,33 +13,37 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from benchmarks.harness import Result, best_time, peak_memory
+from benchmarks.harness import Result, compare, peak_memory, scaled
 from meshgen import box, cone, cylinder, sphere, torus
+
+N = scaled(1000, 20)  # slices and stacks
+BOX = scaled(300, 6)  # box divisions
+SUBDIVISIONS = scaled(8, 2)
 
 
 def _trimesh_box():
     mesh = trimesh.creation.box(extents=(1.0, 1.0, 1.0))
-    for _ in range(8):  # 12 * 4**8 = 786k triangles (ours: 1.08M)
+    for _ in range(SUBDIVISIONS):  # 12 * 4**8 = 786k triangles (ours: 1.08M)
         mesh = mesh.subdivide()
     return mesh.vertex_normals
 
 
 CASES = [
-    ("sphere 1000x1000", lambda: sphere(1.0, 1000, 1000),
-     "trimesh uv_sphere(count=[1000, 1000]) + vertex_normals",
-     lambda: trimesh.creation.uv_sphere(1.0, count=[1000, 1000]).vertex_normals, 100.0),
-    ("torus 1000x1000", lambda: torus(1.0, 0.3, 1000, 1000),
-     "trimesh torus(1000, 1000 sections) + vertex_normals",
-     lambda: trimesh.creation.torus(1.0, 0.3, major_sections=1000,
-                                    minor_sections=1000).vertex_normals, None),
-    ("cone 1000x1000", lambda: cone(1.0, 2.0, 1000, 1000),
-     "trimesh cone(sections=1000, no stacks) + vertex_normals",
-     lambda: trimesh.creation.cone(1.0, 2.0, sections=1000).vertex_normals, None),
-    ("cylinder 1000x1000", lambda: cylinder(1.0, 2.0, 1000, 1000),
-     "trimesh cylinder(sections=1000, no stacks) + vertex_normals",
-     lambda: trimesh.creation.cylinder(1.0, 2.0, sections=1000).vertex_normals, None),
-    ("box divisions=300", lambda: box(1.0, 1.0, 1.0, 300),
-     "trimesh box subdivided 8 times + vertex_normals", _trimesh_box, None),
+    (f"sphere {N}x{N}", lambda: sphere(1.0, N, N),
+     f"trimesh uv_sphere(count=[{N}, {N}]) + vertex_normals",
+     lambda: trimesh.creation.uv_sphere(1.0, count=[N, N]).vertex_normals, 100.0),
+    (f"torus {N}x{N}", lambda: torus(1.0, 0.3, N, N),
+     f"trimesh torus({N}, {N} sections) + vertex_normals",
+     lambda: trimesh.creation.torus(1.0, 0.3, major_sections=N,
+                                    minor_sections=N).vertex_normals, None),
+    (f"cone {N}x{N}", lambda: cone(1.0, 2.0, N, N),
+     f"trimesh cone(sections={N}, no stacks) + vertex_normals",
+     lambda: trimesh.creation.cone(1.0, 2.0, sections=N).vertex_normals, None),
+    (f"cylinder {N}x{N}", lambda: cylinder(1.0, 2.0, N, N),
+     f"trimesh cylinder(sections={N}, no stacks) + vertex_normals",
+     lambda: trimesh.creation.cylinder(1.0, 2.0, sections=N).vertex_normals, None),
+    (f"box divisions={BOX}", lambda: box(1.0, 1.0, 1.0, BOX),
+     f"trimesh box subdivided {SUBDIVISIONS} times + vertex_normals", _trimesh_box, None),
 ]
 
 
@@ -52,14 +57,13 @@ def run() -> list[Result]:
         mesh = make()
         size = _nbytes(mesh)
         label = f"{subject} ({mesh.vertex_count:,} vertices, {size / 2**20:.0f} MiB)"
-        ours = best_time(make, repeat=5)
-        theirs = best_time(make_baseline, repeat=1, warmup=0)
+        ours, theirs = compare(make, make_baseline, repeat=3, warmup=1)
         results.append(Result("generators", label, ours, baseline, theirs, target=target))
 
         def floor(size=size):
             return np.ones(size, dtype=np.uint8)
 
-        floor_time = best_time(floor, repeat=5)
+        ours, floor_time = compare(make, floor, repeat=5, warmup=1)
         results.append(Result("generators", subject, ours,
                               "memory floor: allocate+fill the same bytes", floor_time,
                               target=0.1))

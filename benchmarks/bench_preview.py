@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from benchmarks.harness import Result, best_time
+from benchmarks.harness import Result, compare, scaled
 
-SIZE = (512, 512)
+SIZE = scaled((512, 512), (64, 64))
 # sphere triangles = 2 * slices * (stacks - 1) = 2 * 250 * 200 = 100,000
-SLICES, STACKS = 250, 201
+SLICES, STACKS = scaled((250, 201), (10, 6))
 
 
 def run() -> list[Result]:
@@ -29,7 +29,7 @@ def run() -> list[Result]:
     from meshgen.shapes import sphere
 
     mesh = sphere(1.0, SLICES, STACKS)
-    assert mesh.triangle_count == 100_000
+    assert mesh.triangle_count == 2 * SLICES * (STACKS - 1)
     light = Light("directional", direction=(0.3, 0.5, 1.0))
     scene = Scene(root=Node(lights=[light], models=[Model(file="sphere", mesh=mesh)]))
     camera = preview.framing_camera(scene, SIZE[0] / SIZE[1])
@@ -68,21 +68,24 @@ def run() -> list[Result]:
     def meshgen_frame():
         return previewer.render(0.0)
 
+    picture, direct = compare(meshgen_picture, direct_picture, repeat=5, warmup=2)
+    frame, rerender = compare(meshgen_frame, direct_frame, repeat=7, warmup=2)
     results = [
         Result(
             topic="preview",
-            subject="meshgen render(), 100k triangles, 512x512",
-            subject_value=best_time(meshgen_picture, repeat=5, warmup=2),
+            subject=f"meshgen render(), {mesh.triangle_count:,} triangles, "
+            f"{SIZE[0]}x{SIZE[1]}",
+            subject_value=picture,
             baseline="pyrender from_trimesh + render",
-            baseline_value=best_time(direct_picture, repeat=5, warmup=2),
+            baseline_value=direct,
             target=0.8,
         ),
         Result(
             topic="preview",
             subject="meshgen animation frame (scene translated once)",
-            subject_value=best_time(meshgen_frame, repeat=7, warmup=2),
+            subject_value=frame,
             baseline="pyrender re-render of a built scene",
-            baseline_value=best_time(direct_frame, repeat=7, warmup=2),
+            baseline_value=rerender,
             target=0.8,
         ),
     ]

@@ -10,7 +10,7 @@ import numpy as np
 from meshgen.scenes import CatmullRomPath, read_scene
 from meshgen.scenes.transforms import CATMULL_ROM
 
-from benchmarks.harness import Result, best_time
+from benchmarks.harness import Result, compare, scaled
 
 COURSE = Path(__file__).resolve().parents[1] / "tests" / "data" / "course-scenes"
 SCENE = COURSE / "phase4_pereiramarco_solar_system.xml"  # the largest course file
@@ -30,20 +30,20 @@ def _loop_positions(points: np.ndarray, period: float, times: np.ndarray) -> np.
 
 
 def run() -> list[Result]:
-    read = best_time(lambda: read_scene(SCENE), repeat=5)
-    stdlib = best_time(lambda: ET.parse(SCENE), repeat=5)
+    read, stdlib = compare(lambda: read_scene(SCENE), lambda: ET.parse(SCENE), repeat=5)
     rng = np.random.default_rng(1)
     points = rng.normal(size=(36, 3)) * 50
     path = CatmullRomPath(points, 14.0)
-    times = np.linspace(0.0, 28.0, 20_000)
-    vectorized = best_time(lambda: path.position(times), repeat=5)
-    looped = best_time(lambda: _loop_positions(points, 14.0, times), repeat=1)
+    count = scaled(20_000, 200)
+    times = np.linspace(0.0, 28.0, count)
+    vectorized, looped = compare(lambda: path.position(times),
+                                 lambda: _loop_positions(points, 14.0, times), repeat=3)
     if not np.allclose(path.position(times), _loop_positions(points, 14.0, times)):
         raise AssertionError("vectorized path positions differ from the per-sample formula")
     lines = len(SCENE.read_text().splitlines())
     return [
         Result("scenes", f"read_scene {SCENE.name} ({lines} lines: safe, lines, warnings)",
                read, "xml.etree.ElementTree.parse (unsafe, no lines)", stdlib, target=0.05),
-        Result("scenes", "CatmullRomPath.position at 20,000 times", vectorized,
+        Result("scenes", f"CatmullRomPath.position at {count:,} times", vectorized,
                "per-sample loop of the same formula", looped, target=20.0),
     ]

@@ -1,4 +1,14 @@
-"""`.3d` write and read of the 1000 x 1000 sphere against np.savetxt / np.loadtxt of its numbers."""
+"""`.3d` write and read of the 1000 x 1000 sphere against text-number libraries and NumPy.
+
+Baselines, each given the mesh's four arrays as separate files of the same numbers (three
+indices, three or two floats to a line) and the same warm-up and repeats as meshgen:
+- writing: pyarrow's CSV writer (float32 in shortest digits, like ours), and np.savetxt
+  with %.9g (the shortest printf format that is lossless for float32);
+- reading: pandas' C parser (float64, then float32) and np.loadtxt.
+Every write goes through meshgen.fileio.atomic_output (temporary file, fsync, rename), as
+write_threed does. Rows give MB/s of the .3d file. Targets: writing at least as fast as
+pyarrow and 4x np.savetxt; reading at least as fast as pandas and 2x np.loadtxt.
+"""
 
 from __future__ import annotations
 
@@ -8,25 +18,57 @@ from pathlib import Path
 import numpy as np
 from meshgen.exporters.threed import read_threed, write_threed
 
-from benchmarks.harness import Result, best_time
+from benchmarks.harness import Result, compare, scaled
 from meshgen import sphere
+from meshgen.fileio import atomic_output
+
+NAMES = ("triangles", "positions", "normals", "uvs")
+
+
+def _arrays(mesh) -> tuple[np.ndarray, ...]:
+    return mesh.triangles, mesh.positions, mesh.normals, mesh.uvs
 
 
 def _savetxt(mesh, folder: Path) -> None:
-    # the baseline: each array in its own file, floats as %.9g (the shortest printf
-    # format that is lossless for float32), indices as integers, three to a line
-    np.savetxt(folder / "triangles.txt", mesh.triangles, fmt="%d", delimiter=",")
-    np.savetxt(folder / "positions.txt", mesh.positions, fmt="%.9g")
-    np.savetxt(folder / "normals.txt", mesh.normals, fmt="%.9g")
-    np.savetxt(folder / "uvs.txt", mesh.uvs, fmt="%.9g")
+    for name, array in zip(NAMES, _arrays(mesh)):
+        with atomic_output(folder / f"{name}.txt", "wb") as handle:
+            if name == "triangles":
+                np.savetxt(handle, array, fmt="%d", delimiter=",")
+            else:
+                np.savetxt(handle, array, fmt="%.9g")
 
 
 def _loadtxt(folder: Path) -> tuple[np.ndarray, ...]:
-    return (
-        np.loadtxt(folder / "triangles.txt", dtype=np.uint32, delimiter=","),
-        np.loadtxt(folder / "positions.txt", dtype=np.float32),
-        np.loadtxt(folder / "normals.txt", dtype=np.float32),
-        np.loadtxt(folder / "uvs.txt", dtype=np.float32),
+    return tuple(
+        np.loadtxt(folder / f"{name}.txt", dtype=np.uint32 if name == "triangles" else
+                   np.float32, delimiter="," if name == "triangles" else None)
+        for name in NAMES
+    )
+
+
+def _arrow_write(mesh, folder: Path) -> None:
+    import pyarrow as pa
+    import pyarrow.csv as csv
+
+    for name, array in zip(NAMES, _arrays(mesh)):
+        table = pa.table({str(j): array[:, j] for j in range(array.shape[1])})
+        options = csv.WriteOptions(include_header=False, quoting_style="none",
+                                   delimiter="," if name == "triangles" else " ")
+        sink = pa.BufferOutputStream()
+        csv.write_csv(table, sink, options)
+        with atomic_output(folder / f"{name}.csv", "wb") as handle:
+            handle.write(sink.getvalue())
+
+
+def _pandas_read(folder: Path) -> tuple[np.ndarray, ...]:
+    import pandas as pd
+
+    return tuple(
+        pd.read_csv(folder / f"{name}.csv", header=None, engine="c",
+                    sep="," if name == "triangles" else " ",
+                    dtype=np.uint32 if name == "triangles" else np.float64)
+        .to_numpy().astype(np.uint32 if name == "triangles" else np.float32)
+        for name in NAMES
     )
 
 
@@ -34,34 +76,48 @@ def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
     return a.shape == b.shape and np.array_equal(a.view(np.uint32), b.view(np.uint32))
 
 
+def _lossless(arrays, mesh) -> bool:
+    return all(_same_bits(a, b) for a, b in zip(arrays, _arrays(mesh)))
+
+
 def run() -> list[Result]:
-    mesh = sphere(1.0, 1000, 1000)
+    import pandas  # noqa: F401  (library imports are nobody's time: both sides load before)
+    import pyarrow.csv  # noqa: F401
+
+    size = scaled(1000, 20)
+    mesh = sphere(1.0, size, size)
+    repeat, warmup = 2, 1
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         target = folder / "sphere.3d"
-        write = best_time(lambda: write_threed(mesh, target), repeat=3)
-        read = best_time(lambda: read_threed(target), repeat=3)
-        back = read_threed(target)
-        lossless = all(
-            _same_bits(getattr(back, name), getattr(mesh, name))
-            for name in ("positions", "normals", "uvs", "triangles")
-        )
-        if not lossless:
+        write, arrow_write = compare(lambda: write_threed(mesh, target),
+                                     lambda: _arrow_write(mesh, folder), repeat, warmup)
+        _, savetxt = compare(lambda: None, lambda: _savetxt(mesh, folder), repeat, warmup)
+        read, pandas_read = compare(lambda: read_threed(target),
+                                    lambda: _pandas_read(folder), repeat, warmup)
+        _, loadtxt = compare(lambda: None, lambda: _loadtxt(folder), repeat, warmup)
+        if not _lossless(_arrays(read_threed(target)), mesh):
             raise AssertionError(".3d round trip of the sphere is not bit-identical")
-        save = best_time(lambda: _savetxt(mesh, folder), repeat=1, warmup=0)
-        load = best_time(lambda: _loadtxt(folder), repeat=1, warmup=0)
-        arrays = _loadtxt(folder)
-        baseline_lossless = all(
-            _same_bits(a, b)
-            for a, b in zip(arrays, (mesh.triangles, mesh.positions, mesh.normals, mesh.uvs))
-        )
-        size = target.stat().st_size
-        baseline_size = sum(p.stat().st_size for p in folder.glob("*.txt"))
-    note = f" ({size / 2**20:.0f} MiB, lossless)"
-    base_note = f" ({baseline_size / 2**20:.0f} MiB, lossless: {baseline_lossless})"
+        lossless = {"pandas": _lossless(_pandas_read(folder), mesh),
+                    "loadtxt": _lossless(_loadtxt(folder), mesh)}
+        size_3d = target.stat().st_size
+        text_size = {ext: sum(p.stat().st_size for p in folder.glob(f"*.{ext}"))
+                     for ext in ("csv", "txt")}
+
+    def rate(timing) -> str:
+        return f"{size_3d / timing.best / 1e6:.0f} MB/s"
+
+    name = f"sphere {size}x{size} ({size_3d / 2**20:.0f} MiB)"
+    csv_note = f"{text_size['csv'] / 2**20:.0f} MiB"
+    txt_note = f"{text_size['txt'] / 2**20:.0f} MiB"
     return [
-        Result("threed", "write_threed sphere 1000x1000" + note, write,
-               "np.savetxt %.9g" + base_note, save, target=4.0),
-        Result("threed", "read_threed sphere 1000x1000", read,
-               "np.loadtxt", load, target=2.0),
+        Result("threed", f"write_threed {name}, {rate(write)}", write,
+               f"pyarrow write_csv of the same numbers ({csv_note})", arrow_write, target=1.0),
+        Result("threed", f"write_threed {name}", write,
+               f"np.savetxt %.9g ({txt_note})", savetxt, target=4.0),
+        Result("threed", f"read_threed {name}, {rate(read)} (lossless)", read,
+               f"pandas read_csv, C parser (lossless: {lossless['pandas']})", pandas_read,
+               target=1.0),
+        Result("threed", f"read_threed {name}", read,
+               f"np.loadtxt (lossless: {lossless['loadtxt']})", loadtxt, target=2.0),
     ]

@@ -9,7 +9,7 @@ import numpy as np
 from meshgen.exporters import usd
 from pxr import Sdf, Usd, UsdGeom, Vt
 
-from benchmarks.harness import Result, best_time
+from benchmarks.harness import Result, compare, scaled
 from meshgen.shapes import sphere
 
 #: the issue's target: meshgen within 1.3x of the bare authoring (ratio = bare / meshgen).
@@ -44,7 +44,7 @@ def _bare_usdc(positions, triangles, normals, uvs, path: Path) -> None:
 
 def run() -> list[Result]:
     # 2*slices + (stacks-1)*(slices+1) vertices: 999 x 1000 gives 1,000,999
-    mesh = sphere(1.0, 999, 1000, max_vertices=2_000_000)
+    mesh = sphere(1.0, scaled(999, 19), scaled(1000, 20), max_vertices=2_000_000)
     with tempfile.TemporaryDirectory() as folder:
         counter = iter(range(10**6))
 
@@ -57,8 +57,7 @@ def run() -> list[Result]:
                 Path(folder) / f"bare{next(counter)}.usdc",
             )
 
-        bare_time = best_time(bare, repeat=5)
-        ours_time = best_time(ours, repeat=5)
+        ours_time, bare_time = compare(ours, bare, repeat=5)
     return [
         Result(
             topic="usd",

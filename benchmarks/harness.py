@@ -1,31 +1,148 @@
-"""A tiny benchmark harness: best-of-N timing and ratios against baselines timed in the same run.
+"""A tiny benchmark harness: fair timings and ratios against baselines timed in the same run.
 
 A benchmark module `benchmarks/bench_<topic>.py` defines `run() -> list[Result]`; each
 Result names the subject, the baseline, both timings and the target ratio, so that every
 number printed is relative to something measured minutes earlier on the same machine.
+
+Fairness rules, kept here so that no benchmark has to remember them:
+- `compare` gives both sides the same warm-up and the same repeats, and times the
+  baseline first, before meshgen's side has run in the process (a baseline that must not
+  share the process at all runs through `time_in_subprocess`);
+- every timing keeps all its runs, and rows report the minimum and the median;
+- a fixed budget is a `Result.budget` row: a target, not a comparison.
+`SMOKE` (set by `python -m benchmarks --smoke`) makes every benchmark run at tiny sizes
+with one run and no warm-up, to check that the benchmark code works, not to measure.
 """
 
 from __future__ import annotations
 
 import gc
+import json
+import os
+import statistics
+import subprocess
+import sys
 import time
 import tracemalloc
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+#: tiny sizes, one run, no warm-up (python -m benchmarks --smoke)
+SMOKE = os.environ.get("MESHGEN_BENCH_SMOKE", "") not in ("", "0")
 
-def best_time(fn: Callable[[], Any], repeat: int = 3, warmup: int = 1) -> float:
-    """Best wall time in seconds of `repeat` calls of fn after `warmup` untimed calls."""
+
+def scaled(full: Any, smoke: Any) -> Any:
+    """`full` in a real run, `smoke` in a smoke run."""
+    return smoke if SMOKE else full
+
+
+@dataclass(frozen=True)
+class Timing:
+    """Every timed run of one function, in seconds (or bytes for memory)."""
+
+    runs: tuple[float, ...]
+
+    @property
+    def best(self) -> float:
+        return min(self.runs)
+
+    @property
+    def median(self) -> float:
+        return statistics.median(self.runs)
+
+
+def _runs(repeat: int, warmup: int) -> tuple[int, int]:
+    return (1, 0) if SMOKE else (repeat, warmup)
+
+
+def measure(fn: Callable[[], Any], repeat: int = 3, warmup: int = 1) -> Timing:
+    """Wall times of `repeat` calls of fn after `warmup` untimed calls."""
+    repeat, warmup = _runs(repeat, warmup)
     for _ in range(warmup):
         fn()
-    best = float("inf")
+    runs = []
     for _ in range(repeat):
         gc.collect()
         start = time.perf_counter()
         fn()
-        best = min(best, time.perf_counter() - start)
-    return best
+        runs.append(time.perf_counter() - start)
+    return Timing(tuple(runs))
+
+
+def compare(
+    ours: Callable[[], Any], baseline: Callable[[], Any], repeat: int = 3, warmup: int = 1
+) -> tuple[Timing, Timing]:
+    """(ours, baseline) timed alike: the same warm-up and repeats, the baseline first."""
+    theirs = measure(baseline, repeat, warmup)
+    return measure(ours, repeat, warmup), theirs
+
+
+def interleaved(fns: Sequence[Callable[[], Any]], repeat: int = 5,
+                warmup: int = 1) -> list[Timing]:
+    """Timings of several functions run round by round (each round in the given order, so
+    put baselines first), the same warm-up and repeats for each: a slow spell of the disk
+    or of the machine hits them all alike."""
+    repeat, warmup = _runs(repeat, warmup)
+    runs: list[list[float]] = [[] for _ in fns]
+    for round_ in range(warmup + repeat):
+        for k, fn in enumerate(fns):
+            gc.collect()
+            start = time.perf_counter()
+            fn()
+            if round_ >= warmup:
+                runs[k].append(time.perf_counter() - start)
+    return [Timing(tuple(r)) for r in runs]
+
+
+def best_time(fn: Callable[[], Any], repeat: int = 3, warmup: int = 1) -> float:
+    """The best of `measure` (for rows that compare against something that is not timed)."""
+    return measure(fn, repeat, warmup).best
+
+
+_CHILD = """
+import gc, json, sys, time
+namespace = {}
+exec(compile(sys.argv[1], "<setup>", "exec"), namespace)
+statement = compile(sys.argv[2], "<timed>", "exec")
+repeat, warmup = int(sys.argv[3]), int(sys.argv[4])
+for _ in range(warmup):
+    exec(statement, namespace)
+runs = []
+for _ in range(repeat):
+    gc.collect()
+    start = time.perf_counter()
+    exec(statement, namespace)
+    runs.append(time.perf_counter() - start)
+print(json.dumps(runs))
+"""
+
+
+def time_in_subprocess(setup: str, statement: str, repeat: int = 3, warmup: int = 1) -> Timing:
+    """Times of `statement` in a fresh interpreter that has run `setup` (untimed) first."""
+    repeat, warmup = _runs(repeat, warmup)
+    done = subprocess.run(
+        [sys.executable, "-c", _CHILD, setup, statement, str(repeat), str(warmup)],
+        capture_output=True, text=True,
+    )
+    if done.returncode != 0:
+        raise RuntimeError(f"baseline subprocess failed: {done.stderr.strip()[-2000:]}")
+    return Timing(tuple(json.loads(done.stdout.strip().splitlines()[-1])))
+
+
+def time_commands(commands: Sequence[Sequence[str]], repeat: int = 5,
+                  warmup: int = 1) -> list[Timing]:
+    """Wall times of whole commands (start-up included), interleaved round by round so
+    that a busy spell of the machine hits every command alike."""
+
+    def runner(command: Sequence[str]) -> Callable[[], None]:
+        def call() -> None:
+            done = subprocess.run(list(command), capture_output=True, text=True)
+            if done.returncode != 0:
+                raise RuntimeError(f"{' '.join(command)} failed: {done.stderr.strip()}")
+        return call
+
+    return interleaved([runner(c) for c in commands], repeat, warmup)
 
 
 def peak_memory(fn: Callable[[], Any]) -> int:
@@ -40,21 +157,56 @@ def peak_memory(fn: Callable[[], Any]) -> int:
     return peak
 
 
+_RSS_CHILD = """
+import resource, subprocess, sys
+subprocess.run(sys.argv[1:], capture_output=True, check=True)
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024)
+"""
+
+
+def peak_rss(command: Sequence[str]) -> int:
+    """Peak resident bytes of a command (the only child of a fresh watcher process)."""
+    done = subprocess.run([sys.executable, "-c", _RSS_CHILD, *command], capture_output=True,
+                          text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)} failed: {done.stderr.strip()[-2000:]}")
+    return int(done.stdout.strip())
+
+
+def _value(x: Timing | float) -> tuple[float, float | None]:
+    return (x.best, x.median) if isinstance(x, Timing) else (float(x), None)
+
+
 @dataclass
 class Result:
     """One comparison: subject against baseline, `ratio` = baseline / subject (bigger is better).
 
-    `target` is the ratio the subject must reach (for example 100.0 for "100x faster",
-    0.5 for "within 2x of the baseline"); `unit` is "s" for times or "B" for bytes.
+    Values are Timings (or plain numbers); `subject_value` and `baseline_value` are the
+    minimums, the medians are kept beside them. `target` is the ratio the subject must
+    reach (for example 100.0 for "100x faster", 0.5 for "within 2x of the baseline");
+    `unit` is "s" for times or "B" for bytes. `measured` is False for a fixed budget: the
+    baseline value is then a limit, not a measurement.
     """
 
     topic: str
     subject: str
-    subject_value: float
+    subject_value: Any
     baseline: str
-    baseline_value: float
+    baseline_value: Any
     target: float | None = None
     unit: str = "s"
+    measured: bool = True
+
+    def __post_init__(self) -> None:
+        self.subject_value, self.subject_median = _value(self.subject_value)
+        self.baseline_value, self.baseline_median = _value(self.baseline_value)
+
+    @classmethod
+    def budget(cls, topic: str, subject: str, value: Timing | float, limit: float,
+               unit: str = "s") -> Result:
+        """A target with no baseline: the subject must stay at or below `limit`."""
+        return cls(topic, subject, value, "budget", limit, target=1.0, unit=unit,
+                   measured=False)
 
     @property
     def ratio(self) -> float:
@@ -65,3 +217,21 @@ class Result:
     def met(self) -> bool | None:
         """Whether the target ratio is reached (None when there is no target)."""
         return None if self.target is None else self.ratio >= self.target
+
+    def row(self) -> dict[str, Any]:
+        """The row as JSON-ready data (python -m benchmarks --json)."""
+        return {
+            "topic": self.topic,
+            "name": self.subject if not self.measured else f"{self.subject} vs {self.baseline}",
+            "subject": self.subject,
+            "ours": self.subject_value,
+            "ours_median": self.subject_median,
+            "baseline": self.baseline if self.measured else None,
+            "baseline_value": self.baseline_value if self.measured else None,
+            "baseline_median": self.baseline_median,
+            "limit": None if self.measured else self.baseline_value,
+            "ratio": self.ratio,
+            "target": self.target,
+            "met": self.met,
+            "unit": self.unit,
+        }
