@@ -77,8 +77,10 @@ def format_rows(values: np.ndarray) -> bytes:
         return b"".join(pool.map(rows, starts))
 
 
-def read_rows(data: bytes | memoryview, width: int, dtype: type) -> np.ndarray | None:
-    """Lines of `width` numbers separated by single spaces as an (n, width) array of dtype
+def read_rows(
+    data: bytes | bytearray | memoryview, width: int, dtype: type, delimiter: bytes = b" "
+) -> np.ndarray | None:
+    """Lines of `width` numbers separated by one `delimiter` as an (n, width) array of dtype
     (float32 through float64, or uint32); None when a line is not exactly that.
 
     Empty lines are skipped (the caller checks the row count).
@@ -90,7 +92,7 @@ def read_rows(data: bytes | memoryview, width: int, dtype: type) -> np.ndarray |
         table = csv.read_csv(
             pa.py_buffer(data),
             read_options=csv.ReadOptions(column_names=names),
-            parse_options=csv.ParseOptions(delimiter=" ", quote_char=False),
+            parse_options=csv.ParseOptions(delimiter=delimiter.decode(), quote_char=False),
             convert_options=csv.ConvertOptions(
                 column_types=dict.fromkeys(names, parse_as), null_values=[],
                 strings_can_be_null=False, quoted_strings_can_be_null=False,

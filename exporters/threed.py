@@ -107,46 +107,44 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
     Anything unexpected, including every kind of error, raises _NotPlainError, so that the
     careful path finds and names the line.
     """
-    if not data.isascii():
-        raise _NotPlainError
-    newlines = np.flatnonzero(np.frombuffer(data, dtype=np.uint8) == ord("\n"))
-    if newlines.size < 4 or newlines[-1] != len(data) - 1:
+    if not data.isascii() or not data.endswith(b"\n"):
         raise _NotPlainError
     # line 1: indices, each followed by a comma (the last comma may be missing)
-    line = data[: newlines[0]]
-    tokens = line.count(b",") + (1 if line and not line.endswith(b",") else 0)
-    index = read_rows(line.replace(b",", b"\n"), 1, np.uint32) if tokens else None
-    if index is None:
-        index = np.zeros((0, 1), np.uint32)
-    if len(index) != tokens or tokens % 3:
+    end = data.find(b"\n")
+    line = bytearray(memoryview(data)[: end - 1 if data[end - 1 : end] == b"," else end])
+    raw = np.frombuffer(line, dtype=np.uint8)
+    commas = np.flatnonzero(raw == ord(","))
+    if line and (commas.size + 1) % 3:
+        raise _NotPlainError
+    raw[commas[2::3]] = ord("\n")  # three indices to a row
+    index = read_rows(line, 3, np.uint32, b",") if line else np.zeros((0, 3), np.uint32)
+    if index is None or index.size != (commas.size + 1 if line else 0):
         raise _NotPlainError  # also an empty index (two commas in a row): no row for it
     view = memoryview(data)
     blocks = []
-    cursor = 1  # which newline ends the count line
     count = None
-    for _, width, _ in _SECTIONS:
-        if cursor >= newlines.size:
-            raise _NotPlainError
-        start, stop = newlines[cursor - 1] + 1, newlines[cursor]
+    start = end + 1  # where the count line starts
+    for number, (_, width, _) in enumerate(_SECTIONS):
+        stop = data.find(b"\n", start)
         text = data[start:stop]
-        if not text.isdigit() or (count is not None and int(text) != count):
+        if stop < 0 or not text.isdigit() or (count is not None and int(text) != count):
             raise _NotPlainError
         count = int(text)
-        if cursor + count >= newlines.size:
+        # a block ends where the next count line (the same number alone) starts, the last
+        # one at the end of the file; Arrow then checks that it holds `count` full rows
+        last = data.find(b"\n%d\n" % count, stop) + 1 if number < 2 else len(data)
+        if last <= 0:
             raise _NotPlainError
-        end = newlines[cursor + count] + 1
-        rows = read_rows(view[stop + 1 : end], width, np.float32) if count else None
+        rows = read_rows(view[stop + 1 : last], width, np.float32) if count else None
         rows = np.zeros((0, width), np.float32) if rows is None and not count else rows
         if rows is None or len(rows) != count or not np.isfinite(rows).all():
-            raise _NotPlainError  # a blank line, a short row, NaN, or beyond float32
+            raise _NotPlainError  # a short row, a wrong count, NaN, or beyond float32
         blocks.append(rows)
-        cursor += count + 1
-    if cursor != newlines.size:
-        raise _NotPlainError
+        start = last
     if index.size and int(index.max()) >= count:
         raise _NotPlainError
     positions, normals, uvs = blocks
-    return positions, index.reshape(-1, 3), normals, uvs
+    return positions, index, normals, uvs
 
 
 _TEXT_BYTES = bytes(range(32, 127)) + b"\t\n\r\x0b\x0c"

@@ -354,6 +354,7 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b"\n0 1 0\n", b"\n0 1e39 0\n", 1), id="beyond-float32"),
     pytest.param(lambda t: t.replace(b"2,3,", b"2,,3,", 1), id="empty-index"),
     pytest.param(lambda t: t.replace(b"2,3,", b"2,-3,", 1), id="negative-index"),
+    pytest.param(lambda t: t.replace(b",\n", b",,\n", 1), id="two-final-commas"),
     pytest.param(lambda t: t.replace(b"\n8\n", b"\n9\n", 1), id="count"),
     pytest.param(lambda t: t + b"1 0\n", id="trailing-row"),
 ])
