@@ -15,8 +15,6 @@ from __future__ import annotations
 from functools import cached_property
 
 import numpy as np
-from scipy.sparse import coo_matrix, csr_matrix
-from scipy.sparse.csgraph import connected_components
 
 #: the bits an edge key and a half-edge number may use together to be sorted packed
 PACKED_BITS = 63
@@ -51,6 +49,9 @@ def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
 
     targets: int32 (anything else is converted).
     """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
     if rows == 0:
         return 0, np.zeros(0, dtype=np.int32)
     per_row = len(targets) // rows
@@ -336,6 +337,9 @@ class Topology:
     @cached_property
     def _loops(self) -> tuple[int, np.ndarray]:
         """Connected pieces of the boundary-edge graph, and the piece of each boundary edge."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
+
         halves = self.boundary_halves
         if len(halves) == 0:
             return 0, np.zeros(0, dtype=np.int64)
@@ -442,6 +446,9 @@ def row_keys(rows: np.ndarray) -> np.ndarray:
 
 def components(count: int, pairs: np.ndarray) -> tuple[int, np.ndarray]:
     """Connected components of `count` nodes joined by (K, 2) index pairs: (n, label per node)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     graph = coo_matrix(
         (np.ones(len(pairs), dtype=np.int8), (pairs[:, 0], pairs[:, 1])), shape=(count, count)

@@ -16,7 +16,6 @@ only the rows of such cells are paired exactly, by a k-d tree: typically none at
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from meshgen import topology
 
@@ -31,6 +30,8 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     first cell. Classes come in cell order, the non-finite rows (each alone, in row order)
     first; deterministic, but not the rows' order.
     """
+    from scipy.spatial import cKDTree
+
     values = np.asarray(values, dtype=np.float64)
     n, width = values.shape
     if n == 0:

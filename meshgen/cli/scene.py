@@ -6,21 +6,13 @@ import argparse
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from meshgen.cli._inputs import add_scene_options, load_scene
-from meshgen.scenes import (
-    CatmullRomPath,
-    Light,
-    Material,
-    Model,
-    Node,
-    Rotate,
-    Scale,
-    Scene,
-    Spin,
-    Translate,
-)
-from meshgen.scenes.transforms import Transform
+
+if TYPE_CHECKING:  # the scenes package (and SciPy behind it) loads when a command runs
+    from meshgen.scenes import Light, Model, Node, Scene
+    from meshgen.scenes.transforms import Transform
 
 #: children shown per group before "... N more" (unless --all)
 SHOWN_CHILDREN = 12
@@ -75,6 +67,8 @@ def _v(values: tuple[float, ...] | list[float]) -> str:
 
 
 def _transform(tr: Transform) -> str:
+    from meshgen.scenes import CatmullRomPath, Rotate, Scale, Spin, Translate
+
     if isinstance(tr, Translate):
         return f"translate {_v(tr.offset)}"
     if isinstance(tr, Rotate):
@@ -100,6 +94,8 @@ def _light(light: Light) -> str:
 
 
 def _model(model: Model, folder: Path) -> str:
+    from meshgen.scenes import Material
+
     parts = [f"model {model.file}"]
     if model.mesh is not None:
         mesh = model.mesh
