@@ -81,6 +81,7 @@ lint: venv
 
 test: setup lint node_tools $(ALT)/.installed
 	MESHGEN_PYOPENGL_OTHER=$(abspath $(ALT)) $(PY) -m pytest -q
+	$(PY) -m benchmarks --smoke
 
 # Tomorrow's releases: a second venv with the newest release of everything (the lock
 # ignored), the whole suite run there, and the packages that differ from the lock.
