@@ -12,7 +12,7 @@ from meshgen.exporters._gltf_write import (
     mesh_document,
     scene_document,
 )
-from meshgen.exporters.registry import ATTRIBUTES, Format, register
+from meshgen.exporters.format import ATTRIBUTES, Format
 from meshgen.scenes.model import Scene
 
 from meshgen.errors import MeshgenError
@@ -112,14 +112,13 @@ def _write(doc: Document, path: Path) -> None:
         handle.write(doc.json_bytes(indent=1))
 
 
-FORMAT = register(
-    Format(
-        name="gltf",
-        extensions=(".gltf", ".glb"),
-        read_mesh=read_mesh,
-        write_mesh=write_mesh,
-        write_scene=write_scene,
-        description="glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin + images)",
-        keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
-    )
+FORMAT = Format(
+    name="gltf",
+    extensions=(".gltf", ".glb"),
+    read_mesh=read_mesh,
+    write_mesh=write_mesh,
+    write_scene=write_scene,
+    description="glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin + images)",
+    keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
 )
+FORMATS = (FORMAT,)

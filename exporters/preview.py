@@ -29,7 +29,7 @@ from meshgen.exporters._preview_options import (
 )
 from meshgen.exporters._preview_scene import DEFAULT_BACKGROUND, Previewer, Progress
 from meshgen.exporters._renderer import close
-from meshgen.exporters.registry import Format, register
+from meshgen.exporters.format import Format
 from meshgen.scenes.model import Scene
 
 __all__ = [
@@ -67,28 +67,24 @@ def _write_movie(scene: Scene, path: Path) -> None:
     write_animation(scene, path)
 
 
-register(
+FORMATS = (
     Format(
         name="png",
         extensions=(".png",),
         write_mesh=_write_picture,
         write_scene=_write_picture,
         description="PNG preview picture (pyrender, off-screen), the scene at t = 0",
-    )
-)
-register(
+    ),
     Format(
         name="gif",
         extensions=(".gif",),
         write_scene=_write_movie,
         description="GIF preview animation of one loop of the scene (48 frames)",
-    )
-)
-register(
+    ),
     Format(
         name="mp4",
         extensions=(".mp4",),
         write_scene=_write_movie,
         description="MP4 preview animation of one loop (needs imageio-ffmpeg)",
-    )
+    ),
 )

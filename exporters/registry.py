@@ -2,53 +2,38 @@
 
 The registry knows every built-in format's name, extensions and module without importing
 it; a format module (and the libraries behind it: trimesh, pygltflib, usd-core, pyrender)
-is imported the first time one of its formats is looked up, and registers its `Format`
-(reader, writer, what it keeps) then. So `meshgen sphere 1 10 10 s.3d` never loads USD.
+is imported the first time one of its formats is looked up, and its `FORMATS` (reader,
+writer, what each keeps; see meshgen.exporters.format) are registered then. The format
+modules do not import the registry, so nothing imports back what imports it; and
+`meshgen sphere 1 10 10 s.3d` never loads USD.
 """
 
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from meshgen.exporters.format import (
+    ATTRIBUTES,
+    MESH_ATTRIBUTES,
+    Format,
+    MeshReader,
+    MeshWriter,
+    SceneWriter,
+)
 
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import require_file
 from meshgen.mesh import Mesh
 
-MeshReader = Callable[..., Mesh]
-MeshWriter = Callable[[Mesh, Path], None]
-SceneWriter = Callable[[Any, Path], None]
+__all__ = [
+    "ATTRIBUTES", "BUILT_IN", "MESH_ATTRIBUTES", "Format", "MeshReader", "MeshWriter",
+    "SceneWriter", "format_for", "formats", "read_mesh", "register", "write_mesh",
+    "write_scene",
+]
 
-
-#: everything a conversion can carry; a Format's `keeps` is the part it can store
-ATTRIBUTES = (
-    "positions", "normals", "uvs", "hierarchy", "animations", "materials", "textures", "lights",
-)
-MESH_ATTRIBUTES = frozenset({"positions", "normals", "uvs"})
-
-
-@dataclass(frozen=True)
-class Format:
-    """One file format: its name, extensions (with the dot, lower case) and what it can do.
-
-    `keeps` names the ATTRIBUTES a file of this format can hold (default: the mesh ones),
-    so that `convert` can warn when something the input has would be lost.
-    """
-
-    name: str
-    extensions: tuple[str, ...]
-    read_mesh: MeshReader | None = None
-    write_mesh: MeshWriter | None = None
-    write_scene: SceneWriter | None = None
-    description: str = ""
-    options: dict[str, Any] = field(default_factory=dict)
-    keeps: frozenset[str] = MESH_ATTRIBUTES
-
-
-#: every built-in format: name -> (the module that registers it on import, its extensions);
+#: every built-in format: name -> (the module whose FORMATS define it, its extensions);
 #: in the order `formats()` lists them
 BUILT_IN: dict[str, tuple[str, tuple[str, ...]]] = {
     "3d": ("meshgen.exporters.threed", (".3d",)),
@@ -92,9 +77,12 @@ def register(fmt: Format) -> Format:
 def _load(name: str) -> Format | None:
     """The registered format `name`, importing its built-in module first if need be."""
     if name not in _BY_NAME and name in BUILT_IN:
-        importlib.import_module(BUILT_IN[name][0])
+        module = importlib.import_module(BUILT_IN[name][0])
+        for fmt in getattr(module, "FORMATS", ()):
+            if fmt.name not in _BY_NAME:
+                register(fmt)
         if name not in _BY_NAME:
-            raise ValueError(f"{BUILT_IN[name][0]} did not register the format {name!r}")
+            raise ValueError(f"{BUILT_IN[name][0]} does not define the format {name!r}")
     return _BY_NAME.get(name)
 
 

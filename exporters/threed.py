@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 from meshgen.exporters._decimal import format_rows, parse_numbers, read_rows
-from meshgen.exporters.registry import Format, register
+from meshgen.exporters.format import Format
 
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
@@ -307,12 +307,12 @@ def _parse_block(
     return values.reshape(-1, width)
 
 
-register(
+FORMATS = (
     Format(
         name="3d",
         extensions=(".3d",),
         read_mesh=read_threed,
         write_mesh=write_threed,
         description="the course's legacy indexed mesh text (indices, positions, normals, uvs)",
-    )
+    ),
 )

@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 from meshgen.exporters._finite import require_finite
 from meshgen.exporters._strict import check_obj, check_ply
+from meshgen.exporters.format import Format
 from meshgen.exporters.off import read_off
-from meshgen.exporters.registry import Format, register
 
 from meshgen.confine import read_regular, shorten
 from meshgen.errors import MeshgenError
@@ -168,21 +168,21 @@ def _checked_obj(data: bytes, mesh: Mesh, with_uvs: bool, path: Path) -> bytes:
     return b"\n".join(lines)
 
 
-for _name, _ext, _text, _keeps in (
-    ("obj", ".obj", "Wavefront OBJ: positions, normals, texture coordinates",
-     {"positions", "normals", "uvs"}),
-    ("stl", ".stl", "STL: positions only (binary)", {"positions"}),
-    ("ply", ".ply", "PLY (binary): positions, normals, texture coordinates as float32",
-     {"positions", "normals", "uvs"}),
-    ("off", ".off", "OFF: positions and triangles", {"positions"}),
-):
-    register(
-        Format(
-            name=_name,
-            extensions=(_ext,),
-            read_mesh=read_off if _name == "off" else read_trimesh_file,
-            write_mesh=write_trimesh_file,
-            description=_text,
-            keeps=frozenset(_keeps),
-        )
+FORMATS = tuple(
+    Format(
+        name=name,
+        extensions=(ext,),
+        read_mesh=read_off if name == "off" else read_trimesh_file,
+        write_mesh=write_trimesh_file,
+        description=text,
+        keeps=frozenset(keeps),
     )
+    for name, ext, text, keeps in (
+        ("obj", ".obj", "Wavefront OBJ: positions, normals, texture coordinates",
+         {"positions", "normals", "uvs"}),
+        ("stl", ".stl", "STL: positions only (binary)", {"positions"}),
+        ("ply", ".ply", "PLY (binary): positions, normals, texture coordinates as float32",
+         {"positions", "normals", "uvs"}),
+        ("off", ".off", "OFF: positions and triangles", {"positions"}),
+    )
+)

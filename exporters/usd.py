@@ -67,7 +67,7 @@ from meshgen.exporters._usd_write import (
     SceneWriter,
     author_single_mesh,
 )
-from meshgen.exporters.registry import ATTRIBUTES, Format, register
+from meshgen.exporters.format import ATTRIBUTES, Format
 from pxr import Sdf, Usd, UsdUtils
 
 from meshgen.errors import MeshgenError
@@ -232,7 +232,7 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     return read_stage_mesh(path, allow_outside=allow_outside)
 
 
-register(
+FORMATS = (
     Format(
         name="usd",
         extensions=EXTENSIONS,
@@ -241,5 +241,5 @@ register(
         write_scene=write_scene,
         description="OpenUSD stage (.usda text, .usdc crate, .usdz package)",
         keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
-    )
+    ),
 )

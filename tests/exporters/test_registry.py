@@ -12,6 +12,16 @@ from meshgen.exporters import registry
 from meshgen.errors import ParameterError
 
 
+def test_format_modules_do_not_import_the_registry():
+    # the registry imports them; they only define FORMATS (no import back)
+    from pathlib import Path
+
+    folder = Path(registry.__file__).parent
+    for module, _ in set(registry.BUILT_IN.values()):
+        text = (folder / (module.rsplit(".", 1)[1] + ".py")).read_text()
+        assert "exporters.registry" not in text and "FORMATS" in text, module
+
+
 def test_every_built_in_format_registers_what_the_registry_lists():
     listed = {name: set(exts) for name, (_, exts) in registry.BUILT_IN.items()}
     found = {fmt.name: set(fmt.extensions) for fmt in registry.formats()}
@@ -35,8 +45,8 @@ def test_looking_up_an_extension_imports_only_that_format_module(tmp_path):
     assert done.returncode == 0, done.stderr
     name, modules = json.loads(done.stdout)
     assert name == "3d"
-    assert modules == ["meshgen.exporters._decimal", "meshgen.exporters.registry",
-                       "meshgen.exporters.threed"]
+    assert modules == ["meshgen.exporters._decimal", "meshgen.exporters.format",
+                       "meshgen.exporters.registry", "meshgen.exporters.threed"]
 
 
 def test_an_unknown_extension_names_every_known_one():
