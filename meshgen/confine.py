@@ -32,6 +32,10 @@ def shorten(value: object, limit: int = 80) -> str:
     return f"{text[:keep]}...({len(text) - keep} more characters)"
 
 
+class OutsideError(MeshgenError):
+    """A reference resolves outside the referring file's folder and the rule was not lifted."""
+
+
 @dataclass(frozen=True)
 class Confinement:
     """The folder a file's references must stay inside, and whether the user lifted that rule.
@@ -72,7 +76,7 @@ class Confinement:
                                file=self.referrer)
         target = (self.folder / name).resolve()
         if not self.allow_outside and not target.is_relative_to(self.folder):
-            raise MeshgenError(
+            raise OutsideError(
                 f"{what} {shorten(reference)} is outside the folder of the file that names it "
                 f"({self.folder}); allow it with --allow-outside (allow_outside=True) if you "
                 "trust this file",

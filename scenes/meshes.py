@@ -14,11 +14,17 @@ from meshgen.scenes.generators import course_mesh, guess_primitive
 from meshgen.scenes.model import Model
 from meshgen.scenes.values import ElementReader
 
+from meshgen.confine import check_regular, shorten
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 
 MeshLoader = Callable[[Path], Mesh]
 Generator = Callable[[list[str], Path], Mesh]
+#: how the reader resolves a name a scene gives: (element, name, what, base folder) -> path
+Resolver = Callable[[Element, str, str, "Path | None"], Path]
+
+#: the primitives whose first generator argument is a file (a `.patch`)
+_FILE_PRIMITIVES = ("patch", "bezier")
 
 
 class ModelMeshes:
@@ -31,8 +37,10 @@ class ModelMeshes:
         loader: MeshLoader | None,
         generate_missing: bool,
         generator: Generator | None,
+        resolve: Resolver | None = None,
     ) -> None:
         self.messages = messages
+        self.resolve = resolve
         self.loader = loader
         self.generate_missing = generate_missing
         self.generator = generator or course_mesh
@@ -54,6 +62,11 @@ class ModelMeshes:
         if self.loader is None and not self.generate_missing:
             return None
         exists = path.is_file()
+        if not exists and path.exists():
+            try:
+                check_regular(path, f"model file {shorten(model.file)}")
+            except MeshgenError as exc:
+                raise self.messages.error(el, exc.message) from None
         mesh: Mesh | None
         if exists:
             mesh = self.loader(path) if self.loader is not None else None
@@ -90,6 +103,8 @@ class ModelMeshes:
                 f"using {guess!r} from the file name {model.file!r}",
             )
             args = [guess, *args]
+        if args[0].lower() in _FILE_PRIMITIVES and len(args) == 3 and self.resolve is not None:
+            args[1] = str(self.patch_file(el, args[1], model.path.parent))
         try:
             mesh = self.generator(args, model.path)
         except MeshgenError as exc:
@@ -98,3 +113,16 @@ class ModelMeshes:
             ) from None
         self.generated[model.path] = model.generator
         return mesh.replace(name=model.path.stem)
+
+    def patch_file(self, el: Element, name: str, base: Path) -> Path:
+        """The `.patch` file a generator comment names, relative to the model file's folder
+        and confined to the scene's like any name in it; only a regular file (or a missing
+        `teapot.patch`, which means the shipped teapot) is passed on."""
+        assert self.resolve is not None
+        path = self.resolve(el, name, "patch file", base)
+        if path.exists():
+            try:
+                check_regular(path, f"patch file {shorten(name)}")
+            except MeshgenError as exc:
+                raise self.messages.error(el, exc.message) from None
+        return path

@@ -1,16 +1,19 @@
-"""Which files a scene may name: paths resolved in the scene's folder and confined to it.
+"""Which files a scene may name: meshgen.confine's one rule, with the scene's wording.
 
-One rule for model files and textures alike: a name is read with forward slashes (a
-backslash counts as one, with a warning), relative to the scene's folder, symlinks
-followed; the file it names must lie inside that folder unless the caller allows
-outside paths. `Confinement.resolve` is the whole API.
+A name is read with forward slashes (a backslash counts as one, with a warning), relative
+to the scene's folder (or to a model file's folder, for a generator comment's `.patch`
+file), symlinks followed; the file it names must lie inside the scene's folder unless the
+caller allows outside paths. meshgen.confine decides (the same rule every reader keeps);
+this module only words its refusals for a scene, leaving file and element to the reader.
 """
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
+from meshgen import confine
 from meshgen.errors import MeshgenError
 
 
@@ -38,22 +41,28 @@ class Confinement:
         """The confinement of the names in `file`: the folder it is in (resolved)."""
         return cls(Path(file).parent.resolve(), allow_outside)
 
-    def resolve(self, name: str, what: str) -> Resolved:
+    def resolve(self, name: str, what: str, base: Path | None = None) -> Resolved:
         """The file `name` stands for; OutsideFolderError when it leaves the folder unallowed.
 
-        `what` ("model file", "texture") starts the messages.
+        `what` ("model file", "texture") starts the messages; `base` is the folder a
+        relative name starts in when that is not the scene's (it must be inside it).
         """
         warning = None
         if "\\" in name:
             warning = f"{what} {name!r} uses backslashes; read as forward slashes"
             name = name.replace("\\", "/")
-        target = Path(name)
-        if not target.is_absolute():
-            target = self.folder / target
-        target = target.resolve()
-        if not self.allow_outside and not target.is_relative_to(self.folder):
+        reference = name
+        if base is not None and not Path(name).is_absolute():
+            reference = os.path.relpath(Path(base) / name, self.folder)
+        reference = reference.replace("%", "%25")  # a scene names files, not URIs
+        rule = confine.Confinement(self.folder / "scene", self.allow_outside)
+        try:
+            target = rule.resolve(reference, what)
+        except confine.OutsideError:
             raise OutsideFolderError(
-                f"{what} {name!r} is outside the scene's folder {self.folder}; allow it "
-                "with --allow-outside (allow_outside=True) if you trust this scene"
-            )
+                f"{what} {confine.shorten(name)} is outside the scene's folder {self.folder}; "
+                "allow it with --allow-outside (allow_outside=True) if you trust this scene"
+            ) from None
+        except MeshgenError as exc:
+            raise MeshgenError(exc.message) from None
         return Resolved(target, warning)

@@ -35,7 +35,7 @@ from meshgen.scenes.dialects import TABLES, model_table
 from meshgen.scenes.meshes import Generator, MeshLoader, ModelMeshes
 from meshgen.scenes.model import Camera, Color, Light, Material, Model, Node, Scene
 from meshgen.scenes.names import name_groups
-from meshgen.scenes.paths import Confinement, OutsideFolderError
+from meshgen.scenes.paths import Confinement
 from meshgen.scenes.textures import MISSING_TEXTURES, MissingTextureError, check_texture
 from meshgen.scenes.transform_xml import TransformReader
 from meshgen.scenes.values import Attributes
@@ -66,7 +66,7 @@ class _Reader(TransformReader):
         self.path = path
         self.confinement = Confinement.beside(path, allow_outside)
         self.loader = mesh_loader
-        self.meshes = ModelMeshes(self, mesh_loader, generate_missing, generator)
+        self.meshes = ModelMeshes(self, mesh_loader, generate_missing, generator, self.resolve)
         self.dialect = "scene"
 
     # -- files ------------------------------------------------------------------------
@@ -82,11 +82,12 @@ class _Reader(TransformReader):
         except MeshgenError as exc:
             raise self.error(el, exc.message) from None
 
-    def resolve(self, el: Element, file: str, what: str) -> Path:
-        """The path of a model file or texture, confined to the scene's folder."""
+    def resolve(self, el: Element, file: str, what: str, base: Path | None = None) -> Path:
+        """The path of a model file, texture or `.patch` file, confined to the scene's folder
+        (`base`: the folder a relative name starts in, if not the scene's)."""
         try:
-            resolved = self.confinement.resolve(file, what)
-        except OutsideFolderError as exc:
+            resolved = self.confinement.resolve(file, what, base)
+        except MeshgenError as exc:
             raise self.error(el, exc.message) from None
         if resolved.warning:
             self.warn(el, resolved.warning)
