@@ -29,6 +29,27 @@ def _loop_positions(points: np.ndarray, period: float, times: np.ndarray) -> np.
     return out
 
 
+def _siblings(folder: Path, n: int) -> Path:
+    """A scene of n sibling groups of one model each (every group derives the same name)."""
+    path = folder / f"siblings_{n}.xml"
+    body = "<group><models><model file='a.3d'/></models></group>" * n
+    path.write_text(f"<scene>{body}</scene>", encoding="utf-8")
+    return path
+
+
+def _linearity() -> Result:
+    # ten reads of a 2,000-sibling scene against one read of 20,000: about 1x if reading is
+    # linear in the siblings, about 0.1x if it is quadratic (as unique naming once was)
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        small, large = _siblings(Path(folder), 2_000), _siblings(Path(folder), 20_000)
+        ten_small = 10 * best_time(lambda: read_scene(small), repeat=3)
+        one_large = best_time(lambda: read_scene(large), repeat=1, warmup=0)
+    return Result("scenes", "read_scene of 20,000 sibling groups", one_large,
+                  "10 x read_scene of 2,000 sibling groups", ten_small, target=0.5)
+
+
 def run() -> list[Result]:
     read = best_time(lambda: read_scene(SCENE), repeat=5)
     stdlib = best_time(lambda: ET.parse(SCENE), repeat=5)
@@ -46,4 +67,5 @@ def run() -> list[Result]:
                read, "xml.etree.ElementTree.parse (unsafe, no lines)", stdlib, target=0.05),
         Result("scenes", "CatmullRomPath.position at 20,000 times", vectorized,
                "per-sample loop of the same formula", looped, target=20.0),
+        _linearity(),
     ]

@@ -57,7 +57,10 @@ class NodeSlots:
             if self.scale is not None and not np.all(self.scale == self.scale[0]):
                 return False  # S R is a shear unless S is uniform (then S R = R S)
             axis = np.asarray(transform.axis, dtype=np.float64)
-            turn = Rotation.from_rotvec(axis / np.linalg.norm(axis) * math.radians(transform.angle))
+            # a turn is periodic in 360 degrees and fmod is exact, so a huge angle (1e308)
+            # gives its true rotation instead of a rotation vector scipy makes NaN of
+            angle = math.radians(math.fmod(transform.angle, 360.0))
+            turn = Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle)
             self.rotation = turn if self.rotation is None else self.rotation * turn
             return True
         if isinstance(transform, Scale):

@@ -258,8 +258,15 @@ class Document:
             self.gltf.buffers = [g.Buffer(byteLength=self.length, uri=uri)]
 
     def json_bytes(self, indent: int | None = None) -> bytes:
-        """The document as UTF-8 JSON."""
-        text = self.gltf.to_json(allow_nan=False, indent=indent)
+        """The document as UTF-8 JSON; MeshgenError if a value is NaN or infinite (JSON has
+        no such numbers, and a file that holds them is not glTF)."""
+        try:
+            text = self.gltf.to_json(allow_nan=False, indent=indent)
+        except ValueError as exc:
+            if "JSON compliant" not in str(exc):
+                raise
+            raise MeshgenError("a value of the scene (a transform, a key, a colour) is not a "
+                               "finite number; glTF's JSON cannot hold NaN or infinity") from None
         return text.encode("utf-8")
 
     def glb_chunks(self) -> list[memoryview | bytes]:

@@ -45,6 +45,12 @@ class Element:
         return [child for child in self.children if isinstance(child, Element)]
 
 
+#: the deepest element nesting a scene may have (docs/formats.md section 3): far beyond any
+#: real scene, and shallow enough that every reader, writer and walk over the tree can
+#: recurse without reaching Python's recursion limit
+MAX_DEPTH = 100
+
+
 class _Builder(xml.sax.handler.ContentHandler, xml.sax.handler.LexicalHandler):
     def __init__(self) -> None:
         super().__init__()
@@ -61,6 +67,10 @@ class _Builder(xml.sax.handler.ContentHandler, xml.sax.handler.LexicalHandler):
 
     def startElement(self, name: str, attrs: xml.sax.xmlreader.AttributesImpl) -> None:  # noqa: N802
         element = Element(name, {key: attrs[key] for key in attrs.getNames()}, self._line())
+        if len(self.stack) >= MAX_DEPTH:
+            raise MeshgenError(
+                f"<{name}> is nested {len(self.stack) + 1} elements deep; scenes may nest at "
+                f"most {MAX_DEPTH}", line=element.line, element=name)
         if self.stack:
             self.stack[-1].children.append(element)
         else:
@@ -115,6 +125,8 @@ def parse_xml(path: Path, data: bytes | None = None) -> Element:
     source.setByteStream(io.BytesIO(data))
     try:
         parser.parse(source)
+    except MeshgenError as exc:  # from the builder: it knows the line, not the file
+        raise MeshgenError(exc.message, file=path, line=exc.line, element=exc.element) from None
     except xml.sax.SAXParseException as exc:
         raise MeshgenError(
             f"malformed XML: {exc.getMessage()}", file=path, line=exc.getLineNumber()

@@ -7,6 +7,8 @@ reader warns with. `<scene>` (2020/21) writes X/Y/Z, `<world>` (2021/22) x/y/z.
 
 from __future__ import annotations
 
+import functools
+
 #: {attribute: (meaning, warning note or None)}
 Table = dict[str, tuple[str, str | None]]
 
@@ -95,8 +97,10 @@ _MATERIAL_NOTE_WORLD = (
 )
 
 
+@functools.cache
 def model_table(dialect: str) -> Table:
-    """The attributes of <model>: file, texture, material colours and shininess."""
+    """The attributes of <model>: file, texture, material colours and shininess (one table
+    per dialect, made once: a scene of many models reads each against the same table)."""
     note = None if dialect == "scene" else _MATERIAL_NOTE_WORLD
     table = {"file": ("file", None)}
     table["texture"] = (

@@ -33,33 +33,49 @@ def guess_primitive(args: Sequence[str], output: str) -> str | None:
     return None
 
 
-def generator_comment(
-    el: Element, file: str, siblings: list[Element | Comment]
-) -> tuple[str, ...] | None:
-    """The generator call of a model: from a comment inside it, a comment on its line
-    after it, or a comment among its siblings naming its file."""
-    def parse(comment: Comment) -> list[str] | None:
-        tokens = comment.text.split()
-        if len(tokens) >= 2 and tokens[0].lower() == "generator":
-            return tokens[1:]
-        return None
-
-    for child in el.children:
-        if isinstance(child, Comment) and (tokens := parse(child)):
-            return tuple(tokens[:-1])
-    index = next(i for i, s in enumerate(siblings) if s is el)
-    for item in siblings[index + 1:]:
-        if isinstance(item, Element):
-            break
-        tokens = parse(item)
-        if tokens and (item.line == el.line or Path(tokens[-1]).name == Path(file).name):
-            return tuple(tokens[:-1])
-    for item in siblings:
-        if isinstance(item, Comment):
-            tokens = parse(item)
-            if tokens and Path(tokens[-1]).name == Path(file).name:
-                return tuple(tokens[:-1])
+def _call(comment: Comment) -> list[str] | None:
+    """The words after `generator` in a generator comment (None for any other comment)."""
+    tokens = comment.text.split()
+    if len(tokens) >= 2 and tokens[0].lower() == "generator":
+        return tokens[1:]
     return None
 
 
-__all__ = ["KNOWN_PRIMITIVES", "course_mesh", "generator_comment", "guess_primitive"]
+class Siblings:
+    """The children of one element, indexed once so that finding each model's generator
+    comment among n siblings costs O(1) on average, not O(n) (a scene read stays linear)."""
+
+    def __init__(self, children: list[Element | Comment]) -> None:
+        self.children = children
+        self.index = {id(child): i for i, child in enumerate(children)}
+        #: the first sibling comment naming each output file name, by that name
+        self.by_file: dict[str, list[str]] = {}
+        for child in children:
+            if isinstance(child, Comment) and (tokens := _call(child)):
+                self.by_file.setdefault(Path(tokens[-1]).name, tokens)
+
+
+def generator_comment(
+    el: Element, file: str, siblings: list[Element | Comment] | Siblings
+) -> tuple[str, ...] | None:
+    """The generator call of a model: from a comment inside it, a comment on its line
+    after it, or a comment among its siblings naming its file."""
+    if not isinstance(siblings, Siblings):
+        siblings = Siblings(siblings)
+    for child in el.children:
+        if isinstance(child, Comment) and (tokens := _call(child)):
+            return tuple(tokens[:-1])
+    children = siblings.children
+    for at in range(siblings.index[id(el)] + 1, len(children)):  # (a slice would copy)
+        item = children[at]
+        if isinstance(item, Element):
+            break
+        tokens = _call(item)
+        if tokens and (item.line == el.line or Path(tokens[-1]).name == Path(file).name):
+            return tuple(tokens[:-1])
+    tokens = siblings.by_file.get(Path(file).name)
+    return None if tokens is None else tuple(tokens[:-1])
+
+
+__all__ = ["KNOWN_PRIMITIVES", "course_mesh", "Siblings", "generator_comment",
+           "guess_primitive"]

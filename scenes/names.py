@@ -53,6 +53,7 @@ def derived_name(el: Element, before: Comment | None, node: Node) -> str | None:
 def name_groups(parent: Element, groups: list[Element], nodes: list[Node]) -> None:
     """Name the nodes read from `groups`, the <group> children of `parent`, in place."""
     taken = {g.attrib["name"] for g in groups if "name" in g.attrib}
+    suffix: dict[str, int] = {}
     previous: dict[int, Comment | None] = {}
     last: Element | Comment | None = None
     for child in parent.children:
@@ -64,9 +65,13 @@ def name_groups(parent: Element, groups: list[Element], nodes: list[Node]) -> No
             node.name = g.attrib["name"]
             continue
         base = derived_name(g, previous.get(id(g)), node) or "group"
-        name, k = base, 1
+        # the search for a free suffix resumes where the last one for this base stopped
+        # (names are only ever added), so n siblings of one base take O(n), not O(n^2)
+        k = suffix.get(base, 1)
+        name = base if k == 1 else f"{base}_{k}"
         while name in taken:
             k += 1
             name = f"{base}_{k}"
+        suffix[base] = k
         taken.add(name)
         node.name = name

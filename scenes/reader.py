@@ -35,7 +35,7 @@ from meshgen.scenes.dialects import TABLES, model_table
 from meshgen.scenes.meshes import Generator, MeshLoader, ModelMeshes
 from meshgen.scenes.model import Camera, Color, Light, Material, Model, Node, Scene
 from meshgen.scenes.names import name_groups
-from meshgen.scenes.paths import Confinement
+from meshgen.scenes.paths import Confinement, Resolved
 from meshgen.scenes.textures import MISSING_TEXTURES, MissingTextureError, check_texture
 from meshgen.scenes.transform_xml import TransformReader
 from meshgen.scenes.values import Attributes
@@ -68,6 +68,8 @@ class _Reader(TransformReader):
         self.loader = mesh_loader
         self.meshes = ModelMeshes(self, mesh_loader, generate_missing, generator, self.resolve)
         self.dialect = "scene"
+        self.siblings: dict[int, generators.Siblings] = {}
+        self.resolved: dict[tuple[str, str, Path | None], Resolved] = {}
 
     # -- files ------------------------------------------------------------------------
     def check_texture(self, el: Element, texture: str, path: Path) -> None:
@@ -85,10 +87,14 @@ class _Reader(TransformReader):
     def resolve(self, el: Element, file: str, what: str, base: Path | None = None) -> Path:
         """The path of a model file, texture or `.patch` file, confined to the scene's folder
         (`base`: the folder a relative name starts in, if not the scene's)."""
-        try:
-            resolved = self.confinement.resolve(file, what, base)
-        except MeshgenError as exc:
-            raise self.error(el, exc.message) from None
+        key = (file, what, base)
+        resolved = self.resolved.get(key)
+        if resolved is None:  # (resolving walks the file system: once per distinct name)
+            try:
+                resolved = self.confinement.resolve(file, what, base)
+            except MeshgenError as exc:
+                raise self.error(el, exc.message) from None
+            self.resolved[key] = resolved
         if resolved.warning:
             self.warn(el, resolved.warning)
         return resolved.path
@@ -313,7 +319,10 @@ class _Reader(TransformReader):
             texture_path = self.resolve(texture_el, texture, "texture")
             if self.loader is not None:
                 self.check_texture(texture_el, texture, texture_path)
-        generator = generators.generator_comment(el, file, siblings)
+        key = id(siblings)
+        if key not in self.siblings:  # (the tree, and so each list, lives as long as self)
+            self.siblings[key] = generators.Siblings(siblings)
+        generator = generators.generator_comment(el, file, self.siblings[key])
         model = Model(
             file=file,
             path=path,
