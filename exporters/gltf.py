@@ -3,6 +3,7 @@ read any .glb/.gltf back as one Mesh. The mapping is docs/export.md's."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
 
 from meshgen.exporters._gltf_read import read_gltf_mesh
@@ -16,7 +17,7 @@ from meshgen.exporters.registry import ATTRIBUTES, Format, register
 from meshgen.scenes.model import Scene
 
 from meshgen.errors import MeshgenError
-from meshgen.fileio import atomic_output
+from meshgen.fileio import atomic_output, write_together
 from meshgen.mesh import Mesh
 
 __all__ = ["read_mesh", "write_mesh", "write_scene"]
@@ -32,15 +33,15 @@ def _is_glb(path: Path) -> bool:
 def write_mesh(mesh: Mesh, path: str | Path) -> None:
     """Write one mesh as .glb or .gltf (chosen by the extension)."""
     path = Path(path)
-    doc = _document(path)
-    _write(mesh_document(mesh, path.stem, doc), path)
+    doc, bin_name = _document(path)
+    _write(mesh_document(mesh, path.stem, doc), path, bin_name)
 
 
 def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO) -> None:
     """Write a whole scene (hierarchy, materials, textures, lights, camera, animation)."""
     path = Path(path)
-    doc = _document(path)
-    _write(scene_document(scene, doc, aspect_ratio), path)
+    doc, bin_name = _document(path)
+    _write(scene_document(scene, doc, aspect_ratio), path, bin_name)
 
 
 def read_mesh(path: str | Path) -> Mesh:
@@ -48,12 +49,14 @@ def read_mesh(path: str | Path) -> Mesh:
     return read_gltf_mesh(Path(path))
 
 
-def _document(path: Path) -> Document:
+def _document(path: Path) -> tuple[Document, str | None]:
+    """An empty document for `path`, and for a .gltf the name of its buffer file."""
     if _is_glb(path):
-        return Document(embed_images=True)
+        return Document(embed_images=True), None
     directory = path.parent
     taken: dict[str, bytes] = {}
-    reserved = {path.name, _bin_name(path)}
+    bin_name = _bin_name(path)
+    reserved = {path.name, bin_name}
 
     def name_image(wanted: str, data: bytes) -> str:
         """A file name beside the .gltf for an image: never one holding other bytes."""
@@ -72,7 +75,7 @@ def _document(path: Path) -> Document:
             k += 1
             candidate = f"{stem}_{k}{suffix}"
 
-    return Document(embed_images=False, name_image=name_image)
+    return Document(embed_images=False, name_image=name_image), bin_name
 
 
 def _same_bytes(target: Path, data: bytes) -> bool:
@@ -83,30 +86,64 @@ def _same_bytes(target: Path, data: bytes) -> bool:
 
 
 def _bin_name(path: Path) -> str:
-    return path.stem + ".bin"
+    """The buffer file of the .gltf `path`: NAME.bin, unless a file of that name beside it
+    is not this output's (not named by the .gltf already there), then NAME_1.bin, ..."""
+    own = _buffers_of(path)
+    candidate, k = f"{path.stem}.bin", 0
+    while (path.parent / candidate).exists() and candidate not in own:
+        k += 1
+        candidate = f"{path.stem}_{k}.bin"
+    return candidate
 
 
-def _write(doc: Document, path: Path) -> None:
+def _buffers_of(path: Path) -> set[str]:
+    """The buffer files an existing .gltf at `path` names (none if it is not a readable one):
+    those a new output of the same name may replace."""
+    import json
+    from urllib.parse import unquote
+
+    try:
+        if path.stat().st_size > _OWN_JSON_LIMIT:
+            return set()
+        document = json.loads(path.read_bytes())
+        return {unquote(b["uri"]) for b in document.get("buffers", [])
+                if isinstance(b, dict) and isinstance(b.get("uri"), str)}
+    except (OSError, ValueError, AttributeError, TypeError, RecursionError):
+        return set()
+
+
+#: the largest existing .gltf read to learn which buffer file it owns (bigger: owns none)
+_OWN_JSON_LIMIT = 64 << 20
+
+
+def _write(doc: Document, path: Path, bin_name: str | None) -> None:
     if _is_glb(path):
+        try:
+            chunks = doc.glb_chunks()
+        except MeshgenError as exc:
+            raise MeshgenError(exc.message, file=path) from None
         with atomic_output(path, "wb") as handle:
-            for piece in doc.glb_chunks():
+            for piece in chunks:
                 handle.write(piece)
         return
-    # .gltf: images and the buffer first, the JSON that names them last
+    # .gltf: the JSON (which names the others) is made before anything is written, so a
+    # value it cannot hold writes nothing; then the files are placed all together or none
     if not path.parent.is_dir():
         raise MeshgenError(f"cannot write {path}: folder {path.parent} does not exist")
+    files: list[tuple[Path, Iterable[bytes]]] = []
     for image in doc.image_files:
         target = path.parent / image.name
         if not _same_bytes(target, image.data):
-            with atomic_output(target, "wb") as handle:
-                handle.write(image.data)
+            files.append((target, [image.data]))
     if doc.length:
-        doc.finish(buffer_uri=_bin_name(path))
-        with atomic_output(path.parent / _bin_name(path), "wb") as handle:
-            for piece in doc.pieces:
-                handle.write(piece)
-    with atomic_output(path, "wb") as handle:
-        handle.write(doc.json_bytes(indent=1))
+        assert bin_name is not None
+        doc.finish(buffer_uri=bin_name)
+        files.append((path.parent / bin_name, doc.pieces))
+    try:
+        files.append((path, [doc.json_bytes(indent=1)]))
+    except MeshgenError as exc:
+        raise MeshgenError(exc.message, file=path) from None
+    write_together(files)
 
 
 FORMAT = register(

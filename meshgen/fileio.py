@@ -1,11 +1,14 @@
-"""Safe file output: write to a temporary file beside the target, then rename it into place."""
+"""Safe file output: write to a temporary file beside the target, then rename it into place;
+files that belong together (a .gltf and its .bin and images) are placed all or none."""
 
 from __future__ import annotations
 
 import contextlib
 import os
+import signal
 import tempfile
-from collections.abc import Iterator
+import threading
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import IO
 
@@ -93,3 +96,77 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
         raise
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """Hold off SIGINT and SIGTERM for the block, then let a held one take effect.
+
+    Both ways a signal can end the process are covered: a Python handler (the CLI's turns
+    SIGTERM into KeyboardInterrupt) is swapped for one that only records the signal, and
+    the signals are blocked at the OS level for a worker whose SIGTERM kills outright.
+    """
+    held = (signal.SIGINT, signal.SIGTERM)
+    caught: list[int] = []
+    previous: dict[int, object] = {}
+    if threading.current_thread() is threading.main_thread():
+        for number in held:
+            previous[number] = signal.signal(number, lambda n, frame: caught.append(n))
+    mask = getattr(signal, "pthread_sigmask", None)
+    old_mask = mask(signal.SIG_BLOCK, held) if mask is not None else None
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            if handler is not None:  # (None: a handler set outside Python, kept as it was)
+                signal.signal(number, handler)  # type: ignore[arg-type]
+        if mask is not None and old_mask is not None:
+            mask(signal.SIG_SETMASK, old_mask)  # a blocked signal is delivered now
+        if caught:
+            signal.raise_signal(caught[0])
+
+
+def write_together(files: Sequence[tuple[Path, Iterable[bytes]]]) -> None:
+    """Write files that only make sense together (a `.gltf`, its `.bin`, its images): after
+    this returns all of them are in place; if it raises, none of them was put in place.
+
+    The last file is the main one (the one naming the others). Each file is written in
+    full to a temporary beside it, named `.MAIN.XXXX.tmp` after the main file so that one
+    naming pattern finds every leftover (meshgen.pipeline.batch sweeps it); only when all
+    are written and flushed are they renamed into place, the others before the main file,
+    with SIGINT and SIGTERM held off until the last rename is done. Existing files are
+    replaced: the caller chooses names that belong to this output.
+    """
+    if not files:
+        return
+    main = Path(files[-1][0])
+    temporaries: list[tuple[Path, Path]] = []
+    try:
+        for target, pieces in files:
+            target = Path(target)
+            directory = target.parent if str(target.parent) else Path(".")
+            if not directory.is_dir():
+                raise MeshgenError(f"cannot write {target}: folder {directory} does not exist")
+            fd, name = tempfile.mkstemp(prefix=f".{main.name}.", suffix=".tmp", dir=directory)
+            temporaries.append((Path(name), target))
+            _usual_mode(Path(name))
+            with os.fdopen(fd, "wb") as handle:
+                for piece in pieces:
+                    handle.write(piece)
+                handle.flush()
+                os.fsync(handle.fileno())
+        placed: list[Path] = []
+        with _signals_held():
+            try:
+                for tmp, target in temporaries:
+                    os.replace(tmp, target)
+                    placed.append(target)
+            except BaseException:
+                for target in placed:  # back out: none of the set, rather than part of it
+                    with contextlib.suppress(OSError):
+                        target.unlink()
+                raise
+    finally:
+        for tmp, _ in temporaries:
+            with contextlib.suppress(FileNotFoundError):
+                tmp.unlink()

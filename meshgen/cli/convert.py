@@ -213,12 +213,21 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
     try:
         results = batch.run_batch(jobs, options, workers=args.jobs, force=args.force,
                                   progress=step)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         if progress is not None:
             progress.stop()
         finished = sum(1 for r in done if r.status != "failed")
-        print(f"meshgen: interrupted after {finished} of {len(jobs)} files; no partial "
-              "outputs were left, run the same command again to finish", file=sys.stderr)
+        leftovers = exc.leftovers if isinstance(exc, batch.Interrupted) else None
+        if leftovers == []:
+            state = "no partial outputs were left"
+        elif leftovers:
+            shown = ", ".join(str(p) for p in leftovers[:5])
+            more = f" and {len(leftovers) - 5} more" if len(leftovers) > 5 else ""
+            state = f"partial outputs were left ({shown}{more}); remove them"
+        else:
+            state = "check the output folder for partial outputs"
+        print(f"meshgen: interrupted after {finished} of {len(jobs)} files; {state}, run the "
+              "same command again to finish", file=sys.stderr)
         return 130
     finally:
         if progress is not None:

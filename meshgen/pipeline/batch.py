@@ -142,6 +142,43 @@ def sweep_temporaries(jobs: Iterable[Job]) -> list[Path]:
     return removed
 
 
+class Interrupted(KeyboardInterrupt):
+    """A batch stopped by Ctrl-C or SIGTERM; `leftovers` are the partial files still there
+    after the sweep (none when every output is either complete or absent)."""
+
+    def __init__(self, leftovers: list[Path]) -> None:
+        super().__init__()
+        self.leftovers = leftovers
+
+
+def partial_outputs(jobs: Iterable[Job], since: float) -> list[Path]:
+    """Files of these jobs' outputs that are not whole: temporaries of meshgen's naming, and
+    buffer files (NAME.bin, NAME_k.bin) written since `since` (a time.time()) beside a
+    .gltf that was not (an orphan: its .gltf never appeared)."""
+    leftovers: list[Path] = []
+    by_folder: dict[Path, list[Job]] = {}
+    for job in jobs:
+        by_folder.setdefault(job.target.parent, []).append(job)
+    for folder, folder_jobs in by_folder.items():
+        if not folder.is_dir():
+            continue
+        entries = list(os.scandir(folder))
+        for job in folder_jobs:
+            pattern = temporary_names(job.target)
+            leftovers += [Path(e.path) for e in entries if pattern.match(e.name)]
+            if job.target.suffix.lower() != ".gltf":
+                continue
+            buffers = re.compile(rf"^{re.escape(job.target.stem)}(_\d+)?\.bin$")
+            try:
+                whole = job.target.stat().st_mtime >= since
+            except OSError:
+                whole = False
+            if not whole:
+                leftovers += [Path(e.path) for e in entries if buffers.match(e.name)
+                              and e.stat().st_mtime >= since]
+    return sorted(set(leftovers))
+
+
 # -- running ------------------------------------------------------------------------------------
 
 
@@ -219,9 +256,11 @@ def run_batch(
     Results come back in the order of `jobs`; `progress` is called as each one ends.
     `workers` > 1 runs jobs in that many processes. A job that crashes its worker process
     is retried alone, then reported failed. KeyboardInterrupt (Ctrl-C, or SIGTERM turned
-    into it by the caller) stops the workers, removes their temporary files and re-raises.
+    into it by the caller) stops the workers, removes their temporary files and raises
+    Interrupted, which lists any partial file still left.
     """
     options.check()
+    started = time.time() - 1.0  # (a margin for file systems with coarse times)
     report = progress or (lambda result: None)
     results: dict[Job, JobResult] = {}
     todo: list[Job] = []
@@ -239,6 +278,9 @@ def run_batch(
                 report(results[job])
         else:
             _run_parallel(todo, options, workers, results, report)
+    except KeyboardInterrupt:
+        sweep_temporaries(jobs)
+        raise Interrupted(partial_outputs(jobs, started)) from None
     except BaseException:
         sweep_temporaries(jobs)
         raise

@@ -1,0 +1,160 @@
+"""Multi-file outputs (.gltf + .bin + images): all or none, never replacing another file,
+no temporaries left, and a batch that says "no partial outputs" only when that is true."""
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from meshgen.exporters.threed import write_threed
+
+from meshgen import shapes
+from meshgen.cli import main
+from meshgen.fileio import write_together
+from meshgen.shapes import torus
+
+TEMPORARY = re.compile(r"^\..*\.tmp(\.\w+)?$")
+
+
+def _temporaries(folder):
+    return sorted(p.name for p in folder.iterdir() if TEMPORARY.match(p.name))
+
+
+def _buffers(gltf):
+    return [b["uri"] for b in json.loads(gltf.read_text())["buffers"]]
+
+
+def test_an_unrelated_bin_beside_the_target_is_kept_and_another_name_chosen(tmp_path):
+    write_threed(shapes.cube(1.0), tmp_path / "s.3d")
+    (tmp_path / "x.bin").write_bytes(b"someone else's data")
+    assert main(["convert", str(tmp_path / "s.3d"), str(tmp_path / "x.gltf")]) == 0
+    assert (tmp_path / "x.bin").read_bytes() == b"someone else's data"
+    assert _buffers(tmp_path / "x.gltf") == ["x_1.bin"]
+    # a second run replaces its own buffer (the one x.gltf names), not a third name
+    assert main(["convert", str(tmp_path / "s.3d"), str(tmp_path / "x.gltf")]) == 0
+    assert _buffers(tmp_path / "x.gltf") == ["x_1.bin"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.3d", "x.bin", "x.gltf", "x_1.bin"]
+
+
+def test_a_gltf_own_bin_is_replaced_in_place(tmp_path):
+    write_threed(shapes.cube(1.0), tmp_path / "s.3d")
+    for _ in range(2):
+        assert main(["convert", str(tmp_path / "s.3d"), str(tmp_path / "x.gltf")]) == 0
+    assert _buffers(tmp_path / "x.gltf") == ["x.bin"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.3d", "x.bin", "x.gltf"]
+
+
+def test_a_gltf_that_fails_before_its_json_leaves_no_bin(tmp_path, capsys):
+    write_threed(shapes.cube(1.0), tmp_path / "a.3d")
+    scale = "<scale x='1e300' y='1e300' z='1e300'/>"
+    (tmp_path / "s.xml").write_text(f"<scene><group>{scale}{scale}<models><model "
+                                    "file='a.3d'/></models></group></scene>")
+    assert main(["convert", str(tmp_path / "s.xml"), str(tmp_path / "o.gltf")]) == 1
+    assert f"{tmp_path / 'o.gltf'}: " in capsys.readouterr().err  # names the file
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.3d", "s.xml"]
+
+
+def test_write_together_places_none_when_a_rename_fails(tmp_path, monkeypatch):
+    (tmp_path / "m.bin").write_bytes(b"old")
+    real = os.replace
+    calls = []
+
+    def failing(src, dst):
+        calls.append(dst)
+        if len(calls) == 2:
+            raise OSError(28, "No space left on device")
+        real(src, dst)
+
+    monkeypatch.setattr(os, "replace", failing)
+    with pytest.raises(OSError):
+        write_together([(tmp_path / "t.png", [b"png"]), (tmp_path / "m.bin", [b"bin"]),
+                        (tmp_path / "m.gltf", [b"{}"])])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.bin"]  # t.png backed out
+    assert _temporaries(tmp_path) == []
+
+
+def test_write_together_names_every_temporary_after_the_main_file(tmp_path, monkeypatch):
+    seen = []
+    real = os.replace
+
+    def spy(src, dst):
+        seen.append(os.path.basename(src))
+        real(src, dst)
+
+    monkeypatch.setattr(os, "replace", spy)
+    write_together([(tmp_path / "m.bin", [b"bin"]), (tmp_path / "m.gltf", [b"{}"])])
+    assert len(seen) == 2 and all(re.fullmatch(r"\.m\.gltf\.\w+\.tmp", s) for s in seen)
+    assert (tmp_path / "m.bin").read_bytes() == b"bin"
+
+
+def test_write_together_holds_sigterm_until_all_are_placed(tmp_path, monkeypatch):
+    real = os.replace
+    got = []
+    previous = signal.signal(signal.SIGTERM, lambda n, f: got.append(n))
+    try:
+        def replace_then_signal(src, dst):
+            real(src, dst)
+            if not got and str(dst).endswith(".bin"):
+                os.kill(os.getpid(), signal.SIGTERM)  # arrives between the two renames
+                assert got == []  # held off: nothing handled yet
+
+        monkeypatch.setattr(os, "replace", replace_then_signal)
+        write_together([(tmp_path / "m.bin", [b"bin"]), (tmp_path / "m.gltf", [b"{}"])])
+        assert got == [signal.SIGTERM]  # delivered once both were in place
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.bin", "m.gltf"]
+
+
+def _inputs(folder, count=16):
+    folder.mkdir()
+    for i in range(count):
+        write_threed(torus(2, 0.5, 120 + i, 60), folder / f"t{i:02d}.3d")
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.3, 0.7, 1.0, 1.4, 1.8, 2.3, 2.8, 3.5, 4.5])
+def test_an_interrupted_gltf_batch_leaves_whole_outputs_and_says_so_truthfully(
+    tmp_path, delay
+):
+    _inputs(tmp_path / "in")
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "meshgen", "convert", str(tmp_path / "in"), "-o", str(out),
+           "--to", "gltf", "-j", "2"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None and not (
+        out.is_dir() and any(out.iterdir())
+    ):
+        time.sleep(0.01)
+    time.sleep(delay / 10)
+    proc.send_signal(signal.SIGTERM)
+    _, stderr = proc.communicate(timeout=120)
+    assert "Traceback" not in stderr and "internal error" not in stderr
+    files = sorted(p.name for p in out.iterdir()) if out.is_dir() else []
+    assert _temporaries(out) == [] if out.is_dir() else True
+    gltfs = [f for f in files if f.endswith(".gltf")]
+    named = sorted(uri for g in gltfs for uri in _buffers(out / g))
+    assert sorted(f for f in files if f.endswith(".bin")) == named  # no orphan .bin
+    if proc.returncode == 130:  # what it says is true: the checks above found no part file
+        assert stderr.startswith("meshgen: interrupted")
+        assert "partial outputs were left (" not in stderr
+        if len(gltfs) < 16:  # stopped within the batch: the batch's own message
+            assert "no partial outputs were left, run the same command again" in stderr
+    else:  # it finished before the signal came
+        assert proc.returncode == 0 and len(gltfs) == 16, stderr
+
+
+def test_partial_outputs_finds_orphan_buffers_and_temporaries_only(tmp_path):
+    from meshgen.pipeline.batch import Job, partial_outputs
+
+    since = time.time() - 1.0
+    old = since - 100
+    for name in ("a.bin", "b.gltf", "b.bin", "c.bin", ".d.gltf.x1y2.tmp", "e.bin"):
+        (tmp_path / name).write_bytes(b"x")
+    os.utime(tmp_path / "c.bin", (old, old))  # there before the run: not ours to count
+    jobs = [Job(tmp_path / f"{s}.3d", tmp_path / f"{s}.gltf") for s in "abcd"]
+    assert partial_outputs(jobs, since) == [tmp_path / ".d.gltf.x1y2.tmp", tmp_path / "a.bin"]
