@@ -2,14 +2,23 @@
 
 Each sub-command lives in its own module of this package with `register(subparsers)`;
 add a module to COMMANDS to add a command. Only this package prints.
+
+Messages are for people: options are never abbreviated (`--max-vertice` is an error, not
+`--max-vertices`), an unknown option or choice gets the closest known one suggested, long
+values are cut, and Python warnings from numpy or other libraries (RuntimeWarning lines
+with source paths) are logged, shown only with `meshgen --verbose`.
 """
 
 from __future__ import annotations
 
 import argparse
+import difflib
 import importlib
+import logging
 import os
+import re
 import sys
+import warnings
 from collections.abc import Sequence
 
 from meshgen import __version__
@@ -31,9 +40,54 @@ class UsageError(Exception):
     """Raised by the parser instead of exiting, so main() owns every exit code."""
 
 
+#: a word of a message longer than this is cut (a 100 kB argument is not echoed whole)
+LONGEST_WORD = 200
+
+log = logging.getLogger("meshgen")
+
+
+def cut_long_words(text: str, limit: int = LONGEST_WORD) -> str:
+    """`text` with every run of non-blank characters over `limit` cut, saying how much."""
+    def cut(match: re.Match[str]) -> str:
+        word = match.group()
+        keep = limit // 2
+        return f"{word[:keep]}...({len(word) - keep} more characters)"
+
+    return re.sub(rf"\S{{{limit + 1},}}", cut, text)
+
+
 class _Parser(argparse.ArgumentParser):
+    """meshgen's parsers: no abbreviated options, errors raised (main owns the exit code),
+    with the closest option or choice suggested."""
+
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+
     def error(self, message: str) -> None:  # type: ignore[override]
-        raise UsageError(f"{self.prog}: {message}")
+        raise UsageError(cut_long_words(f"{self.prog}: {message}{self.suggestion(message)}"))
+
+    def options(self) -> list[str]:
+        """Every long option this parser takes."""
+        return [o for a in self._actions for o in a.option_strings if o.startswith("--")]
+
+    def suggestion(self, message: str) -> str:
+        """'; did you mean --x?' for the first unknown option or choice in `message`."""
+        choice = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
+        if choice:
+            known = re.findall(r"'([^']*)'", choice.group(2))
+            wrong = [choice.group(1)]
+        elif message.startswith("unrecognized arguments:"):
+            known = self.options()
+            wrong = [w.split("=", 1)[0] for w in message.split(":", 1)[1].split()
+                     if w.startswith("-")]
+        else:
+            return ""
+        for word in wrong:
+            close = difflib.get_close_matches(word, known, n=1, cutoff=0.6)
+            if close:
+                return f"; did you mean {close[0]}?"
+        return ""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -43,15 +97,62 @@ def build_parser() -> argparse.ArgumentParser:
         description="Generate clean indexed meshes, check them, and hand them to any engine.",
     )
     parser.add_argument("--version", action="version", version=f"meshgen {__version__}")
+    parser.add_argument("-v", "--verbose", action="store_true",
+                        help="also show what libraries warn about (numpy, trimesh, ...)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name in COMMANDS:
         importlib.import_module(name).register(sub)
+    parser.set_defaults(commands=sub.choices)
     return parser
+
+
+class _Warnings:
+    """Python warnings while a command runs: logged (shown at --verbose), never printed raw."""
+
+    def __init__(self, verbose: bool) -> None:
+        self.verbose = verbose
+
+    def __enter__(self) -> None:
+        self.context = warnings.catch_warnings()
+        self.context.__enter__()
+        warnings.simplefilter("default")
+        warnings.showwarning = self.show
+        self.handler: logging.Handler | None = None
+        if self.verbose and not log.handlers:
+            self.handler = logging.StreamHandler(sys.stderr)
+            self.handler.setFormatter(logging.Formatter("meshgen: %(message)s"))
+            log.addHandler(self.handler)
+            log.setLevel(logging.INFO)
+
+    def __exit__(self, *exc: object) -> None:
+        if self.handler is not None:
+            log.removeHandler(self.handler)
+        self.context.__exit__(*exc)
+
+    @staticmethod
+    def show(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+             file: object = None, line: str | None = None) -> None:
+        origin = os.path.basename(filename)
+        log.info("%s from %s:%d: %s", category.__name__, origin, lineno, message)
+
+
+def _command_parser(args: argparse.Namespace, parser: _Parser) -> _Parser:
+    """The parser of the command given (its options are the ones to suggest from)."""
+    commands = getattr(args, "commands", None) or {}
+    chosen = commands.get(getattr(args, "command", None))
+    return chosen if isinstance(chosen, _Parser) else parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 ok, 1 failure, 2 usage error)."""
     parser = build_parser()
+    words = list(sys.argv[1:] if argv is None else argv)
+    # (known before parsing, so that warnings while parsing are handled the same way)
+    with _Warnings(verbose=words[:1] in (["-v"], ["--verbose"])):
+        return _main(parser, words)
+
+
+def _main(parser: _Parser, argv: Sequence[str] | None) -> int:
     try:
         args, extra = parser.parse_known_args(argv)
         if extra:
@@ -62,7 +163,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             ):
                 args.values = [*args.values, *extra]
             else:
-                parser.error(f"unrecognized arguments: {' '.join(extra)}")
+                _command_parser(args, parser).error(
+                    f"unrecognized arguments: {' '.join(extra)}")
         if not getattr(args, "func", None):
             parser.print_help(sys.stderr)
             return 2
@@ -71,10 +173,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(str(exc), file=sys.stderr)
         return 2
     except ParameterError as exc:
-        print(f"meshgen: error: {exc}", file=sys.stderr)
+        print(f"meshgen: error: {cut_long_words(str(exc))}", file=sys.stderr)
         return 2
     except MeshgenError as exc:
-        print(f"meshgen: error: {exc}", file=sys.stderr)
+        print(f"meshgen: error: {cut_long_words(str(exc))}", file=sys.stderr)
         return 1
     except BrokenPipeError:
         # the reader went away (`meshgen scene info x.xml | head`): stop quietly
@@ -85,13 +187,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("meshgen: interrupted", file=sys.stderr)
         return 130
     except OSError as exc:
-        print(f"meshgen: error: {exc}", file=sys.stderr)
+        print(f"meshgen: error: {cut_long_words(str(exc))}", file=sys.stderr)
         return 1
     except Exception as exc:  # a bug of ours: still one line, the traceback on request
         if os.environ.get("MESHGEN_DEBUG"):
             raise
         print(
-            f"meshgen: internal error: {type(exc).__name__}: {exc} "
+            f"meshgen: internal error: {type(exc).__name__}: {cut_long_words(str(exc))} "
             "(set MESHGEN_DEBUG=1 for the traceback, and please report it)",
             file=sys.stderr,
         )

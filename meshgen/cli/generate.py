@@ -60,6 +60,10 @@ def run(args: argparse.Namespace) -> int:
             f"the last argument is the output file, with an extension such as .3d, got "
             f"{out!r} (usage: meshgen {args.primitive} {usage} OUT)"
         )
+    for option, applies in (("--two-sided", "plane"), ("--open-ended", "cylinder")):
+        if getattr(args, option[2:].replace("-", "_")) and args.primitive != applies:
+            raise ParameterError(f"{option} applies to {applies} only, not to "
+                                 f"{args.primitive}")
     exporters.format_for(path, args.format)  # fail on an unknown extension before the work
     mesh = mesh_from_course_args(
         args.primitive, values, two_sided=args.two_sided, open_ended=args.open_ended,

@@ -1,0 +1,142 @@
+"""Messages for people: no abbreviated options, the closest option suggested, options that
+do not apply refused, long values cut, library warnings kept off the terminal, and no
+"internal error" for any hostile input of issue 13 handled outside the mesh readers."""
+
+import os
+
+import pytest
+from meshgen.exporters.threed import write_threed
+
+from meshgen import shapes
+from meshgen.cli import LONGEST_WORD, main
+
+
+def _run(capsys, *argv):
+    capsys.readouterr()
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_an_abbreviated_option_is_an_error_with_the_full_one_suggested(tmp_path, capsys):
+    code, _, err = _run(capsys, "box", "1", "--max-vertice", "5", tmp_path / "o.3d")
+    assert code == 2
+    assert "unrecognized arguments: --max-vertice" in err
+    assert err.rstrip().endswith("did you mean --max-vertices?")
+    assert not (tmp_path / "o.3d").exists()
+
+
+def test_a_misspelt_command_suggests_the_closest(tmp_path, capsys):
+    code, _, err = _run(capsys, "sphear", "1", "8", "8", tmp_path / "o.3d")
+    assert code == 2 and "invalid choice: 'sphear'" in err
+    assert err.rstrip().endswith("did you mean sphere?")
+
+
+def test_a_misspelt_convert_option_suggests_the_closest(tmp_path, capsys):
+    write_threed(shapes.cube(1.0), tmp_path / "a.3d")
+    code, _, err = _run(capsys, "convert", tmp_path / "a.3d", tmp_path / "b.obj", "--foce")
+    assert code == 2 and err.rstrip().endswith("did you mean --force?")
+    assert not (tmp_path / "b.obj").exists()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["sphere", "1", "8", "8", "--two-sided"], "--two-sided applies to plane only, not to sphere"),
+    (["box", "1", "--open-ended"], "--open-ended applies to cylinder only, not to box"),
+])
+def test_an_option_that_does_not_apply_to_the_primitive_is_an_error(
+    tmp_path, capsys, argv, message
+):
+    code, _, err = _run(capsys, *argv, tmp_path / "o.3d")
+    assert code == 2 and message in err
+    assert not (tmp_path / "o.3d").exists()
+
+
+def test_options_that_apply_are_still_taken(tmp_path, capsys):
+    assert _run(capsys, "plane", "1", "--two-sided", tmp_path / "p.3d")[0] == 0
+    assert _run(capsys, "cylinder", "1", "2", "8", "--open-ended", tmp_path / "c.3d")[0] == 0
+
+
+@pytest.mark.parametrize("argv", [
+    ["box", "x" * 100_000, "{out}"],
+    ["box", "1", "--max-vertices", "9" * 100_000, "{out}"],
+    ["convert", "{dir}/" + "a" * 100_000 + ".3d", "{out}"],
+])
+def test_a_100_kb_argument_is_cut_in_the_message(tmp_path, capsys, argv):
+    argv = [a.format(out=tmp_path / "o.3d", dir=tmp_path) for a in argv]
+    code, _, err = _run(capsys, *argv)
+    assert code in (1, 2)
+    assert "more characters)" in err and len(err) < 4 * LONGEST_WORD + 1000
+    assert "internal error" not in err
+
+
+def _overflowing_scene(tmp_path):
+    write_threed(shapes.cube(1.0), tmp_path / "a.3d")
+    scale = "<scale x='1e300' y='1e300' z='1e300'/>"
+    path = tmp_path / "s.xml"
+    path.write_text(f"<scene><group>{scale}{scale}<models><model file='a.3d'/></models>"
+                    "</group></scene>")
+    return path
+
+
+def test_library_warnings_are_shown_only_at_verbose(tmp_path, capsys):
+    scene = _overflowing_scene(tmp_path)
+    code, _, err = _run(capsys, "convert", scene, tmp_path / "o.gltf")
+    assert code == 1 and "RuntimeWarning" not in err and "overflow" not in err
+    code, _, err = _run(capsys, "--verbose", "convert", scene, tmp_path / "o.gltf")
+    assert code == 1
+    assert "meshgen: RuntimeWarning from _gltf_chain.py" in err and "overflow" in err
+    assert "/" not in err.split("RuntimeWarning from ")[1].split(":")[0]  # no source path
+
+
+# -- every case of issue 13 outside the mesh readers: a clear error or success, never an
+#    internal error (the readers' cases are the part-1 hostile and fuzz tests)
+
+def _scene(tmp_path, body):
+    path = tmp_path / "scene" / "s.xml"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(f"<scene>\n{body}\n</scene>")
+    return path
+
+
+def _case(name, tmp_path):
+    """The argv of one hostile case, its files made in tmp_path; the expected exit code."""
+    out = tmp_path / "o.gltf"
+    if name == "500 nested groups":
+        return ["convert", _scene(tmp_path, "<group>" * 500 + "</group>" * 500), out], 1
+    if name == "rotate 1e308 to glTF":
+        scene = _scene(tmp_path, "<group><rotate angle='1e308' axisY='1'/><models>"
+                       "<model file='a.3d'/></models></group>")
+        write_threed(shapes.cube(1.0), scene.parent / "a.3d")
+        return ["convert", scene, out], 0
+    if name == "scale 1e300 squared to glTF":
+        return ["convert", _overflowing_scene(tmp_path), out], 1
+    if name in ("patch outside in a generator comment", "patch /etc/passwd"):
+        patch = "../../elsewhere/teapot.patch" if "outside" in name else "/etc/passwd"
+        return ["build", _scene(tmp_path, f"<models><model file='t.3d'/> <!-- generator patch "
+                                f"{patch} 4 t.3d --></models>"), "--generate-missing",
+                "-o", tmp_path / "built"], 1
+    if name in ("FIFO model", "folder model"):
+        scene = _scene(tmp_path, "<models><model file='m.3d'/></models>")
+        target = tmp_path / "scene" / "m.3d"
+        os.mkfifo(target) if name == "FIFO model" else target.mkdir()
+        return ["validate", scene], 1
+    if name == "10^5 sibling models":
+        body = "<group><models>" + "<model file='a.3d'/>" * 100_000 + "</models></group>"
+        return ["scene", "info", _scene(tmp_path, body)], 0
+    raise AssertionError(name)
+
+
+CASES = ["500 nested groups", "rotate 1e308 to glTF", "scale 1e300 squared to glTF",
+         "patch outside in a generator comment", "patch /etc/passwd", "FIFO model",
+         "folder model", "10^5 sibling models"]
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_no_internal_error_for_the_issue_cases(tmp_path, capsys, name):
+    argv, expected = _case(name, tmp_path)
+    code, out, err = _run(capsys, *argv)
+    assert code == expected, err
+    assert "internal error" not in err and "Traceback" not in err
+    assert "root:" not in out + err  # no refused file's content, ever
+    if expected:
+        assert err.startswith("meshgen") and str(tmp_path) in err  # names the file
