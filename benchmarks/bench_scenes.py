@@ -29,6 +29,34 @@ def _loop_positions(points: np.ndarray, period: float, times: np.ndarray) -> np.
     return out
 
 
+def _siblings(folder: Path, n: int) -> Path:
+    """A scene of n sibling groups of one model each (every group derives the same name)."""
+    path = folder / f"siblings_{n}.xml"
+    body = "<group><models><model file='a.3d'/></models></group>" * n
+    path.write_text(f"<scene>{body}</scene>", encoding="utf-8")
+    return path
+
+
+def _linearity() -> Result:
+    # ten reads of a 2,000-sibling scene against one read of 20,000: about 1x if reading is
+    # linear in the siblings, about 0.1x if it is quadratic (as unique naming once was)
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        small_n = scaled(2_000, 20)
+        small = _siblings(Path(folder), small_n)
+        large = _siblings(Path(folder), 10 * small_n)
+
+        def ten_small() -> None:
+            for _ in range(10):
+                read_scene(small)
+
+        # both sides alike: the same warm-up and repeats, the baseline first
+        one_large, ten_smalls = compare(lambda: read_scene(large), ten_small, repeat=3)
+    return Result("scenes", f"read_scene of {10 * small_n:,} sibling groups", one_large,
+                  f"10 x read_scene of {small_n:,} sibling groups", ten_smalls, target=0.5)
+
+
 def run() -> list[Result]:
     read, stdlib = compare(lambda: read_scene(SCENE), lambda: ET.parse(SCENE), repeat=5)
     rng = np.random.default_rng(1)
@@ -46,4 +74,5 @@ def run() -> list[Result]:
                read, "xml.etree.ElementTree.parse (unsafe, no lines)", stdlib, target=0.05),
         Result("scenes", f"CatmullRomPath.position at {count:,} times", vectorized,
                "per-sample loop of the same formula", looped, target=20.0),
+        _linearity(),
     ]

@@ -25,9 +25,15 @@ def load_scene(path: Path, args: argparse.Namespace, load: bool = True) -> Any:
     from meshgen.course import course_mesh
     from meshgen.scenes import read_scene
 
+    def read_model(model: Path) -> Any:
+        # a model's own references (a .gltf's buffers) follow the same --allow-outside
+        if args.allow_outside:
+            return exporters.read_mesh(model, allow_outside=True)
+        return exporters.read_mesh(model)
+
     scene = read_scene(
         Path(path),
-        mesh_loader=exporters.read_mesh if load else None,
+        mesh_loader=read_model if load else None,
         allow_outside=args.allow_outside,
         generate_missing=load and args.generate_missing,
         generator=course_mesh,
@@ -42,4 +48,6 @@ def load_subject(path: Path, args: argparse.Namespace) -> Any:
     if Path(path).suffix.lower() in SCENE_SUFFIXES:
         return load_scene(path, args)
     from meshgen import exporters
+    if getattr(args, "allow_outside", False):
+        return exporters.read_mesh(path, allow_outside=True)
     return exporters.read_mesh(path)
