@@ -9,6 +9,7 @@ positions only (one copy per triangle corner); OFF keeps positions and triangles
 from __future__ import annotations
 
 import io
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,9 @@ from meshgen.mesh import Mesh, concatenate
 
 #: decimal digits after the point in OBJ and OFF text (trimesh's default is 8)
 TEXT_DIGITS = 9
+
+#: the formats this module registers, by name (also trimesh's file_type)
+_FILE_TYPES = ("obj", "stl", "ply", "off")
 
 
 def _trimesh() -> Any:
@@ -60,12 +64,18 @@ def _piece(kw: dict) -> tuple[np.ndarray, np.ndarray, Any, Any]:
     return vertices, faces.astype(np.int64), normals, uvs
 
 
-def read_trimesh_file(path: Path) -> Mesh:
-    """Read an OBJ, STL, PLY or OFF file into one Mesh (all objects merged by `concatenate`)."""
+def read_trimesh_file(path: Path, file_type: str | None = None) -> Mesh:
+    """Read an OBJ, STL, PLY or OFF file into one Mesh (all objects merged by `concatenate`).
+
+    `file_type` ("obj", "stl", "ply" or "off") is the registered format; the extension
+    decides only when it is not given, so an explicit format wins over the file's name.
+    """
     _trimesh()
     from trimesh.exchange.load import mesh_loaders
 
-    file_type = path.suffix.lower().lstrip(".")
+    file_type = file_type or path.suffix.lower().lstrip(".")
+    if file_type not in _FILE_TYPES:
+        raise MeshgenError(f"not an OBJ, STL, PLY or OFF file name: {path.name!r}", file=path)
     loader = mesh_loaders[file_type]
     try:
         with open(path, "rb") as handle:
@@ -94,10 +104,12 @@ def read_trimesh_file(path: Path) -> Mesh:
         raise MeshgenError(exc.message, file=path) from None
 
 
-def write_trimesh_file(mesh: Mesh, path: Path) -> None:
-    """Write a Mesh as OBJ, STL, PLY or OFF (by extension), atomically."""
+def write_trimesh_file(mesh: Mesh, path: Path, file_type: str | None = None) -> None:
+    """Write a Mesh as OBJ, STL, PLY or OFF (`file_type`, else by extension), atomically."""
     trimesh = _trimesh()
-    file_type = path.suffix.lower().lstrip(".")
+    file_type = file_type or path.suffix.lower().lstrip(".")
+    if file_type not in _FILE_TYPES:
+        raise MeshgenError(f"not an OBJ, STL, PLY or OFF file name: {path.name!r}", file=path)
     visual = None
     if mesh.uvs is not None and file_type in ("obj", "ply"):
         visual = trimesh.visual.TextureVisuals(uv=mesh.uvs)
@@ -117,7 +129,7 @@ def write_trimesh_file(mesh: Mesh, path: Path) -> None:
         payload = trimesh.exchange.ply.export_ply(tm, vertex_normal=mesh.normals is not None)
     elif file_type == "off":
         payload = trimesh.exchange.off.export_off(tm, digits=TEXT_DIGITS)
-    else:
+    else:  # stl
         payload = trimesh.exchange.stl.export_stl(tm)
     data = payload.encode() if isinstance(payload, str) else payload
     if file_type == "obj":
@@ -158,8 +170,8 @@ for _name, _ext, _text, _keeps in (
         Format(
             name=_name,
             extensions=(_ext,),
-            read_mesh=read_trimesh_file,
-            write_mesh=write_trimesh_file,
+            read_mesh=partial(read_trimesh_file, file_type=_name),
+            write_mesh=partial(write_trimesh_file, file_type=_name),
             description=_text,
             keeps=frozenset(_keeps),
         )

@@ -17,7 +17,9 @@ class UnwrapResult:
     """The unwrapped mesh (or the input, when it had uvs and unwrapping was not forced).
 
     charts: uv islands; seam_edges: edges that became seams (one edge by position, several
-    in the render topology); seam_vertices: positions that now carry more than one uv.
+    in the render topology); border_edges: every edge by position that the charts' borders
+    follow (seams the input had included); seam_vertices: positions that now carry more than
+    one uv.
     """
 
     mesh: Mesh
@@ -25,6 +27,7 @@ class UnwrapResult:
     charts: int = 0
     seam_edges: int = 0
     seam_vertices: int = 0
+    border_edges: int = 0
     vertices_before: int = 0
     vertices_after: int = 0
 
@@ -146,6 +149,7 @@ def unwrap(mesh: Mesh, force: bool = False) -> UnwrapResult:
         charts=charts,
         seam_edges=int((seams_after & ~seams_before).sum()),
         seam_vertices=int((per_position > 1).sum()),
+        border_edges=int(seams_after.sum()),
         vertices_before=before,
         vertices_after=out.vertex_count,
     )

@@ -164,11 +164,7 @@ def process_mesh(mesh: Mesh, options: Options, label: str = "") -> tuple[Mesh, l
         result_u = ops.unwrap(mesh, force=options.unwrap == "force")
         mesh = result_u.mesh
         if result_u.unwrapped:
-            notes.append(
-                f"{prefix}unwrap: {result_u.charts} charts, {result_u.seam_edges} seam edges cut, "
-                f"{result_u.seam_vertices} positions split ({result_u.vertices_before} -> "
-                f"{result_u.vertices_after} vertices)"
-            )
+            notes.append(prefix + describe_unwrap(result_u))
         else:
             notes.append(f"{prefix}unwrap: kept the uvs it has (--unwrap force to replace them)")
     if options.weld:
@@ -179,19 +175,37 @@ def process_mesh(mesh: Mesh, options: Options, label: str = "") -> tuple[Mesh, l
     return mesh, notes, reports
 
 
+def describe_unwrap(result: ops.UnwrapResult) -> str:
+    """What --unwrap did, in a user's words: charts, where the texture is cut, vertex counts."""
+    cut = (f"{plural(result.seam_edges, 'seam edge')} cut where the surface was whole "
+           f"(the chart borders follow {result.border_edges} edges in all)")
+    split = (f"{plural(result.seam_vertices, 'point')} on the chart borders "
+             f"{'get' if result.seam_vertices != 1 else 'gets'} one vertex per chart")
+    return (f"unwrap: the surface is laid flat in {plural(result.charts, 'uv chart')}; "
+            f"{cut}; {split}; {result.vertices_before} -> {result.vertices_after} vertices "
+            "(corners with the same position, normal and uv are one vertex)")
+
+
+def plural(count: int, noun: str, many: str | None = None) -> str:
+    """`1 hole`, `2 holes`: a count with its noun in the right number (`many` if not +s)."""
+    return f"{count} {noun}" if count == 1 else f"{count} {many or noun + 's'}"
+
+
 def describe_repair(result: ops.RepairResult) -> str:
     """One line of what repair changed."""
     if not result.changed:
         return "repair: nothing to repair"
     parts = [
-        (result.degenerate_removed, "degenerate triangles removed"),
-        (result.duplicates_removed, "duplicate triangles removed"),
-        (result.flipped, "triangles re-wound"),
-        (result.shells_inverted, "inside-out shells turned"),
-        (result.holes_filled, f"holes closed ({result.triangles_added} triangles)"),
-        (result.vertices_removed, "unused vertices removed"),
+        (result.degenerate_removed, "degenerate triangle", "removed"),
+        (result.duplicates_removed, "duplicate triangle", "removed"),
+        (result.flipped, "triangle", "re-wound"),
+        (result.shells_inverted, "inside-out shell", "turned"),
+        (result.holes_filled, "hole", f"closed ({plural(result.triangles_added, 'triangle')})"),
+        (result.vertices_removed, "unused vertex", "removed"),
     ]
-    return "repair: " + ", ".join(f"{count} {text}" for count, text in parts if count)
+    return "repair: " + ", ".join(
+        f"{plural(count, noun, 'unused vertices' if noun == 'unused vertex' else None)} {text}"
+        for count, noun, text in parts if count)
 
 
 # -- what an input has, what an output keeps ---------------------------------------------------
@@ -403,10 +417,23 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
 # -- the conversion -----------------------------------------------------------------------------
 
 
+#: registered formats that are pictures, made by `meshgen render`, not conversions
+PICTURE_FORMATS = ("png", "gif", "mp4")
+
+
 def target_format(target: Path, options: Options) -> Any:
-    """The registry Format the output is written with."""
+    """The registry Format the output is written with: --to when given, else the extension.
+
+    Pictures are refused (a usage error): a conversion keeps geometry, and `meshgen
+    render` is the command that draws one, with its size, time and frame options.
+    """
     from meshgen import exporters
-    return exporters.format_for(target, options.to_format)
+    fmt = exporters.format_for(target, options.to_format)
+    if fmt.name in PICTURE_FORMATS:
+        raise ParameterError(
+            f"{fmt.name.upper()} is a picture, not a mesh or scene format: use "
+            f"`meshgen render IN {target.name}` to draw one", file=target)
+    return fmt
 
 
 def convert_file(source: str | Path, target: str | Path, options: Options | None = None) -> (

@@ -140,7 +140,7 @@ def test_repair_through_the_cli_prints_validation_before_and_after(tmp_path, cap
     assert out.triangle_count == good.triangle_count
     text = capsys.readouterr().out
     assert "before repair" in text and "after repair" in text
-    assert "1 degenerate triangles removed" in text and "1 duplicate" in text
+    assert "1 degenerate triangle removed" in text and "1 duplicate" in text
     # the table's before column counts the planted duplicate, the after column does not
     line = next(row for row in text.splitlines() if "DUPLICATE_TRIANGLES" in row)
     numbers = [int(x) for x in line.replace("│", " ").split() if x.isdigit()]
