@@ -3,7 +3,8 @@
 trimesh already reads and writes these formats well, so meshgen only maps them onto
 its Mesh: OBJ keeps positions, normals and texture coordinates (as decimal text, 9
 digits after the point); binary PLY keeps all three as float32 exactly; STL keeps
-positions only (one copy per triangle corner); OFF keeps positions and triangles.
+positions only (one copy per triangle corner); OFF keeps positions and triangles, written
+by meshgen in the shortest decimals that give each float32 back exactly.
 """
 
 from __future__ import annotations
@@ -14,13 +15,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from meshgen.exporters._decimal import format_floats, format_ints
 from meshgen.exporters.registry import Format, register
 
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh, concatenate
 
-#: decimal digits after the point in OBJ and OFF text (trimesh's default is 8)
+#: decimal digits after the point in OBJ text (trimesh's default is 8)
 TEXT_DIGITS = 9
 
 #: the formats this module registers, by name (also trimesh's file_type)
@@ -128,7 +130,7 @@ def write_trimesh_file(mesh: Mesh, path: Path, file_type: str | None = None) -> 
     elif file_type == "ply":
         payload = trimesh.exchange.ply.export_ply(tm, vertex_normal=mesh.normals is not None)
     elif file_type == "off":
-        payload = trimesh.exchange.off.export_off(tm, digits=TEXT_DIGITS)
+        payload = _off_bytes(mesh)
     else:  # stl
         payload = trimesh.exchange.stl.export_stl(tm)
     data = payload.encode() if isinstance(payload, str) else payload
@@ -136,6 +138,19 @@ def write_trimesh_file(mesh: Mesh, path: Path, file_type: str | None = None) -> 
         data = _checked_obj(data, mesh, visual is not None, path)
     with atomic_output(path, "wb") as handle:
         handle.write(data)
+
+
+def _off_bytes(mesh: Mesh) -> bytes:
+    """OFF text with float32-exact positions: the shortest decimal that reads back to the same
+    float32 (as `.3d` writes them), then one `3 a b c` line per triangle."""
+    rows = np.empty((mesh.triangle_count, 4), dtype=np.uint32)
+    rows[:, 0] = 3
+    rows[:, 1:] = mesh.triangles
+    faces = np.frombuffer(format_ints(rows, b"\n"), dtype=np.uint8).copy()
+    breaks = np.flatnonzero(faces == ord("\n"))
+    faces[breaks[np.arange(breaks.size) % 4 != 3]] = ord(" ")  # 4 numbers per line
+    header = f"OFF\n{mesh.vertex_count} {mesh.triangle_count} 0\n".encode()
+    return header + format_floats(mesh.positions, 3) + faces.tobytes()
 
 
 def _checked_obj(data: bytes, mesh: Mesh, with_uvs: bool, path: Path) -> bytes:
