@@ -107,4 +107,6 @@ def model_table(dialect: str) -> Table:
     table.update(_colour_attributes(note))
     for spelling in ("shininess", "shine", "shin"):
         table[spelling] = ("shininess", note)
+    table["expect"] = ("expect", None)  # meshgen's validation expectations, both dialects
+    table["known"] = ("known", None)
     return table

@@ -75,6 +75,9 @@ class Model:
     `generator` is the course generator call that makes the file, from the scene's
     `<!-- generator sphere 1 10 10 sphere.3d -->` comment: the primitive and its
     parameters, the output file left out (None when the scene gives none).
+    `expect` ("open" or "closed", None for the default) and `known` (validation codes the
+    mesh is known to have, such as the course teapot's NON_MANIFOLD_VERTICES) are what the
+    scene records for validating it (docs/formats.md, "Validation expectations").
     """
 
     file: str
@@ -85,6 +88,8 @@ class Model:
     name: str | None = None
     source: Source = field(default_factory=Source, compare=False)
     generator: tuple[str, ...] | None = None
+    expect: str | None = None
+    known: tuple[str, ...] = ()
 
 
 @dataclass

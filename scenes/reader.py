@@ -27,6 +27,7 @@ seed's rule). A colour given in part takes 0 for its missing components.
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from meshgen.scenes import generators
@@ -313,6 +314,7 @@ class _Reader(TransformReader):
             if self.loader is not None:
                 self.check_texture(texture_el, texture, texture_path)
         generator = generators.generator_comment(el, file, siblings)
+        expect, known = self.expectations(el, attrs)
         model = Model(
             file=file,
             path=path,
@@ -321,9 +323,23 @@ class _Reader(TransformReader):
             name=el.attrib.get("name"),
             source=self.source(el),
             generator=generator,
+            expect=expect,
+            known=known,
         )
         model.mesh = self.meshes.mesh(el, model)
         return model
+
+    def expectations(self, el: Element, attrs: Attributes) -> tuple[str | None, tuple[str, ...]]:
+        """expect="open|closed" and known="CODE CODE": how the model's mesh is validated."""
+        expect = attrs["expect"][1].strip().lower() if "expect" in attrs else None
+        if expect is not None and expect not in ("open", "closed"):
+            raise self.error(el, f"expect= must be open or closed, got {attrs['expect'][1]!r}")
+        known = tuple(attrs["known"][1].replace(",", " ").split()) if "known" in attrs else ()
+        for code in known:
+            if not re.fullmatch(r"[A-Z][A-Z_]*", code):
+                raise self.error(el, f"known= lists validation codes such as "
+                                     f"NON_MANIFOLD_VERTICES, got {code!r}")
+        return expect, known
 
     def material(self, el: Element, attrs: Attributes, colour_el: Element | None) -> Material:
         defaults = Material()

@@ -146,6 +146,10 @@ class _Writer:
         if model.texture is not None:
             el.set("texture", Path(os.path.relpath(model.texture, self.folder)).as_posix())
         self.material(el, model.material)
+        if model.expect is not None:
+            el.set("expect", model.expect)
+        if model.known:
+            el.set("known", " ".join(model.known))
         if model.generator:
             output = Path(el.get("file", "")).name
             el.append(ET.Comment(f" generator {' '.join(model.generator)} {output} "))

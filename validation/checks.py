@@ -191,10 +191,16 @@ def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
             found.append(make(
                 code,
                 f"{_plural(len(bad), 'vertex normal')} at an angle {how} from a triangle "
-                "they belong to",
+                "they belong to" + (_COARSE if code == "NORMALS_DISAGREE" else ""),
                 count=len(bad), sample=bad,
             ))
     return found
+
+
+#: why correct normals can disagree: checked for the course teapot below level 6, whose
+#: flagged normals equal its patches' own (finite differences agree within 0.02 degrees)
+_COARSE = ("; wrong normals, or exact ones on triangles too coarse for a sharp bend (the "
+           "course teapot's spout lip and knob below level 6): a finer tessellation fixes those")
 
 
 def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
 import json
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -255,13 +256,19 @@ def validate_mesh(
     source: str | None = None,
     tolerance: float | None = None,
     image: bytes | None = None,
+    known: Collection[str] = (),
     **thresholds: float,
 ) -> MeshReport:
-    """The section of a report for one mesh."""
+    """The section of a report for one mesh.
+
+    Findings whose code is in `known` (what the mesh's scene records it to have, such as
+    the course teapot's single-point contacts) are kept, as notes saying so, rather than
+    errors or warnings: the report still shows them, but they do not fail it.
+    """
     options = _options(expect, thresholds)
     with reuse_freed_memory():
         analysis = MeshAnalysis(mesh, tolerance)
-        findings = run_checks(analysis, options)
+        findings = [_as_known(f) if f.code in known else f for f in run_checks(analysis, options)]
         stats = statistics(analysis)
     return MeshReport(
         name=name or mesh.name or "mesh",
@@ -273,6 +280,15 @@ def validate_mesh(
     )
 
 
+def _as_known(finding: Finding) -> Finding:
+    """A finding the scene expects: at most a note, its message saying why."""
+    if finding.severity >= Severity.INFO:
+        return finding
+    return dataclasses.replace(
+        finding, severity=Severity.INFO,
+        message=f"{finding.message} (known: the scene records it for this model)")
+
+
 def validate_meshes(
     items: Sequence[tuple[str, Mesh]],
     expect: str | Sequence[str] = "closed",
@@ -281,19 +297,22 @@ def validate_meshes(
     images: Sequence[bytes | None] | None = None,
     tolerance: float | None = None,
     progress: Progress | None = None,
+    known: Sequence[Collection[str]] | None = None,
     **thresholds: float,
 ) -> Report:
     """Check several named meshes into one report (a scene's meshes, a list of files).
 
     expect: one expectation for all, or one per mesh. progress(i, n, name) is called
-    before each mesh.
+    before each mesh. known: per mesh, the codes it is known to have (a scene's
+    `known=`); those findings become notes that say so (see `validate_mesh`).
     """
     items = list(items)
     expects = [expect] * len(items) if isinstance(expect, str) else list(expect)
     sources = list(sources) if sources is not None else [None] * len(items)
     images = list(images) if images is not None else [None] * len(items)
-    if not len(expects) == len(sources) == len(images) == len(items):
-        raise ParameterError("expect, sources and images must have one entry per mesh")
+    knowns = list(known) if known is not None else [()] * len(items)
+    if not len(expects) == len(sources) == len(images) == len(knowns) == len(items):
+        raise ParameterError("expect, sources, images and known must have one entry per mesh")
     sections = []
     with reuse_freed_memory():
         for i, (name, mesh) in enumerate(items):
@@ -301,6 +320,6 @@ def validate_meshes(
                 progress(i, len(items), name)
             sections.append(validate_mesh(
                 mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
-                image=images[i], **thresholds,
+                image=images[i], known=knowns[i], **thresholds,
             ))
     return Report(sections)

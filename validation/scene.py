@@ -20,6 +20,26 @@ def expectation(model: Any) -> str:
     return "closed"
 
 
+def recorded_expectation(model: Any) -> str:
+    """The model's own `expect=` from its scene, else `expectation(model)`."""
+    return getattr(model, "expect", None) or expectation(model)
+
+
+def checked_known(scene: Any, model: Any) -> tuple[str, ...]:
+    """The model's `known=` codes; a code validation does not have is an error naming the scene."""
+    from meshgen.validation.findings import CODES
+
+    from meshgen.errors import MeshgenError
+
+    known = tuple(getattr(model, "known", ()))
+    unknown = [code for code in known if code not in CODES]
+    if unknown:
+        raise MeshgenError(f"model {model.file}: known= names no validation code "
+                           f"{', '.join(unknown)}; known codes: {', '.join(CODES)}",
+                           file=scene.path)
+    return known
+
+
 def scene_models(scene: Any) -> list[Any]:
     """The models of `scene` with a loaded mesh, the first of each distinct mesh."""
     chosen: dict[int, Any] = {}
@@ -42,18 +62,21 @@ def validate_scene(
 
     A section is named by the model's file as the scene writes it. expect: one
     expectation for all, a {file: expectation} mapping, or a function of the Model;
-    by default `expectation(model)`. images: {file: PNG bytes} for the HTML page.
+    by default the model's own `expect=` in the scene, else `expectation(model)`. Codes a
+    model's `known=` lists are reported as notes (validation.report.validate_mesh).
+    images: {file: PNG bytes} for the HTML page.
     Models whose mesh was not loaded are left out.
     """
     models = scene_models(scene)
+    known = [checked_known(scene, model) for model in models]
 
     def expected(model: Any) -> str:
         if expect is None:
-            return expectation(model)
+            return recorded_expectation(model)
         if isinstance(expect, str):
             return expect
         if isinstance(expect, Mapping):
-            return expect.get(model.file, expectation(model))
+            return expect.get(model.file, recorded_expectation(model))
         return expect(model)
 
     return validate_meshes(
@@ -63,5 +86,6 @@ def validate_scene(
         images=[(images or {}).get(model.file) for model in models],
         tolerance=tolerance,
         progress=progress,
+        known=known,
         **thresholds,
     )

@@ -68,23 +68,25 @@ def run(args: argparse.Namespace) -> int:
     for path in paths:
         require_file(path)
     short = len({p.name for p in paths}) == len(paths)
-    names, meshes, expects, sources = [], [], [], []
+    names, meshes, expects, sources, known = [], [], [], [], []
     for path in paths:
         label = path.name if short else str(path)
         if path.suffix.lower() in SCENE_SUFFIXES:
-            from meshgen.validation.scene import expectation, scene_models
+            from meshgen.validation.scene import checked_known, recorded_expectation, scene_models
 
             scene = load_scene(path, args)
             for model in scene_models(scene):
                 names.append(f"{label}: {model.file}")
                 meshes.append(model.mesh)
-                expects.append(args.expect or expectation(model))
+                expects.append(args.expect or recorded_expectation(model))
                 sources.append(str(model.path) if model.path else model.file)
+                known.append(checked_known(scene, model))
         else:
             names.append(label)
             meshes.append(exporters.read_mesh(path))
             expects.append(args.expect or "closed")
             sources.append(str(path))
+            known.append(())
     fmt = _format(args)
     images = None
     if fmt == "html" and args.pictures:
@@ -95,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
                   for mesh in meshes]
     report = validate_meshes(
         list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
-        images=images,
+        images=images, known=known,
     )
     text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
     if args.output:

@@ -19,6 +19,7 @@ and one animation of that length loops seamlessly.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 from dataclasses import dataclass
@@ -36,6 +37,9 @@ SPHERE = ("sphere", "1", "32", "16")
 ASTEROID = ("sphere", "1", "6", "4")
 RING = ("torus", "2", "0.6", "64", "16")
 TEAPOT = ("patch", "teapot.patch", "6")
+#: the course teapot is an open surface whose handle meets the body at single points
+#: (docs/formats.md, "Validation expectations")
+TEAPOT_EXPECTATIONS = {"expect": "open", "known": ("NON_MANIFOLD_VERTICES",)}
 TAIL = ("cone", "0.5", "4", "16", "1")
 
 ASTEROIDS = 240
@@ -228,8 +232,9 @@ def comet_node() -> Node:
         # the teapot is Z-up with its spout along +X: turned -90 degrees about X it stands
         # Y-up, its spout along the path's tangent (the aligned frame's X)
         transforms=[Rotate(-90.0, (1.0, 0.0, 0.0)), Scale((0.5, 0.5, 0.5))],
-        models=[_model("teapot.3d", TEAPOT, "comet.png", specular=(0.6, 0.6, 0.6),
-                       shininess=64.0)],
+        models=[dataclasses.replace(
+            _model("teapot.3d", TEAPOT, "comet.png", specular=(0.6, 0.6, 0.6), shininess=64.0),
+            **TEAPOT_EXPECTATIONS)],
     )
     tail = Node(
         name="Comet_tail",

@@ -2835,7 +2835,7 @@
       <rotate angle="-90" axisX="1" axisY="0" axisZ="0" />
       <scale X="0.5" Y="0.5" Z="0.5" />
       <models>
-        <model file="teapot.3d" texture="textures/comet.png" specR="0.6" specG="0.6" specB="0.6" shininess="64">
+        <model file="teapot.3d" texture="textures/comet.png" specR="0.6" specG="0.6" specB="0.6" shininess="64" expect="open" known="NON_MANIFOLD_VERTICES">
           <!-- generator patch teapot.patch 6 teapot.3d -->
         </model>
       </models>

@@ -9,7 +9,9 @@
   <group name="teapot">
     <rotate angle="-90" axisX="1" axisY="0" axisZ="0" />
     <models>
-      <model file="teapot.3d" texture="textures/porcelain.png" ambR="1" ambG="1" ambB="1"> <!-- generator patch teapot.patch 10 teapot.3d --> </model>
+      <!-- an open surface whose handle meets the body at single points: validated so -->
+      <model file="teapot.3d" texture="textures/porcelain.png" ambR="1" ambG="1" ambB="1"
+             expect="open" known="NON_MANIFOLD_VERTICES"> <!-- generator patch teapot.patch 10 teapot.3d --> </model>
     </models>
   </group>
 </scene>

@@ -178,11 +178,15 @@ def test_scene_files_get_a_section_per_distinct_mesh(capsys, tmp_path):
     names = [m["name"] for m in report["info"]["meshes"]]
     assert all(name.startswith("solar_system.xml: ") for name in names)
     assert "solar_system.xml: sphere.3d" in names and len(names) == len(set(names))
-    # the teapot comet is expected open; its handle touching the body is an error
-    assert code == 1
+    # the teapot comet is expected open; its handle touching the body is reported, as a
+    # note, since the scene records it as known (issue 20: the demos pass their validator)
+    assert code == 0
     errors = {(report["info"]["meshes"][int(m["pointer"].split("/")[2])]["name"], m["code"])
               for m in report["issues"]["messages"] if m["severity"] == 0}
-    assert errors == {("solar_system.xml: teapot.3d", "NON_MANIFOLD_VERTICES")}
+    assert errors == set()
+    notes = {(report["info"]["meshes"][int(m["pointer"].split("/")[2])]["name"], m["code"])
+             for m in report["issues"]["messages"] if m["severity"] == 2}
+    assert ("solar_system.xml: teapot.3d", "NON_MANIFOLD_VERTICES") in notes
 
 
 def test_html_report_embeds_a_rendered_picture_of_each_mesh(files, tmp_path):

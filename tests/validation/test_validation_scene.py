@@ -32,8 +32,10 @@ def test_demo_scenes_have_no_errors_or_warnings(name):
     for section in report.meshes:
         codes = section.codes(Severity.WARNING)
         if section.name == "teapot.3d":
-            # the Utah teapot's handle touches the body at a single point
-            assert codes == {"NON_MANIFOLD_VERTICES": 1}
+            # the Utah teapot's handle touches the body at a single point: the demo scene
+            # records it as known, so it is a note (issue 20: the demos pass their validator)
+            assert codes == {}
+            assert section.codes(Severity.INFO)["NON_MANIFOLD_VERTICES"] == 1
         else:
             assert codes == {}, section.name
 
