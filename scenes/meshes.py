@@ -63,8 +63,9 @@ class ModelMeshes:
             raise self.messages.error(
                 el,
                 f"no such model file {model.file!r} (looked for {path}); the scene says how "
-                f"to make it ('generator {' '.join(model.generator)}'): run meshgen build "
-                "with --generate-missing (generate_missing=True)",
+                f"to make it ('generator {' '.join(model.generator)}'): add --generate-missing "
+                "to make it in memory (generate_missing=True), or write the files once with "
+                "`meshgen build SCENE -o DIR --generate-missing`",
             )
         elif self.loader is None:
             mesh = None
