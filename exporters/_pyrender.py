@@ -70,7 +70,7 @@ from typing import Any
 
 import numpy as np
 
-from meshgen.errors import MeshgenError
+from meshgen.errors import MeshgenError, ParameterError
 
 PLATFORMS = ("egl", "osmesa")
 ONSCREEN = "glx"
@@ -126,7 +126,7 @@ _HINT = (
 def _check_name(name: str, where: str) -> str:
     value = name.strip().lower()
     if value not in PLATFORMS:
-        raise MeshgenError(f"{where}: unknown OpenGL platform {name!r} (egl, osmesa)")
+        raise ParameterError(f"{where}: unknown OpenGL platform {name!r} (egl, osmesa)")
     return value
 
 

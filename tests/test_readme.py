@@ -7,6 +7,7 @@ the README says it stops at once naming `meshgen render` (no window is opened)."
 from __future__ import annotations
 
 import importlib.util
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -16,6 +17,7 @@ def _script():
     spec = importlib.util.spec_from_file_location("readme_commands",
                                                   ROOT / "scripts" / "readme_commands.py")
     module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("readme_commands", module)  # its dataclass looks itself up there
     spec.loader.exec_module(module)
     return module
 

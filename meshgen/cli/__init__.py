@@ -81,9 +81,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C 130; SIGTERM (cli.convert.Terminated) 143
         print("meshgen: interrupted", file=sys.stderr)
-        return 130
+        return getattr(exc, "exit_code", 130)
     except OSError as exc:
         print(f"meshgen: error: {exc}", file=sys.stderr)
         return 1

@@ -97,12 +97,18 @@ def options_from(args: argparse.Namespace) -> Options:
     ).check()
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised as an interrupt so cleanup runs; exits 143 (128 + SIGTERM), not 130."""
+
+    exit_code = 128 + signal.SIGTERM
+
+
 @contextlib.contextmanager
 def sigterm_as_interrupt() -> Iterator[None]:
-    """Turn SIGTERM into KeyboardInterrupt while converting, so cleanup code runs."""
+    """Turn SIGTERM into KeyboardInterrupt (Terminated) while converting, so cleanup runs."""
 
     def handler(signum: int, frame: object) -> None:
-        raise KeyboardInterrupt
+        raise Terminated
 
     try:
         previous = signal.signal(signal.SIGTERM, handler)
@@ -213,13 +219,13 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
     try:
         results = batch.run_batch(jobs, options, workers=args.jobs, force=args.force,
                                   progress=step)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         if progress is not None:
             progress.stop()
         finished = sum(1 for r in done if r.status != "failed")
         print(f"meshgen: interrupted after {finished} of {len(jobs)} files; no partial "
               "outputs were left, run the same command again to finish", file=sys.stderr)
-        return 130
+        return getattr(exc, "exit_code", 130)
     finally:
         if progress is not None:
             progress.stop()

@@ -353,7 +353,7 @@ def test_a_killed_batch_process_leaves_complete_files_only(tmp_path, signum):
         time.sleep(0.02)
     proc.send_signal(signum)
     stdout, stderr = proc.communicate(timeout=120)
-    assert proc.returncode == 130, stderr
+    assert proc.returncode == 128 + signum, stderr  # 130 for Ctrl-C, 143 for SIGTERM
     assert "Traceback" not in stderr
     assert temp_files(out) == []
     done = sorted(p.stem for p in out.iterdir())
