@@ -191,12 +191,25 @@ def _scene_node(node: Node, doc: Document, animation: g.Animation, duration: flo
 def _animate(
     doc: Document, animation: g.Animation, node: int, transform: Any, duration: float
 ) -> None:
+    """Add the transform's channels, and give the node the animation's value at t = 0 as its
+    rest pose, so a reader that does not play the clip still sees the scene at t = 0."""
+    gnode = doc.gltf.nodes[node]
     if isinstance(transform, Spin):
         times, quats = spin_keys(transform, duration)
         doc.channel(animation, node, "rotation", times, quats, "LINEAR")
+        gnode.rotation = _rest(times, quats, gltf_quaternion)
         return
     times, keys = path_keys(transform, duration)
     doc.channel(animation, node, "translation", times, keys.reshape(-1, 3), "CUBICSPLINE")
+    gnode.translation = _rest(times, keys[:, 1], floats)  # [in-tangent, value, out-tangent]
     if transform.align:
         times, quats = align_keys(transform, duration)
         doc.channel(animation, node, "rotation", times, quats, "LINEAR")
+        gnode.rotation = _rest(times, quats, gltf_quaternion)
+
+
+def _rest(times: Any, values: Any, write: Any) -> list[float]:
+    """The key value at t = 0 (every clip starts there), written as the node's property."""
+    if float(times[0]) != 0.0:
+        raise MeshgenError(f"an animation's keys start at t = {float(times[0]):g}, not 0")
+    return write(values[0])

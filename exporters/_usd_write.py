@@ -154,12 +154,20 @@ class _Ops:
 
 
 def _set_samples(attr: Usd.Attribute, codes: np.ndarray, values: object) -> None:
-    """Author many time samples on the stage's root layer at once."""
+    """Author many time samples on the stage's root layer at once, and the sample at t = 0 as
+    the attribute's default: the rest pose a reader that ignores time samples shows."""
     layer = attr.GetStage().GetRootLayer()
     path = attr.GetPath()
+    first = None
     with Sdf.ChangeBlock():
         for code, value in zip(codes.tolist(), values):
             layer.SetTimeSample(path, code, value)
+            if first is None:
+                if code != 0:
+                    raise MeshgenError(f"an animation's samples start at {code:g}, not 0")
+                first = value
+    if first is not None:
+        attr.Set(first)
 
 
 def author_transforms(
