@@ -103,14 +103,18 @@ def _md_cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def markdown(report: Report) -> str:
     """The report as Markdown: an overall summary, then a section per mesh."""
     lines = ["# Mesh validation report", ""]
     verdict = "passed" if report.passed() else "failed"
     lines += [
         f"{len(report.meshes)} mesh{'es' if len(report.meshes) != 1 else ''} checked, "
-        f"**{verdict}**: {report.errors} errors, {report.warnings} warnings, "
-        f"{report.infos} notes (validated {report.validated_at}).",
+        f"**{verdict}**: {_count(report.errors, 'error')}, {_count(report.warnings, 'warning')}, "
+        f"{_count(report.infos, 'note')} (validated {report.validated_at}).",
         "",
         "| mesh | expected | vertices | triangles | errors | warnings | notes |",
         "|---|---|---:|---:|---:|---:|---:|",

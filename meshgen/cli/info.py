@@ -6,6 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
+from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
 
 
@@ -32,8 +33,14 @@ def mesh_info(mesh: Mesh) -> dict:
         "bounds": {"min": low.tolist(), "max": high.tolist()},
         "size": (high - low).tolist(),
         "area": mesh.area(),
-        "volume": mesh.signed_volume(),
+        # a volume only means something for a closed surface (validate shows "—" too)
+        "volume": mesh.signed_volume() if _closed(welded) else None,
     }
+
+
+def _closed(welded: Mesh) -> bool:
+    from meshgen.topology import closed
+    return bool(closed(welded.triangles))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -41,6 +48,9 @@ def run(args: argparse.Namespace) -> int:
     from meshgen import exporters
     results = {}
     for name in args.files:
+        if Path(name).suffix.lower() == ".xml":
+            raise ParameterError(f"{name} is a scene: `meshgen scene info {name}` shows its tree "
+                                 "(--load for each model's counts)")
         results[name] = mesh_info(exporters.read_mesh(Path(name)))
     if args.json:
         print(json.dumps(results, indent=2))
@@ -56,5 +66,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"  bounds     min ({', '.join(f'{v:.6g}' for v in low)})")
         print(f"             max ({', '.join(f'{v:.6g}' for v in high)})")
         print(f"  area       {info['area']:.6g}")
-        print(f"  volume     {info['volume']:.6g}")
+        volume = "— (open surface)" if info["volume"] is None else f"{info['volume']:.6g}"
+        print(f"  volume     {volume}")
     return 0

@@ -94,7 +94,7 @@ def _light(light: Light) -> str:
     if light.kind == "point":
         return f"light point at {_v(light.position)}"
     if light.kind == "directional":
-        return f"light directional towards {_v(light.direction)}"
+        return f"light directional, coming from {_v(light.direction)} (dir points at the light)"
     return (f"light spot at {_v(light.position)} along {_v(light.direction)}, "
             f"cutoff {light.cutoff:g} deg")
 

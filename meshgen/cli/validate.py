@@ -60,6 +60,7 @@ PICTURE_SIZE = (360, 270)
 def run(args: argparse.Namespace) -> int:
     """Read every file, validate them together, write the report; exit 0, 1 (errors) or 2."""
     from meshgen import exporters
+    from meshgen.pipeline.convert import plural
     from meshgen.validation import validate_meshes
 
     if args.tolerance is not None and not args.tolerance > 0:
@@ -109,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
     where = f" -> {args.output}" if args.output else ""
     print(
         f"meshgen validate: {len(meshes)} mesh{'es' if len(meshes) != 1 else ''} {verdict}: "
-        f"{report.errors} errors, {report.warnings} warnings{where}",
+        f"{plural(report.errors, 'error')}, {plural(report.warnings, 'warning')}{where}",
         file=sys.stderr,
     )
     return report.exit_code(args.strict)

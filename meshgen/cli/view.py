@@ -20,7 +20,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add the `view` command."""
     p = sub.add_parser(
         "view",
-        help="open a window on a mesh or a scene, its animations playing (keys below)",
+        help="open a window on a mesh or a scene, animations playing (keys: meshgen view --help)",
         description=textwrap.fill(
             "Open IN (a mesh file, or a scene .xml) in an interactive pyrender window, lit "
             "and textured as `meshgen render` draws it, with the scene's animations playing "
