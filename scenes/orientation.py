@@ -29,10 +29,13 @@ def turn_minus_z_toward(direction: object) -> np.ndarray:
     is +Z (no shortest turn) it is half a turn about +Y.
     """
     d = unit(direction)
-    w = 1.0 + float(MINUS_Z @ d)
-    if w < 1e-12:
+    c = float(MINUS_Z @ d)
+    axis = np.cross(MINUS_Z, d)
+    # near +Z, 1 + c cancels; (1 + c)(1 - c) = |a x d|^2 for unit vectors gives it exactly
+    w = 1.0 + c if c >= 0 else float(axis @ axis) / (1.0 - c)
+    if w == 0.0:
         return np.array([0.0, 1.0, 0.0, 0.0])
-    q = np.array([*np.cross(MINUS_Z, d), w])
+    q = np.array([*axis, w])
     return q / np.linalg.norm(q)
 
 
