@@ -205,13 +205,15 @@ class Scene:
 
     `root` carries the top-level lights and bare models (phase 1 files); its own
     transform list is normally empty. `dialect` is "scene" (2020/21) or "world" (2021/22).
+    Two scenes are equal when what they draw is: the file they came from, its dialect and
+    the reader's warnings about it are left out of `==`.
     """
 
     root: Node = field(default_factory=lambda: Node(name="scene"))
     camera: Camera | None = None
-    path: Path | None = None
-    dialect: str = "scene"
-    warnings: list[str] = field(default_factory=list)
+    path: Path | None = field(default=None, compare=False)
+    dialect: str = field(default="scene", compare=False)
+    warnings: list[str] = field(default_factory=list, compare=False)
 
     def nodes(self) -> list[Node]:
         """Every node depth-first, the root first (the order of world_matrices)."""
