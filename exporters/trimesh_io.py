@@ -4,16 +4,19 @@ them after meshgen's strict checks (OFF by meshgen's own reader, exporters/off.p
 trimesh writes these formats well, so meshgen only maps them onto its Mesh: OBJ keeps
 positions, normals and texture coordinates (as decimal text, 9 digits after the point);
 binary PLY keeps all three as float32 exactly; STL keeps positions only (one copy per
-triangle corner); OFF keeps positions and triangles. No writer takes NaN or infinity.
+triangle corner); OFF keeps positions and triangles, written by meshgen in the shortest
+decimals that give each float32 back exactly. No writer takes NaN or infinity.
 """
 
 from __future__ import annotations
 
 import io
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from meshgen.exporters._decimal import format_rows
 from meshgen.exporters._finite import require_finite
 from meshgen.exporters._strict import check_obj, check_ply
 from meshgen.exporters.format import Format
@@ -24,8 +27,11 @@ from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh, concatenate
 
-#: decimal digits after the point in OBJ and OFF text (trimesh's default is 8)
+#: decimal digits after the point in OBJ text (trimesh's default is 8)
 TEXT_DIGITS = 9
+
+#: the formats this module registers, by name (also trimesh's file_type)
+_FILE_TYPES = ("obj", "stl", "ply", "off")
 
 
 def _trimesh() -> Any:
@@ -65,16 +71,21 @@ def _piece(kw: dict) -> tuple[np.ndarray, np.ndarray, Any, Any]:
     return vertices, faces.astype(np.int64), normals, uvs
 
 
-def read_trimesh_file(path: Path, *, allow_outside: bool = False) -> Mesh:
+def read_trimesh_file(path: Path, file_type: str | None = None, *,
+                      allow_outside: bool = False) -> Mesh:
     """Read an OBJ, STL or PLY file into one Mesh (all objects merged by `concatenate`).
 
-    PLY headers and OBJ faces are checked first (meshgen.exporters._strict). An OBJ's
+    `file_type` ("obj", "stl" or "ply") is the registered format; the extension decides
+    only when it is not given, so an explicit format wins over the file's name. PLY
+    headers and OBJ faces are checked first (meshgen.exporters._strict). An OBJ's
     `mtllib` is never opened (no material is read), so `allow_outside` changes nothing
     here; it is accepted so that every reader takes the same options.
     """
     del allow_outside
     path = Path(path)
-    file_type = path.suffix.lower().lstrip(".")
+    file_type = file_type or path.suffix.lower().lstrip(".")
+    if file_type not in _FILE_TYPES:
+        raise MeshgenError(f"not an OBJ, STL, PLY or OFF file name: {path.name!r}", file=path)
     data = read_regular(path)
     if not data.strip():
         raise MeshgenError("the file is empty", file=path)
@@ -115,9 +126,11 @@ def _read_checked(path: Path, file_type: str, data: bytes) -> Mesh:
         raise MeshgenError(exc.message, file=path) from None
 
 
-def write_trimesh_file(mesh: Mesh, path: Path) -> None:
-    """Write a Mesh as OBJ, STL, PLY or OFF (by extension), atomically."""
-    file_type = path.suffix.lower().lstrip(".")
+def write_trimesh_file(mesh: Mesh, path: Path, file_type: str | None = None) -> None:
+    """Write a Mesh as OBJ, STL, PLY or OFF (`file_type`, else by extension), atomically."""
+    file_type = file_type or path.suffix.lower().lstrip(".")
+    if file_type not in _FILE_TYPES:
+        raise MeshgenError(f"not an OBJ, STL, PLY or OFF file name: {path.name!r}", file=path)
     require_finite(mesh, path, f"an .{file_type}" if file_type == "obj" else f"a .{file_type}")
     trimesh = _trimesh()
     visual = None
@@ -138,14 +151,24 @@ def write_trimesh_file(mesh: Mesh, path: Path) -> None:
     elif file_type == "ply":
         payload = trimesh.exchange.ply.export_ply(tm, vertex_normal=mesh.normals is not None)
     elif file_type == "off":
-        payload = trimesh.exchange.off.export_off(tm, digits=TEXT_DIGITS)
-    else:
+        payload = _off_bytes(mesh)
+    else:  # stl
         payload = trimesh.exchange.stl.export_stl(tm)
     data = payload.encode() if isinstance(payload, str) else payload
     if file_type == "obj":
         data = _checked_obj(data, mesh, visual is not None, path)
     with atomic_output(path, "wb") as handle:
         handle.write(data)
+
+
+def _off_bytes(mesh: Mesh) -> bytes:
+    """OFF text with float32-exact positions: the shortest decimals that read back to the
+    same float32 (as `.3d` writes them), then one `3 a b c` line per triangle."""
+    faces = np.empty((mesh.triangle_count, 4), dtype=np.uint32)
+    faces[:, 0] = 3
+    faces[:, 1:] = mesh.triangles
+    header = f"OFF\n{mesh.vertex_count} {mesh.triangle_count} 0\n".encode()
+    return header + format_rows(mesh.positions) + format_rows(faces)
 
 
 def _checked_obj(data: bytes, mesh: Mesh, with_uvs: bool, path: Path) -> bytes:
@@ -172,8 +195,8 @@ FORMATS = tuple(
     Format(
         name=name,
         extensions=(ext,),
-        read_mesh=read_off if name == "off" else read_trimesh_file,
-        write_mesh=write_trimesh_file,
+        read_mesh=read_off if name == "off" else partial(read_trimesh_file, file_type=name),
+        write_mesh=partial(write_trimesh_file, file_type=name),
         description=text,
         keeps=frozenset(keeps),
     )

@@ -75,6 +75,9 @@ class Model:
     `generator` is the course generator call that makes the file, from the scene's
     `<!-- generator sphere 1 10 10 sphere.3d -->` comment: the primitive and its
     parameters, the output file left out (None when the scene gives none).
+    `expect` ("open" or "closed", None for the default) and `known` (validation codes the
+    mesh is known to have, such as the course teapot's NON_MANIFOLD_VERTICES) are what the
+    scene records for validating it (docs/formats.md, "Validation expectations").
     """
 
     file: str
@@ -85,6 +88,8 @@ class Model:
     name: str | None = None
     source: Source = field(default_factory=Source, compare=False)
     generator: tuple[str, ...] | None = None
+    expect: str | None = None
+    known: tuple[str, ...] = ()
 
 
 @dataclass
@@ -200,13 +205,15 @@ class Scene:
 
     `root` carries the top-level lights and bare models (phase 1 files); its own
     transform list is normally empty. `dialect` is "scene" (2020/21) or "world" (2021/22).
+    Two scenes are equal when what they draw is: the file they came from, its dialect and
+    the reader's warnings about it are left out of `==`.
     """
 
     root: Node = field(default_factory=lambda: Node(name="scene"))
     camera: Camera | None = None
-    path: Path | None = None
-    dialect: str = "scene"
-    warnings: list[str] = field(default_factory=list)
+    path: Path | None = field(default=None, compare=False)
+    dialect: str = field(default="scene", compare=False)
+    warnings: list[str] = field(default_factory=list, compare=False)
 
     def nodes(self) -> list[Node]:
         """Every node depth-first, the root first (the order of world_matrices)."""

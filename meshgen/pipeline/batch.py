@@ -146,9 +146,11 @@ class Interrupted(KeyboardInterrupt):
     """A batch stopped by Ctrl-C or SIGTERM; `leftovers` are the partial files still there
     after the sweep (none when every output is either complete or absent)."""
 
-    def __init__(self, leftovers: list[Path]) -> None:
+    def __init__(self, leftovers: list[Path], exit_code: int = 130) -> None:
         super().__init__()
         self.leftovers = leftovers
+        #: what the command exits with: 128 + the signal (130 for Ctrl-C, 143 for SIGTERM)
+        self.exit_code = exit_code
 
 
 def partial_outputs(jobs: Iterable[Job], since: float) -> list[Path]:
@@ -278,9 +280,10 @@ def run_batch(
                 report(results[job])
         else:
             _run_parallel(todo, options, workers, results, report)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         sweep_temporaries(jobs)
-        raise Interrupted(partial_outputs(jobs, started)) from None
+        raise Interrupted(partial_outputs(jobs, started),
+                          getattr(exc, "exit_code", 130)) from None
     except BaseException:
         sweep_temporaries(jobs)
         raise

@@ -140,7 +140,7 @@ def test_repair_through_the_cli_prints_validation_before_and_after(tmp_path, cap
     assert out.triangle_count == good.triangle_count
     text = capsys.readouterr().out
     assert "before repair" in text and "after repair" in text
-    assert "1 degenerate triangles removed" in text and "1 duplicate" in text
+    assert "1 degenerate triangle removed" in text and "1 duplicate" in text
     # the table's before column counts the planted duplicate, the after column does not
     line = next(row for row in text.splitlines() if "DUPLICATE_TRIANGLES" in row)
     numbers = [int(x) for x in line.replace("│", " ").split() if x.isdigit()]
@@ -353,7 +353,7 @@ def test_a_killed_batch_process_leaves_complete_files_only(tmp_path, signum):
         time.sleep(0.02)
     proc.send_signal(signum)
     stdout, stderr = proc.communicate(timeout=120)
-    assert proc.returncode == 130, stderr
+    assert proc.returncode == 128 + signum, stderr  # 130 for Ctrl-C, 143 for SIGTERM
     assert "Traceback" not in stderr
     assert temp_files(out) == []
     done = sorted(p.stem for p in out.iterdir())

@@ -139,11 +139,13 @@ def test_an_interrupted_gltf_batch_leaves_whole_outputs_and_says_so_truthfully(
     gltfs = [f for f in files if f.endswith(".gltf")]
     named = sorted(uri for g in gltfs for uri in _buffers(out / g))
     assert sorted(f for f in files if f.endswith(".bin")) == named  # no orphan .bin
-    if proc.returncode == 130:  # what it says is true: the checks above found no part file
+    if proc.returncode == 128 + signal.SIGTERM:  # what it says is true: no part file above
         assert stderr.startswith("meshgen: interrupted")
         assert "partial outputs were left (" not in stderr
         if len(gltfs) < 16:  # stopped within the batch: the batch's own message
             assert "no partial outputs were left, run the same command again" in stderr
+    elif proc.returncode == -signal.SIGTERM:  # the signal came as the finished run exited
+        assert len(gltfs) == 16, stderr
     else:  # it finished before the signal came
         assert proc.returncode == 0 and len(gltfs) == 16, stderr
 
