@@ -38,7 +38,7 @@ def test_smoke_run_writes_every_row_as_json(tmp_path, monkeypatch):
     out = tmp_path / "rows.json"
     assert main(["scenes", "--smoke", "--json", str(out)]) == 0
     rows = json.loads(out.read_text())["rows"]
-    assert len(rows) == 2
+    assert len(rows) == 3  # the course file, path sampling, sibling linearity
     for row in rows:
         assert {"name", "ours", "baseline_value", "ratio", "target", "met"} <= row.keys()
         assert row["ours"] > 0 and row["baseline_value"] > 0
