@@ -19,13 +19,16 @@ echo "== meshgen info"
 
 echo "== validating (report for people: $OUT/validation.html; for machines: $OUT/validation.json)"
 CLOSED=("$OUT"/meshes/{box,sphere,cone,cylinder,torus}.3d)
-"$MESHGEN" validate "${CLOSED[@]}" --format html -o "$OUT/validation.html"
+# the HTML report renders a picture per mesh: it runs beside the others (two cores)
+"$MESHGEN" validate "${CLOSED[@]}" --format html -o "$OUT/validation.html" &
+HTML=$!
 "$MESHGEN" validate "${CLOSED[@]}" --format json -o "$OUT/validation.json"
 "$MESHGEN" validate "$OUT/meshes/plane.3d" --expect open --format md -o "$OUT/validation-plane.md"
 # the course's teapot is an open surface whose handle meets the body at single points: the
 # report shows it (exit 1 is its verdict, not a failure of the demo)
 "$MESHGEN" validate "$OUT/meshes/teapot.3d" --expect open --format html \
   -o "$OUT/validation-teapot.html" || echo "   see $OUT/validation-teapot.html"
+wait "$HTML"
 
 echo "== building the solar system demo into $OUT/solar_system"
 SOLAR=$("$MESHGEN" scene demos --path solar_system)
@@ -42,9 +45,13 @@ for ext in glb usda usdc usdz; do
 done
 
 echo "== rendering the solar system"
-"$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.png" --time 3 --size 960x540
+# the picture and the animation are made side by side (two cores); each must succeed
+"$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.png" --time 3 \
+  --size 960x540 &
+PICTURE=$!
 "$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.gif" --size 480x270 \
   --frames 48 --duration 4
+wait "$PICTURE"
 
 echo "== done: $OUT"
 ls -l "$OUT"
