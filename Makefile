@@ -41,8 +41,12 @@ $(UV): tools/uv-requirements.txt
 # exactly the locked versions (runtime and test extras), meshgen itself installed editable
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: $(UV) uv.lock pyproject.toml
+# then the bytecode of what meshgen imports is written once (even where the environment
+# sets PYTHONDONTWRITEBYTECODE), so that no command compiles a thousand modules again
+WARM := env -u PYTHONDONTWRITEBYTECODE
+$(VENV)/.installed: $(UV) uv.lock pyproject.toml scripts/warm_bytecode.py
 	UV_PROJECT_ENVIRONMENT=$(VENV) $(UV) sync --locked --extra test --python $(PYTHON) --quiet
+	$(WARM) $(PY) scripts/warm_bytecode.py
 	touch $@
 
 # PyOpenGL 3.1.10 beside the locked 4.x, for the test that detects the bound platform
@@ -91,6 +95,7 @@ test-latest: system node_tools $(ALT)/.installed
 	rm -rf $(LATEST)
 	$(UV) venv --quiet --python $(PYTHON) $(LATEST)
 	$(UV) pip install --quiet --python $(LATEST)/bin/python --upgrade --resolution highest -e '.[test]'
+	$(WARM) $(LATEST)/bin/python scripts/warm_bytecode.py
 	$(PY) scripts/lock_diff.py $(LATEST)/bin/python
 	MESHGEN_PYOPENGL_OTHER=$(abspath $(ALT)) $(LATEST)/bin/python -m pytest -q
 
