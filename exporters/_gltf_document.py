@@ -14,6 +14,8 @@ from urllib.parse import quote
 
 import numpy as np
 import pygltflib as g
+from meshgen.exporters import _gltf_draco
+from meshgen.exporters._gltf_draco import DracoOptions
 
 from meshgen import __version__, geometry
 from meshgen.errors import MeshgenError
@@ -41,6 +43,14 @@ def unit01(values: Any) -> list[float]:
 
 
 
+def upper_left(uvs: np.ndarray) -> np.ndarray:
+    """Lower-left uvs (meshgen's, OpenGL's) as glTF's, whose (0, 0) is the upper-left."""
+    flipped = np.empty_like(uvs)
+    flipped[:, 0] = uvs[:, 0]
+    np.subtract(np.float32(1.0), uvs[:, 1], out=flipped[:, 1])
+    return flipped
+
+
 def gltf_quaternion(q: Any) -> list[float]:
     """A quaternion (x, y, z, w) as glTF writes it: unit length, w >= 0."""
     q = np.asarray(q, dtype=np.float64)
@@ -62,10 +72,12 @@ class Document:
     """A glTF document under construction: the pygltflib model and the binary buffer's pieces.
 
     Pieces are kept as they are (NumPy arrays are not copied into one blob) and written one
-    after another, each starting on a 4-byte boundary.
+    after another, each starting on a 4-byte boundary. With `draco`, each primitive's
+    geometry is one KHR_draco_mesh_compression bufferView instead of one per attribute.
     """
 
     embed_images: bool = True
+    draco: DracoOptions | None = None
     name_image: Callable[[str, bytes], str] | None = None
     gltf: g.GLTF2 = field(default_factory=lambda: g.GLTF2(
         asset=g.Asset(generator=f"meshgen {__version__}", version="2.0")
@@ -74,6 +86,7 @@ class Document:
     length: int = 0
     image_files: list[ImageFile] = field(default_factory=list)
     _mesh_attributes: dict[int, tuple[dict[str, int], int]] = field(default_factory=dict)
+    _draco_extensions: dict[int, dict] = field(default_factory=dict)
     _time_accessors: dict[bytes, int] = field(default_factory=dict)
     images: dict[str, int] = field(default_factory=dict)
     materials: dict[tuple, int] = field(default_factory=dict)
@@ -158,6 +171,9 @@ class Document:
         label = f"mesh {mesh.name!r}" if mesh.name else "mesh"
         if mesh.vertex_count == 0 or mesh.triangle_count == 0:
             raise MeshgenError(f"{label} is empty; glTF cannot hold an empty primitive")
+        if self.draco is not None:
+            self._mesh_attributes[key] = self._draco_attributes(mesh, label)
+            return self._mesh_attributes[key]
         attributes = {
             "POSITION": self.accessor(
                 mesh.positions, "VEC3", ARRAY_BUFFER, f"{label} positions", bounds=True
@@ -169,9 +185,7 @@ class Document:
             )
         if mesh.uvs is not None:
             v = mesh.uvs[:, 1]
-            flipped = np.empty_like(mesh.uvs)
-            flipped[:, 0] = mesh.uvs[:, 0]
-            np.subtract(np.float32(1.0), v, out=flipped[:, 1])  # glTF: (0, 0) is upper-left
+            flipped = upper_left(mesh.uvs)
             attributes["TEXCOORD_0"] = self.accessor(
                 flipped, "VEC2", ARRAY_BUFFER, f"{label} uvs"
             )
@@ -185,6 +199,37 @@ class Document:
         indices = self.accessor(tri.reshape(-1), "SCALAR", ELEMENT_ARRAY_BUFFER, f"{label} indices")
         self._mesh_attributes[key] = (attributes, indices)
         return attributes, indices
+
+    def _draco_attributes(self, mesh: Mesh, label: str) -> tuple[dict[str, int], int]:
+        """One Draco bufferView for the mesh, and accessors without data that give the
+        decoded counts, types and POSITION bounds (KHR_draco_mesh_compression)."""
+        assert self.draco is not None
+        for name, values in (("positions", mesh.positions), ("normals", mesh.normals),
+                             ("uvs", mesh.uvs)):
+            if values is not None and not math.isfinite(float(np.sum(values, dtype=np.float64))):
+                raise MeshgenError(f"{label} {name} contains values that are not finite")
+        uvs = None if mesh.uvs is None else upper_left(mesh.uvs)
+        encoded = _gltf_draco.encode(mesh.positions, mesh.triangles, mesh.normals, uvs,
+                                     self.draco)
+        self.use_extension(_gltf_draco.EXTENSION, required=True)
+        view = self.buffer_view(encoded.data)
+        attributes = {}
+        for name, kind in (("POSITION", "VEC3"), ("NORMAL", "VEC3"), ("TEXCOORD_0", "VEC2")):
+            if name in encoded.ids:
+                bounds = (encoded.low, encoded.high) if name == "POSITION" else (None, None)
+                attributes[name] = self._declared(FLOAT, encoded.vertex_count, kind, *bounds)
+        index_type = UNSIGNED_SHORT if encoded.vertex_count <= 65535 else UNSIGNED_INT
+        indices = self._declared(index_type, encoded.index_count, "SCALAR")
+        self._draco_extensions[id(mesh)] = {
+            _gltf_draco.EXTENSION: {"bufferView": view, "attributes": dict(encoded.ids)}}
+        return attributes, indices
+
+    def _declared(self, component: int, count: int, kind: str, low: list | None = None,
+                  high: list | None = None) -> int:
+        """An accessor whose data is elsewhere (in a Draco bufferView): no bufferView."""
+        self.gltf.accessors.append(g.Accessor(componentType=component, count=count, type=kind,
+                                              min=low, max=high, byteOffset=None))
+        return len(self.gltf.accessors) - 1
 
     def gltf_mesh(self, parts: list[tuple[Mesh, int | None]], name: str | None) -> int:
         """A glTF mesh with one primitive per (Mesh, material index); shared when repeated."""
@@ -200,6 +245,7 @@ class Document:
                     indices=indices,
                     material=material,
                     mode=g.TRIANGLES,
+                    extensions=self._draco_extensions.get(id(mesh), {}),
                 )
             )
         self.gltf.meshes.append(g.Mesh(name=name, primitives=primitives))
@@ -207,9 +253,12 @@ class Document:
         return self._gltf_meshes[key]
 
     # -- materials and textures ----------------------------------------------------
-    def use_extension(self, name: str) -> None:
+    def use_extension(self, name: str, required: bool = False) -> None:
+        """Declare an extension in extensionsUsed (and extensionsRequired)."""
         if name not in self.gltf.extensionsUsed:
             self.gltf.extensionsUsed.append(name)
+        if required and name not in self.gltf.extensionsRequired:
+            self.gltf.extensionsRequired.append(name)
 
     # -- nodes ----------------------------------------------------------------------
     def add_node(self, node: g.Node) -> int:

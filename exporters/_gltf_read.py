@@ -5,6 +5,10 @@ sparse accessors), so float32 data comes back bit for bit; every triangle primit
 default scene is moved by its node's world matrix and merged. Own decoder rather than
 trimesh's loader: trimesh repacks textures into an atlas when it merges textured parts,
 which rewrites the uvs.
+
+Compressed files read too (docs/formats.md): KHR_draco_mesh_compression (exporters.
+_gltf_draco), KHR_mesh_quantization (integer attributes, by the accessor-type table of its
+specification), and KHR_texture_transform on the base colour texture, applied to the uvs.
 """
 
 from __future__ import annotations
@@ -19,9 +23,11 @@ from typing import Any
 from urllib.parse import unquote_to_bytes
 
 import numpy as np
+from meshgen.exporters import _gltf_draco
 from meshgen.exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
 from scipy.spatial.transform import Rotation
 
+from meshgen import geometry
 from meshgen.confine import Confinement, check_regular, read_regular, shorten
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh, concatenate
@@ -35,11 +41,26 @@ COMPONENT_TYPES = {
     5125: np.dtype("<u4"),
     5126: np.dtype("<f4"),
 }
+COMPONENT_NAMES = {5120: "byte", 5121: "unsigned byte", 5122: "short", 5123: "unsigned short",
+                   5125: "unsigned int", 5126: "float"}
 WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN = 4, 5, 6
 MODE_NAMES = {0: "points", 1: "lines", 2: "line loop", 3: "line strip"}
-#: required extensions that change how geometry is stored, which this reader cannot decode
-UNDECODABLE = ("KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_meshopt_compression")
+QUANTIZATION = "KHR_mesh_quantization"
+TEXTURE_TRANSFORM = "KHR_texture_transform"
+#: required extensions this reader handles: the geometry ones it decodes, and the material
+#: and light ones, which a mesh (positions, normals, uvs) does not carry
+READS = (_gltf_draco.EXTENSION, QUANTIZATION, TEXTURE_TRANSFORM, "KHR_lights_punctual")
+IGNORED_PREFIXES = ("KHR_materials_",)
+#: (componentType, normalized) an attribute may have: glTF 2.0's table (section 3.7.2.1)
+#: and, when the file uses KHR_mesh_quantization, the wider one of that extension
+_FLOAT = {(5126, False)}
+_ANY_INT = {(t, n) for t in (5120, 5121, 5122, 5123) for n in (False, True)}
+ATTRIBUTE_TYPES = {
+    "POSITION": (_FLOAT, _FLOAT | _ANY_INT),
+    "NORMAL": (_FLOAT, _FLOAT | {(5120, True), (5122, True)}),
+    "TEXCOORD_0": (_FLOAT | {(5121, True), (5123, True)}, _FLOAT | _ANY_INT),
+}
 
 
 #: the most elements an accessor without a bufferView may declare (its values are zeros, so
@@ -86,10 +107,13 @@ class GltfFile:
             raise self.error(f"only glTF 2.x can be read, this file says version "
                              f"{shorten(version)}", pointer("asset", "version"))
         for k, name in enumerate(self.top("extensionsRequired")):
-            if name in UNDECODABLE:
-                raise self.error(f"the geometry is compressed with {name}, which meshgen cannot "
-                                 "decode; decompress it first (e.g. gltf-transform)",
-                                 pointer("extensionsRequired", k))
+            if not isinstance(name, str) or (name not in READS
+                                             and not name.startswith(IGNORED_PREFIXES)):
+                named = name if isinstance(name, str) and len(name) <= 64 else shorten(name)
+                raise self.error(f"the file requires the extension {named}, which meshgen "
+                                 "cannot read", pointer("extensionsRequired", k))
+        self.quantized = QUANTIZATION in self.array(self.json.get("extensionsUsed"),
+                                                    pointer("extensionsUsed"))
         self._buffers: dict[int, memoryview] = {}
 
     def error(self, message: str, element: str | None = None) -> MeshgenError:
@@ -239,8 +263,8 @@ class GltfFile:
         except (binascii.Error, ValueError) as exc:
             raise self.error(f"bad data: URI ({exc})", element) from None
 
-    def _strided(self, view_index: Any, byte_offset: int, dtype: np.dtype, count: int,
-                 width: int, where: str) -> np.ndarray:
+    def _view(self, view_index: Any, where: str) -> tuple[dict, memoryview, int, int]:
+        """(bufferView, its buffer's bytes, offset, length), the range checked."""
         view = self.item("bufferViews", view_index, where)
         base = pointer("bufferViews", view_index)
         data = self.buffer(view.get("buffer"), base + "/buffer")
@@ -249,6 +273,17 @@ class GltfFile:
         if view_offset + view_length > len(data):
             raise self.error(f"bufferView ends at byte {view_offset + view_length:,}, its "
                              f"buffer has {len(data):,}", base + "/byteLength")
+        return view, data, view_offset, view_length
+
+    def view_bytes(self, view_index: Any, where: str) -> memoryview:
+        """The bytes of bufferViews[view_index] (an image, Draco data), the range checked."""
+        _, data, offset, length = self._view(view_index, where)
+        return data[offset:offset + length]
+
+    def _strided(self, view_index: Any, byte_offset: int, dtype: np.dtype, count: int,
+                 width: int, where: str) -> np.ndarray:
+        view, data, view_offset, view_length = self._view(view_index, where)
+        base = pointer("bufferViews", view_index)
         item = dtype.itemsize * width
         stride = self.integer(view.get("byteStride", 0), base + "/byteStride", maximum=252) \
             or item
@@ -267,16 +302,21 @@ class GltfFile:
         )
         return array.copy()
 
+    def shape_of(self, index: Any, where: str | None = None) -> tuple[int, int]:
+        """(width, count) that accessor `index` declares, each checked."""
+        acc = self.item("accessors", index, where)
+        at = pointer("accessors", index)
+        kind = acc.get("type")
+        if not isinstance(kind, str) or kind not in WIDTHS:
+            raise self.error(f"unknown accessor type {shorten(kind)}", at + "/type")
+        return WIDTHS[kind], self.integer(acc.get("count"), at + "/count", minimum=1)
+
     def accessor(self, index: Any, where: str | None = None) -> np.ndarray:
         """Accessor `index` as a (count, width) array; float32 for floats and normalized ints."""
         acc = self.item("accessors", index, where)
         at = pointer("accessors", index)
         dtype = self._component(acc.get("componentType"), at + "/componentType")
-        kind = acc.get("type")
-        if not isinstance(kind, str) or kind not in WIDTHS:
-            raise self.error(f"unknown accessor type {shorten(kind)}", at + "/type")
-        width = WIDTHS[kind]
-        count = self.integer(acc.get("count"), at + "/count", minimum=1)
+        width, count = self.shape_of(index, where)
         if "bufferView" in acc:
             offset = self.integer(acc.get("byteOffset", 0), at + "/byteOffset")
             values = self._strided(acc["bufferView"], offset, dtype, count, width,
@@ -288,12 +328,7 @@ class GltfFile:
             values = np.zeros((count, width), dtype=dtype)
         if "sparse" in acc:
             self._sparse(acc, at, values, dtype, width, count)
-        if acc.get("normalized") and dtype.kind in "iu":
-            # normalized integers (glTF 2.0, 3.11): unsigned c / (2^n - 1),
-            # signed max(c / (2^(n-1) - 1), -1)
-            top = float(np.iinfo(dtype).max)
-            values = np.maximum(values.astype(np.float64) / top, -1.0).astype(np.float32)
-        return values
+        return dequantized(values) if acc.get("normalized") else values
 
     def _component(self, value: Any, where: str) -> np.dtype:
         if isinstance(value, bool) or not isinstance(value, int) or value not in COMPONENT_TYPES:
@@ -411,17 +446,40 @@ class GltfFile:
         at = element + "/attributes"
         if "POSITION" not in attributes:
             raise self.error("primitive has no POSITION", at)
-        positions = self.accessor(attributes["POSITION"], at + "/POSITION")
+        extensions = self.obj(primitive.get("extensions"), element + "/extensions")
+        decoded: dict[str, np.ndarray] = {}
+        draco_indices = None
+        if _gltf_draco.EXTENSION in extensions:
+            decoded, draco_indices = _gltf_draco.decode(
+                self, extensions[_gltf_draco.EXTENSION], primitive, element)
+
+        def attribute(name: str) -> tuple[np.ndarray, bool]:
+            """The attribute's values (Draco's or the accessor's) and whether it was
+            stored as integers."""
+            where = f"{at}/{name}"
+            acc = self.item("accessors", attributes[name], where)
+            integers = self._check_type(name, acc, attributes[name])
+            if name in decoded:
+                values = decoded[name]
+                return (dequantized(values) if acc.get("normalized") else values), integers
+            return self.accessor(attributes[name], where), integers
+
+        positions, _ = attribute("POSITION")
         normals = uvs = None
         if "NORMAL" in attributes:
-            normals = self.accessor(attributes["NORMAL"], at + "/NORMAL")
+            normals, integers = attribute("NORMAL")
+            if integers and normals.shape[1] == 3:  # quantized: unit again
+                normals = geometry.transform_normals(normals, np.eye(3))
         if "TEXCOORD_0" in attributes:
-            uvs = self.accessor(attributes["TEXCOORD_0"], at + "/TEXCOORD_0")
+            uvs, _ = attribute("TEXCOORD_0")
             if uvs.shape[1] != 2 or len(uvs) != len(positions):
                 raise self.error(f"TEXCOORD_0 has {len(uvs)} x {uvs.shape[1]} values for "
                                  f"{len(positions)} vertices", at + "/TEXCOORD_0")
+            transform = self.uv_transform(primitive, element)
+            if transform is not None:
+                uvs = uvs.astype(np.float64) @ transform[:, :2].T + transform[:, 2]
             uvs = uvs.astype(np.float32)
-            if EXACT_V_ATTRIBUTE in attributes:
+            if EXACT_V_ATTRIBUTE in attributes and transform is None:
                 exact = self.accessor(attributes[EXACT_V_ATTRIBUTE], at + "/" + EXACT_V_ATTRIBUTE)
                 if exact.shape != (len(uvs), 1):
                     raise self.error(f"{EXACT_V_ATTRIBUTE} needs one value per vertex",
@@ -429,7 +487,9 @@ class GltfFile:
                 uvs[:, 1] = exact[:, 0]
             else:
                 uvs[:, 1] = np.float32(1.0) - uvs[:, 1]
-        if "indices" in primitive:
+        if draco_indices is not None:
+            indices = draco_indices
+        elif "indices" in primitive:
             indices = self.accessor(primitive["indices"], element + "/indices")
             if indices.dtype.kind not in "u" or indices.shape[1] != 1:
                 raise self.error("indices must be one unsigned integer each", element + "/indices")
@@ -443,6 +503,52 @@ class GltfFile:
                         finite=False)
         except MeshgenError as exc:
             raise self.error(exc.message, element) from None
+
+    def _check_type(self, name: str, acc: dict, index: int) -> bool:
+        """Refuse a component type the attribute may not have (the tables of glTF 2.0 and
+        of KHR_mesh_quantization, for POSITION, NORMAL and TEXCOORD_0); True for integers."""
+        where = pointer("accessors", index, "componentType")
+        self._component(acc.get("componentType"), where)  # an unknown one is refused here
+        kind = (acc["componentType"], bool(acc.get("normalized", False)))
+        if name not in ATTRIBUTE_TYPES:
+            return kind[0] != 5126
+        core, quantized = ATTRIBUTE_TYPES[name]
+        if kind in (quantized if self.quantized else core):
+            return kind[0] != 5126
+        stored = COMPONENT_NAMES[kind[0]] + (" normalized" if kind[1] else "")
+        if kind in quantized:
+            raise self.error(f"{name} is stored as {stored}, which needs {QUANTIZATION} in "
+                             "extensionsUsed", where)
+        raise self.error(f"{name} cannot be stored as {stored}", where)
+
+    def uv_transform(self, primitive: dict, element: str) -> np.ndarray | None:
+        """The 2 x 3 matrix of the KHR_texture_transform on the primitive's base colour
+        texture, when it applies to TEXCOORD_0; None when there is none.
+
+        The extension's matrix is T * R * S, with R = [[cos r, sin r], [-sin r, cos r]]
+        (its specification, section "glTF Schema Updates"), on glTF's upper-left uvs.
+        """
+        if "material" not in primitive:
+            return None
+        index = primitive["material"]
+        material = self.item("materials", index, element + "/material")
+        at = pointer("materials", index, "pbrMetallicRoughness")
+        pbr = self.obj(material.get("pbrMetallicRoughness"), at)
+        at += "/baseColorTexture"
+        info = self.obj(pbr.get("baseColorTexture"), at)
+        ext = self.obj(info.get("extensions"), at + "/extensions").get(TEXTURE_TRANSFORM)
+        if ext is None:
+            return None
+        at += "/extensions/" + TEXTURE_TRANSFORM
+        ext = self.obj(ext, at, required=True)
+        tex_coord = self.integer(ext.get("texCoord", info.get("texCoord", 0)), at + "/texCoord")
+        if tex_coord != 0:
+            return None
+        ox, oy = self.numbers(ext.get("offset", [0.0, 0.0]), 2, at + "/offset")
+        (r,) = self.numbers([ext.get("rotation", 0.0)], 1, at + "/rotation")
+        sx, sy = self.numbers(ext.get("scale", [1.0, 1.0]), 2, at + "/scale")
+        c, s = np.cos(r), np.sin(r)
+        return np.array([[c * sx, s * sy, ox], [-s * sx, c * sy, oy]])
 
     def check_images(self) -> None:
         """Every image the file names must be inside its folder, regular and decodable.
@@ -463,17 +569,19 @@ class GltfFile:
                 else:
                     data = self.confinement.read_bytes(uri, "image")
             elif "bufferView" in image:
-                view = self.item("bufferViews", image["bufferView"], at + "/bufferView")
-                base = pointer("bufferViews", image["bufferView"])
-                buf = self.buffer(view.get("buffer"), base + "/buffer")
-                offset = self.integer(view.get("byteOffset", 0), base + "/byteOffset")
-                length = self.integer(view.get("byteLength"), base + "/byteLength", minimum=1)
-                if offset + length > len(buf):
-                    raise self.error("the image's bufferView runs past its buffer", base)
-                data = bytes(buf[offset:offset + length])
+                data = bytes(self.view_bytes(image["bufferView"], at + "/bufferView"))
             else:
                 raise self.error("an image needs a uri or a bufferView", at)
             decode_image(data, self, at)
+
+
+def dequantized(values: np.ndarray) -> np.ndarray:
+    """Normalized integers as float32 (glTF 2.0, section 3.11): unsigned c / (2^n - 1),
+    signed max(c / (2^(n-1) - 1), -1); other values as they are."""
+    if values.dtype.kind not in "iu":
+        return values
+    top = float(np.iinfo(values.dtype).max)
+    return np.maximum(values.astype(np.float64) / top, -1.0).astype(np.float32)
 
 
 def decode_image(data: bytes, gltf: GltfFile, where: str) -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
+from meshgen.exporters._gltf_draco import DracoOptions, options_from
 from meshgen.exporters._gltf_read import read_gltf_mesh
 from meshgen.exporters._gltf_write import (
     DEFAULT_ASPECT_RATIO,
@@ -20,7 +21,7 @@ from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output, write_together
 from meshgen.mesh import Mesh
 
-__all__ = ["read_mesh", "write_mesh", "write_scene"]
+__all__ = ["DracoOptions", "read_mesh", "write_mesh", "write_scene"]
 
 
 def _is_glb(path: Path) -> bool:
@@ -30,17 +31,24 @@ def _is_glb(path: Path) -> bool:
     return suffix == ".glb"
 
 
-def write_mesh(mesh: Mesh, path: str | Path) -> None:
-    """Write one mesh as .glb or .gltf (chosen by the extension)."""
+def write_mesh(mesh: Mesh, path: str | Path, *, draco: bool | DracoOptions = False) -> None:
+    """Write one mesh as .glb or .gltf (chosen by the extension).
+
+    `draco`: True (the default bits) or DracoOptions compresses the geometry with
+    KHR_draco_mesh_compression (docs/export.md); positions, normals and uvs are then
+    quantized, so they come back within the quantization step, not bit for bit.
+    """
     path = Path(path)
-    doc, bin_name = _document(path)
+    doc, bin_name = _document(path, draco)
     _write(mesh_document(mesh, path.stem, doc), path, bin_name)
 
 
-def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO) -> None:
-    """Write a whole scene (hierarchy, materials, textures, lights, camera, animation)."""
+def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO, *,
+                draco: bool | DracoOptions = False) -> None:
+    """Write a whole scene (hierarchy, materials, textures, lights, camera, animation);
+    `draco` as for write_mesh, each distinct mesh compressed once."""
     path = Path(path)
-    doc, bin_name = _document(path)
+    doc, bin_name = _document(path, draco)
     _write(scene_document(scene, doc, aspect_ratio), path, bin_name)
 
 
@@ -52,10 +60,11 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     return read_gltf_mesh(Path(path), allow_outside=allow_outside)
 
 
-def _document(path: Path) -> tuple[Document, str | None]:
+def _document(path: Path, draco: bool | DracoOptions = False) -> tuple[Document, str | None]:
     """An empty document for `path`, and for a .gltf the name of its buffer file."""
+    compression = options_from(draco)
     if _is_glb(path):
-        return Document(embed_images=True), None
+        return Document(embed_images=True, draco=compression), None
     directory = path.parent
     taken: dict[str, bytes] = {}
     bin_name = _bin_name(path)
@@ -78,7 +87,7 @@ def _document(path: Path) -> tuple[Document, str | None]:
             k += 1
             candidate = f"{stem}_{k}{suffix}"
 
-    return Document(embed_images=False, name_image=name_image), bin_name
+    return Document(embed_images=False, name_image=name_image, draco=compression), bin_name
 
 
 def _same_bytes(target: Path, data: bytes) -> bool:

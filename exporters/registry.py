@@ -135,19 +135,21 @@ def read_mesh(path: str | Path, format: str | None = None, **options: Any) -> Me
     return fmt.read_mesh(require_file(path), **options)
 
 
-def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:
-    """Write a mesh with the format chosen by extension (or by `format`)."""
+def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None, **options: Any) -> None:
+    """Write a mesh with the format chosen by extension (or by `format`); `options` go to
+    the format's writer as keywords (e.g. draco=True for glTF)."""
     path = Path(path)
     fmt = format_for(path, format)
     if fmt.write_mesh is None:
         raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=path)
-    fmt.write_mesh(mesh, path)
+    fmt.write_mesh(mesh, path, **options)
 
 
-def write_scene(scene: Any, path: str | Path, format: str | None = None) -> None:
-    """Write a whole scene with the format chosen by extension (or by `format`)."""
+def write_scene(scene: Any, path: str | Path, format: str | None = None, **options: Any) -> None:
+    """Write a whole scene with the format chosen by extension (or by `format`); `options`
+    go to the format's writer as keywords."""
     path = Path(path)
     fmt = format_for(path, format)
     if fmt.write_scene is None:
         raise MeshgenError(f"meshgen cannot write scenes as {fmt.name}", file=path)
-    fmt.write_scene(scene, path)
+    fmt.write_scene(scene, path, **options)

@@ -1,11 +1,17 @@
 // Load a .glb with three.js's GLTFLoader in Node and report what it sees, as JSON:
 // node names, animation clips and their durations, textures found, and the world position
 // of named nodes at given times (AnimationMixer.setTime + updateMatrixWorld).
-// usage: node three_probe.mjs FILE.glb [--at T1,T2,...] [--nodes NAME1,NAME2,...]
+// usage: node three_probe.mjs FILE.glb [--at T1,T2,...] [--nodes NAME1,NAME2,...] [--draco]
+// --draco: decode KHR_draco_mesh_compression with three's DRACOLoader and the decoder three
+// ships (examples/jsm/libs/draco/gltf), and report each mesh's vertex and index counts.
 // Images are not decoded (Node has no DOM image loader): a loader plugin hands each texture
 // back as a THREE.Texture that records the embedded image's bytes, after checking them.
 import fs from "node:fs";
+import { resolveObjectURL } from "node:buffer";
+import { createRequire } from "node:module";
+import path from "node:path";
 import * as THREE from "three";
+import { DRACOLoader } from "three/addons/loaders/DRACOLoader.js";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 
 function option(name, fallback) {
@@ -36,24 +42,71 @@ class StubTextures {
   }
 }
 
+// DRACOLoader runs its decoder in a Web Worker made from a blob: URL and fetches the decoder
+// files; Node has neither, so the worker's own source runs in this process (messages are
+// passed asynchronously, as a worker's are) and the files are read from three's package.
+class InProcessWorker {
+  constructor(url) {
+    this.onmessage = null;
+    this.ready = resolveObjectURL(url).text().then((body) => {
+      // a worker's global scope: the typed array constructors and postMessage
+      const self = Object.create(globalThis);
+      self.postMessage = (data) => setImmediate(() => this.onmessage({ data }));
+      // no `process`: the Emscripten decoder must not take itself for a Node module
+      return new Function("self", "process", `let onmessage;\n${body}\nreturn onmessage;`)(
+        self, undefined);
+    });
+  }
+  postMessage(data) {
+    this.ready.then((handler) => handler({ data }));
+  }
+  terminate() {}
+}
+
+function dracoLoader() {
+  globalThis.Worker = InProcessWorker;
+  const folder = path.join(path.dirname(createRequire(import.meta.url).resolve("three")),
+    "..", "examples", "jsm", "libs", "draco", "gltf");
+  const loader = new DRACOLoader();
+  loader.setDecoderPath(folder + "/");
+  loader._loadLibrary = (url, type) => {
+    const bytes = fs.readFileSync(url);
+    return Promise.resolve(type === "text" ? bytes.toString("utf8")
+      : bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength));
+  };
+  return loader;
+}
+
 const file = process.argv[2];
+const draco = process.argv.includes("--draco");
 const times = option("--at", "").split(",").filter(Boolean).map(Number);
 const wanted = option("--nodes", "").split(",").filter(Boolean);
 const data = fs.readFileSync(file);
 const buffer = data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength);
 const loader = new GLTFLoader();
 loader.register((parser) => new StubTextures(parser));
+const decoder = draco ? dracoLoader() : null;
+if (decoder) loader.setDRACOLoader(decoder);
 const gltf = await loader.parseAsync(buffer, "");
+if (decoder) decoder.dispose();
 const scene = gltf.scene;
 
 const names = [];
 const meshes = [];
+const geometry = {};
 const textures = new Set();
 const lights = [];
 scene.traverse((object) => {
   names.push(object.name);
   if (object.isMesh) {
     meshes.push(object.name);
+    const g = object.geometry;
+    geometry[object.name] = {
+      vertices: g.attributes.position.count,
+      indices: g.index ? g.index.count : null,
+      attributes: Object.keys(g.attributes).sort(),
+      first: Array.from(g.attributes.position.array.slice(0, 3)),
+    };
     const map = object.material && object.material.map;
     if (map) textures.add(JSON.stringify([map.name, map.userData.byteLength]));
   }
@@ -63,6 +116,7 @@ scene.traverse((object) => {
 const report = {
   names,
   meshes,
+  geometry,
   lights,
   textures: [...textures].map((t) => JSON.parse(t)),
   cameras: gltf.cameras.map((c) => ({ fov: c.fov, near: c.near, far: c.far, aspect: c.aspect })),
