@@ -72,6 +72,15 @@ def register(sub: argparse._SubParsersAction) -> None:
                      help="merge vertices whose position, normal and uv agree")
     ops.add_argument("--weld-tolerance", type=float, metavar="D",
                      help="--weld position tolerance (default 1e-6 of the bounding box diagonal)")
+    out = p.add_argument_group("glTF output")
+    out.add_argument("--draco", action="store_true",
+                     help="compress the geometry with Draco (KHR_draco_mesh_compression); "
+                     "positions, normals and uvs are quantized")
+    for name, what, default in (("position", "position coordinate", 14),
+                                ("normal", "normal (octahedral)", 10),
+                                ("uv", "texture coordinate", 12)):
+        out.add_argument(f"--draco-{name}-bits", type=int, metavar="BITS",
+                         help=f"--draco: bits per {what} (1 to 30, default {default})")
     add_scene_options(p)
     p.set_defaults(func=run)
 
@@ -94,6 +103,10 @@ def options_from(args: argparse.Namespace) -> Options:
         weld_tolerance=args.weld_tolerance,
         allow_outside=args.allow_outside,
         generate_missing=args.generate_missing,
+        draco=args.draco,
+        draco_position_bits=args.draco_position_bits,
+        draco_normal_bits=args.draco_normal_bits,
+        draco_uv_bits=args.draco_uv_bits,
     ).check()
 
 

@@ -42,6 +42,11 @@ class Options:
     weld_tolerance: float | None = None
     allow_outside: bool = False
     generate_missing: bool = False
+    #: glTF outputs: KHR_draco_mesh_compression, with these bits (None: DracoOptions')
+    draco: bool = False
+    draco_position_bits: int | None = None
+    draco_normal_bits: int | None = None
+    draco_uv_bits: int | None = None
 
     def check(self) -> Options:
         """Refuse impossible combinations early (a ParameterError: a usage error)."""
@@ -65,7 +70,22 @@ class Options:
             )
         if self.max_hole_edges < 0:
             raise ParameterError(f"--max-hole-edges must be >= 0, got {self.max_hole_edges}")
+        self.draco_options()
         return self
+
+    def draco_options(self) -> Any:
+        """The DracoOptions --draco and its bits ask for (checked), or None without --draco."""
+        bits = {"position_bits": self.draco_position_bits, "normal_bits": self.draco_normal_bits,
+                "uv_bits": self.draco_uv_bits}
+        given = {key: value for key, value in bits.items() if value is not None}
+        if not self.draco:
+            if given:
+                raise ParameterError(f"--draco-{next(iter(given)).replace('_', '-')} needs "
+                                     "--draco")
+            return None
+        from meshgen.exporters._gltf_draco import DracoOptions
+
+        return DracoOptions(**given).check()
 
     @property
     def changes_meshes(self) -> bool:
@@ -109,6 +129,16 @@ class Validation:
     def count(self, code: str) -> int:
         """How many elements the finding `code` counts (0 when absent)."""
         return next((n for c, _, n in self.findings if c == code), 0)
+
+
+def _writer_options(options: Options, fmt: Any, target: Path) -> dict[str, Any]:
+    """Keywords for the writer: draco for a glTF output with --draco (else a usage error)."""
+    if not options.draco:
+        return {}
+    if fmt.name != "gltf":
+        raise ParameterError(f"--draco compresses glTF (.glb, .gltf) outputs, not "
+                             f"{fmt.name.upper()}", file=target)
+    return {"draco": options.draco_options()}
 
 
 def _reader_options(options: Options) -> dict[str, bool]:
@@ -376,6 +406,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
     options = (options or Options()).check()
     start = time.perf_counter()
     source, folder = Path(source), Path(folder)
+    _writer_options(options, exporters.format_for(folder / "x.3d"), folder)
     require_file(source)
     folder.mkdir(parents=True, exist_ok=True)
     xml_target = folder / (source.stem + ".xml")
@@ -463,7 +494,8 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         meshes = scene.meshes()
         if fmt.write_scene is not None:
             outcome.warnings.extend(loss_warnings(have, fmt.keeps, fmt.name))
-            exporters.write_scene(scene, target, format=options.to_format)
+            exporters.write_scene(scene, target, format=options.to_format,
+                                  **_writer_options(options, fmt, target))
             outcome.vertices = sum(m.vertex_count for m in meshes)
             outcome.triangles = sum(m.triangle_count for m in meshes)
             outcome.meshes = len(meshes)
@@ -504,4 +536,5 @@ def _write_mesh(mesh: Mesh, target: Path, options: Options, fmt: Any) -> None:
     from meshgen import exporters
     if fmt.write_mesh is None:
         raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=target)
-    exporters.write_mesh(mesh, target, format=options.to_format)
+    exporters.write_mesh(mesh, target, format=options.to_format,
+                         **_writer_options(options, fmt, target))
