@@ -479,14 +479,18 @@ class GltfFile:
             if transform is not None:
                 uvs = uvs.astype(np.float64) @ transform[:, :2].T + transform[:, 2]
             uvs = uvs.astype(np.float32)
+            uvs[:, 1] = np.float32(1.0) - uvs[:, 1]
             if EXACT_V_ATTRIBUTE in attributes and transform is None:
-                exact = self.accessor(attributes[EXACT_V_ATTRIBUTE], at + "/" + EXACT_V_ATTRIBUTE)
+                exact, _ = attribute(EXACT_V_ATTRIBUTE)
                 if exact.shape != (len(uvs), 1):
                     raise self.error(f"{EXACT_V_ATTRIBUTE} needs one value per vertex",
                                      at + "/" + EXACT_V_ATTRIBUTE)
-                uvs[:, 1] = exact[:, 0]
-            else:
-                uvs[:, 1] = np.float32(1.0) - uvs[:, 1]
+                # meshgen's exact v, unless another tool has changed the uvs since (quantized
+                # them, say): then it no longer agrees with them to float32 rounding
+                exact = exact[:, 0].astype(np.float32)
+                slack = 4 * np.finfo(np.float32).eps * np.maximum(1.0, np.abs(exact))
+                if np.all(np.abs(exact - uvs[:, 1]) <= slack):
+                    uvs[:, 1] = exact
         if draco_indices is not None:
             indices = draco_indices
         elif "indices" in primitive:

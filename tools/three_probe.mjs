@@ -44,21 +44,25 @@ class StubTextures {
 
 // DRACOLoader runs its decoder in a Web Worker made from a blob: URL and fetches the decoder
 // files; Node has neither, so the worker's own source runs in this process (messages are
-// passed asynchronously, as a worker's are) and the files are read from three's package.
+// copied and passed asynchronously, as a worker's are) and the files are read from three.
 class InProcessWorker {
   constructor(url) {
     this.onmessage = null;
     this.ready = resolveObjectURL(url).text().then((body) => {
       // a worker's global scope: the typed array constructors and postMessage
       const self = Object.create(globalThis);
-      self.postMessage = (data) => setImmediate(() => this.onmessage({ data }));
+      self.postMessage = (data) => {
+        const copy = structuredClone(data);
+        setImmediate(() => this.onmessage({ data: copy }));
+      };
       // no `process`: the Emscripten decoder must not take itself for a Node module
       return new Function("self", "process", `let onmessage;\n${body}\nreturn onmessage;`)(
         self, undefined);
     });
   }
   postMessage(data) {
-    this.ready.then((handler) => handler({ data }));
+    const copy = structuredClone(data);
+    this.ready.then((handler) => handler({ data: copy }));
   }
   terminate() {}
 }
