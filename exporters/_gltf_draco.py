@@ -11,15 +11,12 @@ KHR_draco_mesh_compression", sections "Extending Mesh Primitive" and "Accessors"
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from meshgen import geometry
 from meshgen.errors import MeshgenError, ParameterError
-
-if TYPE_CHECKING:
-    from meshgen.exporters._gltf_read import GltfFile
 
 EXTENSION = "KHR_draco_mesh_compression"
 #: Draco's attribute types (draco/attributes/geometry_attribute.h) -> glTF attribute names
@@ -125,9 +122,10 @@ def encode(positions: np.ndarray, triangles: np.ndarray, normals: np.ndarray | N
                    [float(v) for v in low], [float(v) for v in high])
 
 
-def decode(gltf: GltfFile, extension: Any, primitive: dict, element: str) -> tuple[
+def decode(gltf: Any, extension: Any, primitive: dict, element: str) -> tuple[
         dict[str, np.ndarray], np.ndarray]:
-    """The Draco-held attributes of a primitive (name -> (count, width) array, as Draco
+    """For the reader's GltfFile `gltf` (not imported here: it imports this module), the
+    Draco-held attributes of a primitive (name -> (count, width) array, as Draco
     decodes them) and its index list, each checked against its accessor."""
     import DracoPy
 
