@@ -486,6 +486,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         raise MeshgenError("refusing to overwrite the input with the output", file=target)
     outcome = Outcome(source, target)
     fmt = target_format(target, options)
+    _writer_options(options, fmt, target)  # a writer option the format lacks: before reading
     if is_scene_input(source, options):
         scene = read_scene(source, options, outcome.notes, outcome.reports)
         outcome.warnings.extend(str(w) for w in scene.warnings)

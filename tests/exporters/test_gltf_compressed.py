@@ -175,6 +175,21 @@ def test_convert_draco_on_the_command_line(tmp_path, teapot_mesh, capsys):
     assert exporters.read_mesh(obj).triangle_count == teapot_mesh.triangle_count
 
 
+def test_convert_a_scene_with_draco(tmp_path, capsys):
+    from meshgen.scenes import demos
+
+    plain, small = tmp_path / "plain.glb", tmp_path / "small.glb"
+    source = str(demos.path("solar_system"))
+    assert main(["convert", source, str(plain), "--generate-missing"]) == 0
+    assert main(["convert", source, str(small), "--draco", "--generate-missing"]) == 0
+    document = glb_json(small)
+    assert all("KHR_draco_mesh_compression" in p["extensions"]
+               for m in document["meshes"] for p in m["primitives"])
+    assert len(document["animations"]) == 1  # the rest of the scene is as it was
+    assert small.stat().st_size < plain.stat().st_size
+    assert gltf.read_mesh(small).triangle_count == gltf.read_mesh(plain).triangle_count
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
