@@ -48,9 +48,11 @@ TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN = 4, 5, 6
 MODE_NAMES = {0: "points", 1: "lines", 2: "line loop", 3: "line strip"}
 QUANTIZATION = "KHR_mesh_quantization"
 TEXTURE_TRANSFORM = "KHR_texture_transform"
-#: required extensions this reader handles: the geometry ones it decodes, and the material
-#: and light ones, which a mesh (positions, normals, uvs) does not carry
-READS = (_gltf_draco.EXTENSION, QUANTIZATION, TEXTURE_TRANSFORM, "KHR_lights_punctual")
+#: required extensions this reader handles: the geometry ones it decodes, the material and
+#: light ones, which a mesh (positions, normals, uvs) does not carry, and WebP images, which
+#: Pillow decodes like the others (check_images)
+READS = (_gltf_draco.EXTENSION, QUANTIZATION, TEXTURE_TRANSFORM, "KHR_lights_punctual",
+         "EXT_texture_webp")
 IGNORED_PREFIXES = ("KHR_materials_",)
 #: (componentType, normalized) an attribute may have: glTF 2.0's table (section 3.7.2.1)
 #: and, when the file uses KHR_mesh_quantization, the wider one of that extension
@@ -112,8 +114,9 @@ class GltfFile:
                 named = name if isinstance(name, str) and len(name) <= 64 else shorten(name)
                 raise self.error(f"the file requires the extension {named}, which meshgen "
                                  "cannot read", pointer("extensionsRequired", k))
-        self.quantized = QUANTIZATION in self.array(self.json.get("extensionsUsed"),
-                                                    pointer("extensionsUsed"))
+        self.quantized = QUANTIZATION in (
+            self.array(self.json.get("extensionsUsed"), pointer("extensionsUsed"))
+            + self.top("extensionsRequired"))
         self._buffers: dict[int, memoryview] = {}
 
     def error(self, message: str, element: str | None = None) -> MeshgenError:
