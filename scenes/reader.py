@@ -133,6 +133,7 @@ class _Reader(TransformReader):
             else:
                 self.warn(child, f"unknown element <{tag}> ignored")
         node.children.extend(self.groups(root, groups))
+        self.check_periods()
         return scene
 
     def groups(self, parent: Element, groups: list[Element]) -> list[Node]:

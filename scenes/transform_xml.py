@@ -18,14 +18,31 @@ from meshgen.scenes.values import FALSE, TRUE, Attributes, ElementReader
 
 from meshgen.errors import MeshgenError
 
-#: A time above this many seconds is probably milliseconds (the course states seconds).
-LONG_TIME = 86400.0
+#: A period above this many seconds is implausible for a scene (the course states seconds;
+#: a minute written in milliseconds is 60000).
+LONG_TIME = 3600.0
+#: A period more than this many times the median of the file's other periods is implausible.
+FAR_ABOVE = 100.0
+
+
+def _duration(seconds: float) -> str:
+    """A long time in the unit a person would say it in: '16.7 hours', '2.5 days'."""
+    for unit, size in (("years", 365.25 * 86400.0), ("days", 86400.0), ("hours", 3600.0),
+                       ("minutes", 60.0)):
+        if seconds >= size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:g} seconds"
 
 
 class TransformReader(ElementReader):
     """Reads transform elements; `dialect` ("scene" or "world") picks the spellings."""
 
     dialect = "scene"
+
+    def __init__(self, file: str) -> None:
+        super().__init__(file)
+        #: every animation period read so far: (element, value as written, seconds)
+        self.periods: list[tuple[Element, str, float]] = []
 
     def transform(self, el: Element) -> Transform:
         """The Transform a <translate>, <rotate> or <scale> element stands for."""
@@ -42,18 +59,36 @@ class TransformReader(ElementReader):
             raise self.error(el, exc.message) from None
 
     def time(self, el: Element, attrs: Attributes) -> float:
-        """An animation's time= in seconds (> 0; a warning when it looks like milliseconds)."""
+        """An animation's time= in seconds (> 0; remembered for `check_periods`)."""
         name, value = attrs["time"]
         seconds = self.number(el, name, value)
         if seconds <= 0:
             raise self.error(el, f"time={value!r}: an animation needs a time > 0 seconds")
-        if seconds > LONG_TIME:
+        self.periods.append((el, value, seconds))
+        return seconds
+
+    def check_periods(self) -> None:
+        """Warn once about each period that is implausible for the scene, saying how it was
+        read: over an hour, or over FAR_ABOVE times the median of the file's other periods
+        (a time written in milliseconds among times in seconds)."""
+        import statistics
+
+        for k, (el, value, seconds) in enumerate(self.periods):
+            others = [p[2] for i, p in enumerate(self.periods) if i != k]
+            median = statistics.median(others) if others else None
+            if seconds > LONG_TIME:
+                why = "over an hour"
+            elif median is not None and seconds > FAR_ABOVE * median:
+                why = (f"over {FAR_ABOVE:g} times the median of the file's other periods "
+                       f"({median:g} s)")
+            else:
+                continue
             self.warn(
                 el,
-                f"time={value} seconds is over a day; the course states seconds (if this "
-                "file meant milliseconds, divide its times by 1000)",
+                f'time="{value.strip()}" is read as {seconds:.15g} seconds '
+                f"({_duration(seconds)}), {why}; the course states seconds: if it is "
+                f'milliseconds, write time="{seconds / 1000:.15g}"',
             )
-        return seconds
 
     def translate(self, el: Element, attrs: Attributes) -> Transform:
         """A fixed Translate, or with time= a closed Catmull-Rom path through its <point>s."""

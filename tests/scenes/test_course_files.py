@@ -25,13 +25,23 @@ CATEGORIES = {
 def expected_warnings(text):
     """(line, category) pairs the file should warn about, from its text alone."""
     out = set()
+    periods = []  # (line, seconds) of every time= outside comments
+    uncommented = re.sub(r"<!--.*?-->", lambda m: "\n" * m.group().count("\n"), text, flags=re.S)
+    for number, line in enumerate(uncommented.splitlines(), start=1):
+        periods += [(number, float(v))
+                    for v in re.findall(r"\btime\s*=\s*['\"]([0-9.]+)['\"]", line)]
+    for k, (number, seconds) in enumerate(periods):
+        others = sorted(p for i, (_, p) in enumerate(periods) if i != k)
+        # over an hour, or over 100 times the median of the other periods
+        middle = len(others) // 2
+        median = (others[middle] if len(others) % 2 else
+                  (others[middle - 1] + others[middle]) / 2) if others else None
+        if seconds > 3600 or (median is not None and seconds > 100 * median):
+            out.add((number, "milliseconds?"))
     for number, line in enumerate(text.splitlines(), start=1):
         for category, (_, pattern) in CATEGORIES.items():
             if re.search(pattern, line):
                 out.add((number, category))
-        for value in re.findall(r"\btime\s*=\s*['\"]([0-9.]+)['\"]", line):
-            if float(value) > 86400:
-                out.add((number, "milliseconds?"))
         for value in re.findall(r"\bshine\s*=\s*['\"]([0-9.]+)['\"]", line):
             if float(value) > 128:
                 out.add((number, "shininess"))
@@ -41,7 +51,7 @@ def expected_warnings(text):
 def parsed_warnings(scene, path):
     phrases = {
         **{phrase: category for category, (phrase, _) in CATEGORIES.items()},
-        "seconds is over a day": "milliseconds?",
+        "if it is milliseconds, write time=": "milliseconds?",
         "outside OpenGL's 0..128": "shininess",
     }
     out = set()

@@ -203,7 +203,7 @@ def test_spin_ignores_angle_with_a_warning(write_xml):
         ("<group><scale X='2' W='1'/></group>", "unknown attribute W='1' ignored"),
         ("<lights><light type='SPOT' dirZ='-1'/></lights>", "without cutoff= lights every"),
         ("<group><translate time='1e6'>" + "<point X='1'/>" * 4 + "</translate></group>",
-         "seconds is over a day"),
+         "1000000 seconds (11.6 days), over an hour"),
         ("<models><model file='a.3d' diffR='2'/></models>", "outside 0..1; clamped"),
         ("<models><model file='a\\b.3d'/></models>", "uses backslashes"),
     ],
@@ -261,3 +261,34 @@ def test_a_mesh_loader_gets_called_with_resolved_paths_only_for_models(write_xml
     assert loader.calls == [tmp_path.resolve() / "a.3d"]
     assert isinstance(scene.models()[0][1].mesh, Mesh)
     assert scene.warnings == []
+
+
+@pytest.mark.parametrize("dialect, axis", [("scene", "axisY"), ("world", "y")])
+def test_an_implausible_period_is_warned_about_once_saying_how_it_was_read(
+        write_xml, dialect, axis):
+    def spin(seconds):
+        rotate = f"<rotate time='{seconds}' {axis}='1'/>"
+        return f"<group><transform>{rotate}</transform></group>" if dialect == "world" else (
+            f"<group>{rotate}</group>")
+
+    path = write_xml(f"<{dialect}>\n" + "\n".join(
+        spin(t) for t in ("2", "5", "10", "60000", "1200", "8", "60000")) + f"\n</{dialect}>")
+    scene = read_scene(path)
+    long = [w for w in scene.warnings if "milliseconds" in w]
+    assert long == [
+        f'{path}:5 <rotate>: time="60000" is read as 60000 seconds (16.7 hours), over an '
+        'hour; the course states seconds: if it is milliseconds, write time="60"',
+        f'{path}:6 <rotate>: time="1200" is read as 1200 seconds (20 minutes), over 100 times '
+        "the median of the file's other periods (9 s); the course states seconds: if it is "
+        'milliseconds, write time="1.2"',
+        f'{path}:8 <rotate>: time="60000" is read as 60000 seconds (16.7 hours), over an '
+        'hour; the course states seconds: if it is milliseconds, write time="60"',
+    ]
+
+
+def test_periods_of_one_scale_are_not_warned_about(write_xml):
+    # a solar system in seconds: 1 s to 20 minutes, none over 100 times the median
+    times = ("1", "1.5", "12", "24", "60", "240", "1200")
+    path = write_xml("<scene>\n" + "\n".join(
+        f"<group><rotate time='{t}' axisY='1'/></group>" for t in times) + "\n</scene>")
+    assert read_scene(path).warnings == []

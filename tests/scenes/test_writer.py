@@ -27,8 +27,8 @@ def test_course_file_round_trip(source, tmp_path):
     same_content(first, second)
     # everything is written in the course's own spelling; only the (very long) times of a
     # file that probably meant milliseconds still deserve their warning
-    assert all("seconds is over a day" in w for w in second.warnings)
-    assert len(second.warnings) == sum("seconds is over a day" in w for w in first.warnings)
+    assert all("if it is milliseconds" in w for w in second.warnings)
+    assert len(second.warnings) == sum("if it is milliseconds" in w for w in first.warnings)
     assert second.dialect == "scene"
     # and once more: the text is stable
     again = tmp_path / "again.xml"
