@@ -66,3 +66,23 @@ class Confinement:
         except MeshgenError as exc:
             raise MeshgenError(exc.message) from None
         return Resolved(target, warning)
+
+
+def place(path: Path, folder: Path | None, out: Path, used: dict[Path, Path]) -> Path:
+    """Where a file of a scene read from `folder` goes when the scene is put in `out`: its
+    place relative to `folder` when it is inside it (so `textures/` stays `textures/`),
+    else its bare name, made unique (`name_2.ext`, ...). `used` maps the files placed so
+    far to their places, and gets this one."""
+    if path in used:
+        return used[path]
+    if folder is not None and path.is_relative_to(folder):
+        target = out / path.relative_to(folder)
+    else:
+        target = out / path.name
+        k = 1
+        taken = {p.as_posix().lower() for p in used.values()}
+        while target.as_posix().lower() in taken:
+            k += 1
+            target = out / f"{path.stem}_{k}{path.suffix}"
+    used[path] = target
+    return target

@@ -4,20 +4,26 @@ Numbers are written as the shortest text that reads back to the same float. Ever
 gets its `name`, every model its generator comment (when it has one); a camera is written
 as a `<camera>` element of the 2021/22 form (a meshgen extension the reader accepts in
 `<scene>` files). Model and texture paths stay as the scene wrote them when the file is
-written to the scene's own folder, and are made relative to the new folder otherwise.
+written to the scene's own folder. Written to another folder, a file inside that folder is
+named relative to it; any other file is copied into it (to its place relative to the
+scene's folder, so `textures/` stays `textures/`, or by its bare name when it was outside
+that folder: scenes.paths.place, as `meshgen scene build` places them), since the reader
+refuses names that leave the scene's folder.
 """
 
 from __future__ import annotations
 
+import filecmp
 import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from meshgen.scenes.model import Camera, Light, Material, Model, Node, Scene
+from meshgen.scenes.paths import place
 from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Transform, Translate
 
 from meshgen.errors import MeshgenError
-from meshgen.fileio import atomic_output
+from meshgen.fileio import write_together
 
 _DEFAULT_LIGHT = Light(kind="point")
 _DEFAULT_MATERIAL = Material()
@@ -47,13 +53,28 @@ class _Writer:
     def __init__(self, scene: Scene, target: Path) -> None:
         self.scene = scene
         self.folder = target.parent.resolve()
-        source_folder = scene.path.parent.resolve() if scene.path is not None else None
-        self.same_folder = source_folder is None or source_folder == self.folder
+        self.source_folder = scene.path.parent.resolve() if scene.path is not None else None
+        self.same_folder = self.source_folder is None or self.source_folder == self.folder
+        #: files to copy into the new folder: {source: target}
+        self.placed: dict[Path, Path] = {}
+
+    def name(self, resolved: Path) -> str:
+        """The name the new file gives `resolved`: relative to the new folder when inside
+        it, else the name of its copy in the new folder (placed, see the module doc)."""
+        if resolved.is_relative_to(self.folder):
+            return Path(os.path.relpath(resolved, self.folder)).as_posix()
+        target = place(resolved, self.source_folder, self.folder, self.placed)
+        return target.relative_to(self.folder).as_posix()
 
     def relative(self, written: str, resolved: Path | None) -> str:
         if self.same_folder or resolved is None:
             return written
-        return Path(os.path.relpath(resolved, self.folder)).as_posix()
+        return self.name(resolved)
+
+    def copies(self) -> list[tuple[Path, Path]]:
+        """(source, target) of every file to copy into the new folder (a model file that
+        does not exist, made by its generator comment, has nothing to copy)."""
+        return [(s, t) for s, t in self.placed.items() if s.is_file()]
 
     def document(self) -> ET.Element:
         root = ET.Element("scene")
@@ -144,7 +165,9 @@ class _Writer:
             el.set("name", model.name)
         el.set("file", self.relative(model.file, model.path))
         if model.texture is not None:
-            el.set("texture", Path(os.path.relpath(model.texture, self.folder)).as_posix())
+            texture = Path(model.texture)
+            el.set("texture", Path(os.path.relpath(texture, self.folder)).as_posix()
+                   if self.same_folder else self.name(texture))
         self.material(el, model.material)
         if model.expect is not None:
             el.set("expect", model.expect)
@@ -170,12 +193,8 @@ class _Writer:
             el.set("shininess", _num(material.shininess))
 
 
-def scene_xml(scene: Scene, target: str | Path, comment: str | None = None) -> str:
-    """The 2020/21 XML text of `scene`, with paths as they should be written at `target`.
-
-    `comment`, if given, is written as an XML comment before the root element.
-    """
-    root = _Writer(scene, Path(target)).document()
+def _text(writer: _Writer, comment: str | None) -> str:
+    root = writer.document()
     ET.indent(root, space="  ")
     head = '<?xml version="1.0" encoding="UTF-8"?>\n'
     if comment:
@@ -185,9 +204,39 @@ def scene_xml(scene: Scene, target: str | Path, comment: str | None = None) -> s
     return head + ET.tostring(root, encoding="unicode") + "\n"
 
 
-def write_scene_xml(scene: Scene, path: str | Path, *, comment: str | None = None) -> None:
-    """Write `scene` as 2020/21 `<scene>` XML at `path` (atomically)."""
+def scene_xml(scene: Scene, target: str | Path, comment: str | None = None) -> str:
+    """The 2020/21 XML text of `scene`, with paths as they should be written at `target`
+    (files it would copy there are named by their copies; nothing is copied).
+
+    `comment`, if given, is written as an XML comment before the root element.
+    """
+    return _text(_Writer(scene, Path(target)), comment)
+
+
+def write_scene_xml(scene: Scene, path: str | Path, *, comment: str | None = None) -> (
+    list[Path]
+):
+    """Write `scene` as 2020/21 `<scene>` XML at `path`; returns the files it copied.
+
+    Model and texture files the new file cannot name inside its folder are copied there
+    (see the module doc). The copies and the XML are put in place together or not at all;
+    an existing file where a copy goes is kept when it has the same bytes, and refused
+    (nothing is written) when it differs.
+    """
     path = Path(path)
-    text = scene_xml(scene, path, comment)
-    with atomic_output(path, "w", encoding="utf-8", newline="\n") as handle:
-        handle.write(text)
+    writer = _Writer(scene, path)
+    text = _text(writer, comment)
+    copies = []
+    for source, target in writer.copies():
+        if os.path.lexists(target):
+            if target.is_file() and filecmp.cmp(source, target, shallow=False):
+                continue
+            raise MeshgenError(
+                f"cannot copy {source} to {target}: a different file is already there "
+                "(remove it, or write the scene to another folder)", file=path)
+        copies.append((source, target))
+    for _, target in copies:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    write_together([(target, [source.read_bytes()]) for source, target in copies]
+                   + [(path, [text.encode("utf-8")])])
+    return [target for _, target in copies]

@@ -15,6 +15,7 @@ from pathlib import Path
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.scenes import Scene, write_scene_xml
+from meshgen.scenes.paths import place
 
 
 @dataclass
@@ -27,23 +28,6 @@ class Built:
     generated: int = 0
     kept: int = 0
     textures: int = 0
-
-
-def _place(path: Path, folder: Path, out: Path, used: dict[Path, Path]) -> Path:
-    """Where a file of the scene goes in the output folder (its place relative to the
-    scene when inside the scene's folder, else its bare name, made unique)."""
-    if path in used:
-        return used[path]
-    try:
-        target = out / path.relative_to(folder)
-    except ValueError:
-        target = out / path.name
-        k = 1
-        while target in used.values():
-            k += 1
-            target = out / f"{path.stem}_{k}{path.suffix}"
-    used[path] = target
-    return target
 
 
 def build_scene(scene: Scene, source: str | Path, output: str | Path,
@@ -68,7 +52,7 @@ def build_scene(scene: Scene, source: str | Path, output: str | Path,
         path = model.path
         if path is None or path in used or model.mesh is None:
             continue
-        target = _place(path, folder, out, used)
+        target = place(path, folder, out, used)
         if target == path and path.is_file():
             built.kept += 1
             continue
@@ -82,7 +66,7 @@ def build_scene(scene: Scene, source: str | Path, output: str | Path,
         texture = model.texture
         if texture is None or texture in used:
             continue
-        target = _place(texture, folder, out, used)
+        target = place(texture, folder, out, used)
         if texture.is_file() and target != texture:
             target.parent.mkdir(parents=True, exist_ok=True)
             with atomic_output(target, "wb") as handle:

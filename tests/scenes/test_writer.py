@@ -51,16 +51,62 @@ def test_demo_round_trip(name, tmp_path):
     assert second.warnings == []
 
 
-def test_writing_elsewhere_rewrites_paths_to_the_same_files(tmp_path):
+def test_a_scene_written_elsewhere_reads_back_from_there_as_an_equal_scene(tmp_path):
+    # the demo names models made by generator comments and textures under textures/;
+    # another folder gets copies of the textures at the same places
     source = demos.path("solar_system")
     first = read_scene(source)
-    (tmp_path / "out").mkdir()
-    out = tmp_path / "out" / "solar.xml"
-    write_scene_xml(first, out)
-    second = read_scene(out, allow_outside=True)
-    pairs = list(zip((m for _, m in first.models()), (m for _, m in second.models())))
-    assert pairs and all(a.path == b.path and a.texture == b.texture for a, b in pairs)
-    assert all(a.file != b.file for a, b in pairs)  # now relative to the new folder
+    out = tmp_path / "elsewhere" / "solar.xml"
+    out.parent.mkdir()
+    copied = write_scene_xml(first, out)
+    second = read_scene(out)  # no --allow-outside: every name stays inside its folder
+    textures = sorted({m.texture for _, m in first.models() if m.texture is not None})
+    assert textures and sorted(copied) == [
+        out.parent / t.relative_to(demos.FOLDER) for t in textures]
+    assert all(c.read_bytes() == t.read_bytes() for c, t in zip(sorted(copied), textures))
+    # the same scene, its files where the new folder's names say
+    for _, model in first.models():
+        model.path = out.parent / model.path.relative_to(demos.FOLDER)
+        if model.texture is not None:
+            model.texture = out.parent / model.texture.relative_to(demos.FOLDER)
+    same_content(first, second)
+    assert second.warnings == []
+
+
+def test_files_outside_the_scene_folder_are_copied_by_their_bare_names(tmp_path):
+    (tmp_path / "shared").mkdir()
+    (tmp_path / "shared" / "ball.3d").write_text("a mesh")
+    (tmp_path / "other").mkdir()
+    (tmp_path / "other" / "ball.3d").write_text("another mesh")
+    scene_file = tmp_path / "scenes" / "s.xml"
+    scene_file.parent.mkdir()
+    scene_file.write_text("<scene><group><models><model file='../shared/ball.3d'/>"
+                          "<model file='../other/ball.3d'/></models></group></scene>")
+    scene = read_scene(scene_file, allow_outside=True)
+    out = tmp_path / "out" / "s.xml"
+    out.parent.mkdir()
+    assert write_scene_xml(scene, out) == [out.parent / "ball.3d", out.parent / "ball_2.3d"]
+    back = read_scene(out)
+    assert [m.file for _, m in back.models()] == ["ball.3d", "ball_2.3d"]
+    assert (out.parent / "ball_2.3d").read_text() == "another mesh"
+    # written again: the copies are already there, byte for byte
+    assert write_scene_xml(scene, out) == []
+
+
+def test_a_different_file_in_the_way_of_a_copy_is_refused_and_nothing_is_written(tmp_path):
+    source = demos.path("solar_system")
+    scene = read_scene(source)
+    out = tmp_path / "solar.xml"
+    texture = next(m.texture for _, m in scene.models() if m.texture is not None)
+    in_the_way = tmp_path / texture.relative_to(demos.FOLDER)
+    in_the_way.parent.mkdir()
+    in_the_way.write_bytes(b"my own picture")
+    with pytest.raises(MeshgenError) as caught:
+        write_scene_xml(scene, out)
+    assert f"cannot copy {texture} to {in_the_way}: a different file" in str(caught.value)
+    assert str(caught.value).startswith(str(out))
+    assert in_the_way.read_bytes() == b"my own picture"
+    assert sorted(p.name for p in tmp_path.rglob("*")) == sorted(["textures", in_the_way.name])
 
 
 def test_numbers_round_trip_exactly(write_xml):
