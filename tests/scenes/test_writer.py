@@ -74,13 +74,13 @@ def test_a_scene_written_elsewhere_reads_back_from_there_as_an_equal_scene(tmp_p
 
 
 def test_files_outside_the_scene_folder_are_copied_by_their_bare_names(tmp_path):
-    (tmp_path / "shared").mkdir()
-    (tmp_path / "shared" / "ball.3d").write_text("a mesh")
+    (tmp_path / "common").mkdir()
+    (tmp_path / "common" / "ball.3d").write_text("a mesh")
     (tmp_path / "other").mkdir()
     (tmp_path / "other" / "ball.3d").write_text("another mesh")
     scene_file = tmp_path / "scenes" / "s.xml"
     scene_file.parent.mkdir()
-    scene_file.write_text("<scene><group><models><model file='../shared/ball.3d'/>"
+    scene_file.write_text("<scene><group><models><model file='../common/ball.3d'/>"
                           "<model file='../other/ball.3d'/></models></group></scene>")
     scene = read_scene(scene_file, allow_outside=True)
     out = tmp_path / "out" / "s.xml"
