@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
+
 from meshgen.confine import shorten
 from meshgen.errors import MeshgenError
 
@@ -80,16 +82,24 @@ def check_ply(data: bytes, path: Path) -> None:
 _FACE_CORNER = re.compile(r"^(-?\d+)(?:/(-?\d*)(?:/(-?\d*))?)?$")
 
 
-def check_obj(text: str, path: Path) -> None:
+def check_obj(text: str, path: Path) -> np.ndarray:
     """Refuse OBJ faces that name vertices, texture or normal indices that do not exist,
     or that give texture coordinates or normals on only some corners (they would be
-    dropped). Relative (negative) indices count back from the lines read so far."""
+    dropped). Relative (negative) indices count back from the lines read so far.
+
+    Returns the positions (K, 3) of the `v` lines no face uses, in file order: trimesh's
+    loader leaves them out, and a reader that keeps every vertex adds them back.
+    """
     counts = {"v": 0, "vt": 0, "vn": 0}
+    vertex_lines: list[tuple[int, str]] = []
+    used: set[int] = set()
     with_uv = without_uv = with_normal = without_normal = 0
     for number, raw in enumerate(text.splitlines(), start=1):
         head, _, rest = raw.partition(" ")
         if head in counts:
             counts[head] += 1
+            if head == "v":
+                vertex_lines.append((number, rest))
             continue
         if head != "f":
             continue
@@ -107,6 +117,8 @@ def check_obj(text: str, path: Path) -> None:
                     raise MeshgenError(
                         f"{label} index {index} out of range: {counts[kind]:,} '{kind}' lines "
                         "come before this face", file=path, line=number)
+                if kind == "v":
+                    used.add(index - 1 if index > 0 else counts["v"] + index)
             if match[2]:
                 with_uv += 1
             else:
@@ -120,3 +132,16 @@ def check_obj(text: str, path: Path) -> None:
         if have and lack:
             raise MeshgenError(f"{what} on {have:,} face corners but not on {lack:,}: they "
                                "would be dropped", file=path)
+    unused = []
+    if used:  # (a file of points alone is read as such by trimesh)
+        for index in sorted(set(range(len(vertex_lines))) - used):
+            number, rest = vertex_lines[index]
+            fields = rest.split("#", 1)[0].split()[:3]
+            try:
+                unused.append([float(f) for f in fields])
+            except ValueError:
+                fields = []
+            if len(fields) != 3:
+                raise MeshgenError(f"a vertex needs three numbers: v {shorten(rest.strip(), 40)}",
+                                   file=path, line=number)
+    return np.array(unused, dtype=np.float64).reshape(-1, 3)

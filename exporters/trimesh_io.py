@@ -106,6 +106,7 @@ def _read_checked(path: Path, file_type: str, data: bytes) -> Mesh:
 
     loader = mesh_loaders[file_type]
     stream: io.IOBase = io.BytesIO(data)
+    unused = np.zeros((0, 3))
     if file_type == "ply":
         check_ply(data, path)
     if file_type == "obj":
@@ -113,13 +114,20 @@ def _read_checked(path: Path, file_type: str, data: bytes) -> Mesh:
             text = data.decode("utf-8")
         except UnicodeDecodeError:  # comments and names in an older 8-bit encoding
             text = data.decode("latin-1")
-        check_obj(text, path)
+        unused = check_obj(text, path)
         stream = io.StringIO(text)
     loaded = loader(stream, file_type=file_type)
     pieces = [_piece(kw) for kw in _geometries(loaded)]
     pieces = [p for p in pieces if len(p[0])]
     if not pieces:
         raise MeshgenError(f"no mesh data in this {file_type.upper()} file", file=path)
+    if len(unused):
+        # the `v` lines no face uses, which trimesh leaves out: still vertices of the file
+        # (after the used ones), with zero normals and uvs, since the file gives them none
+        none = np.zeros((len(unused), 3))
+        pieces.append((unused, np.zeros((0, 3), np.int64),
+                       none if any(p[2] is not None for p in pieces) else None,
+                       none[:, :2] if all(p[3] is not None for p in pieces) else None))
     try:
         return concatenate([Mesh(*piece, finite=False) for piece in pieces], name=path.stem)
     except MeshgenError as exc:

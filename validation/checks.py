@@ -139,6 +139,10 @@ def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
     usable = np.isfinite(length)
     all_usable = bool(usable.all())
     off = np.abs(length - 1) > UNIT_TOLERANCE
+    if off.any() and a.mesh.triangle_count:
+        # a vertex no triangle uses (UNREFERENCED_VERTICES) may carry no normal at all: an
+        # OBJ's unused `v` line is read with a zero one, since the file gives it none
+        off &= ~((length == 0) & (a.render_use == 0))
     not_unit = np.flatnonzero(off & usable if not all_usable else off)
     if len(not_unit):
         first = int(not_unit[0])

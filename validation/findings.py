@@ -137,9 +137,10 @@ class Finding:
         if not self.sample or self.element == "mesh":
             return base
         first = self.sample[0]
+        elements = "vertices" if self.element == "vertex" else f"{self.element}s"
         if isinstance(first, (list, tuple)):
-            return f"{base}/{self.element}s/{'-'.join(str(i) for i in first)}"
-        return f"{base}/{self.element}s/{first}"
+            return f"{base}/{elements}/{'-'.join(str(i) for i in first)}"
+        return f"{base}/{elements}/{first}"
 
     def to_dict(self) -> dict:
         """The finding as plain JSON-safe values."""

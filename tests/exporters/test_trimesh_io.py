@@ -1,5 +1,7 @@
 """OBJ, STL, PLY and OFF through trimesh: what each keeps, and no degraded or dangling output."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -70,3 +72,51 @@ def test_text_formats_with_latin1_bytes_still_read(tmp_path):
     (tmp_path / "l.obj").write_bytes(b"# caf\xe9 model\n" + data)
     expected = sphere(1.0, 8, 4).triangle_count
     assert exporters.read_mesh(tmp_path / "l.obj").triangle_count == expected
+
+
+#: a square of two triangles, a stray vertex between its corners, and uvs that give the
+#: shared corner 2 two different texture coordinates (a seam)
+SEAM_OBJ = """v 0 0 0
+v 1 0 0
+v 7 8 9
+v 1 1 0
+v 0 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vt 0.5 0.5
+vn 0 0 1
+f 1/1/1 2/2/1 4/3/1
+f 1/5/1 4/3/1 5/4/1
+"""
+
+
+def test_an_obj_keeps_its_unused_vertex_and_splits_a_corner_with_two_uvs(tmp_path):
+    path = tmp_path / "seam.obj"
+    path.write_text(SEAM_OBJ)
+    mesh = exporters.read_mesh(path)
+    # 4 used positions, corner 1 twice (two uvs), then the unused one (no normal, no uv)
+    assert mesh.vertex_count == 6 and mesh.triangle_count == 2
+    assert sorted(map(tuple, mesh.positions[:5].tolist())) == [
+        (0, 0, 0), (0, 0, 0), (0, 1, 0), (1, 0, 0), (1, 1, 0)]
+    assert mesh.positions[5].tolist() == [7, 8, 9]
+    assert mesh.normals[5].tolist() == [0, 0, 0] and mesh.uvs[5].tolist() == [0, 0]
+    corner_uvs = {tuple(mesh.uvs[i]) for i in range(5) if not mesh.positions[i].any()}
+    assert corner_uvs == {(0.0, 0.0), (0.5, 0.5)}
+    used = np.unique(mesh.triangles)
+    assert 5 not in used and len(used) == 5
+
+
+def test_validate_finds_the_unused_vertex_of_an_obj(tmp_path, capsys):
+    from meshgen.cli import main
+
+    path = tmp_path / "seam.obj"
+    path.write_text(SEAM_OBJ)
+    # only a warning: the stray vertex has no normal, and that is no error of its own
+    assert main(["validate", str(path), "--expect", "open", "--format", "json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    codes = {m["code"]: m for m in report["issues"]["messages"]}
+    assert codes["UNREFERENCED_VERTICES"]["sample"] == [5]
+    assert codes["UNREFERENCED_VERTICES"]["pointer"] == "/meshes/0/vertices/5"
+    assert report["issues"]["numErrors"] == 0
