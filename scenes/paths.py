@@ -68,21 +68,23 @@ class Confinement:
         return Resolved(target, warning)
 
 
-def place(path: Path, folder: Path | None, out: Path, used: dict[Path, Path]) -> Path:
+def place(path: Path, folder: Path | None, out: Path, used: dict[Path, Path],
+          suffix: str | None = None) -> Path:
     """Where a file of a scene read from `folder` goes when the scene is put in `out`: its
     place relative to `folder` when it is inside it (so `textures/` stays `textures/`),
-    else its bare name, made unique (`name_2.ext`, ...). `used` maps the files placed so
-    far to their places, and gets this one."""
+    else its bare name; with `suffix` (".3d") under that suffix; made unique against the
+    places taken so far (`name_2.ext`, ...; letter case ignored). `used` maps the files
+    placed so far to their places, and gets this one."""
     if path in used:
         return used[path]
-    if folder is not None and path.is_relative_to(folder):
-        target = out / path.relative_to(folder)
-    else:
-        target = out / path.name
-        k = 1
-        taken = {p.as_posix().lower() for p in used.values()}
-        while target.as_posix().lower() in taken:
-            k += 1
-            target = out / f"{path.stem}_{k}{path.suffix}"
+    inside = folder is not None and path.is_relative_to(folder)
+    target = out / (path.relative_to(folder) if inside else path.name)
+    if suffix is not None:
+        target = target.with_suffix(suffix)
+    taken = {p.as_posix().lower() for p in used.values()}
+    base, k = target, 1
+    while target.as_posix().lower() in taken:
+        k += 1
+        target = base.with_name(f"{base.stem}_{k}{base.suffix}")
     used[path] = target
     return target

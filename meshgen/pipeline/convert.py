@@ -350,28 +350,17 @@ def place_scene(scene: Any, options: Options) -> None:
             point(camera.position), point(camera.look_at), vector(camera.up))
 
 
-def _unique_name(name: str, taken: set[str]) -> str:
-    stem, suffix = Path(name).stem, Path(name).suffix
-    candidate, n = name, 1
-    while candidate.lower() in taken:
-        n += 1
-        candidate = f"{stem}_{n}{suffix}"
-    taken.add(candidate.lower())
-    return candidate
-
-
 def convert_scene_to_folder(source: str | Path, folder: str | Path,
                             options: Options | None = None) -> Outcome:
-    """A scene XML to a folder: every distinct mesh as .3d, textures copied, the scene XML.
+    """A scene XML to a folder: every distinct mesh as .3d, textures copied, the scene XML,
+    laid out as `meshgen build` lays it out (meshgen.pipeline.build: files keep their
+    places relative to the scene, `textures/` stays `textures/`; files from outside the
+    scene's folder get their bare names).
 
     The XML keeps the scene's name and is written last, so a folder with the XML in it
     is complete. Models naming the same file still share one .3d file.
     """
-    import shutil
-
-    from meshgen import exporters
-    from meshgen.fileio import atomic_path
-    from meshgen.scenes import write_scene_xml
+    from meshgen.pipeline.build import build_scene
 
     options = (options or Options()).check()
     start = time.perf_counter()
@@ -386,36 +375,16 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
     scene = read_scene(source, options, outcome.notes, outcome.reports)
     outcome.warnings.extend(str(w) for w in scene.warnings)
     place_scene(scene, options)
-    taken: set[str] = {xml_target.name.lower()}
-    mesh_files: dict[int, Path] = {}
-    texture_files: dict[Path, Path] = {}
     for _, model in scene.models():
         if model.mesh is None:
             raise MeshgenError(f"model {model.file} has no mesh to write", file=source)
-        if id(model.mesh) not in mesh_files:
-            name = _unique_name(Path(model.file).stem + ".3d", taken)
-            target = folder / name
-            exporters.write_mesh(model.mesh, target, format="3d")
-            mesh_files[id(model.mesh)] = target
-            outcome.written.append(target)
-            outcome.vertices += model.mesh.vertex_count
-            outcome.triangles += model.mesh.triangle_count
-            outcome.meshes += 1
-        model.path = mesh_files[id(model.mesh)]
-        model.file = model.path.name
-        if model.texture is not None and Path(model.texture).is_file():
-            texture = Path(model.texture).resolve()
-            if texture not in texture_files:
-                copy = folder / _unique_name(texture.name, taken)
-                if copy.resolve() != texture:
-                    with atomic_path(copy) as tmp:
-                        shutil.copyfile(texture, tmp)
-                    outcome.written.append(copy)
-                texture_files[texture] = copy
-            model.texture = texture_files[texture]
-    scene.path = xml_target
-    write_scene_xml(scene, xml_target)
-    outcome.written.insert(0, xml_target)
+    built = build_scene(scene, source, folder, mesh_format="3d", rewrite=True)
+    meshes = scene.meshes()
+    outcome.vertices = sum(m.vertex_count for m in meshes)
+    outcome.triangles = sum(m.triangle_count for m in meshes)
+    outcome.meshes = len(meshes)
+    outcome.written = [xml_target, *(folder / p.relative_to(built.folder)
+                                     for p in [*built.written, *built.copied])]
     outcome.seconds = time.perf_counter() - start
     return outcome
 

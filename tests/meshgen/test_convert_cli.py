@@ -449,6 +449,28 @@ def test_scene_to_a_folder_of_3d_files(tmp_path, capsys):
     assert len(copy.lights()) == 1 and len(copy.animations()) == 1
 
 
+def test_scene_to_3d_keeps_the_layout_build_gives(tmp_path, capsys):
+    # the demo keeps its pictures under textures/: both commands keep them there
+    from meshgen.scenes import demos, read_scene
+
+    source = demos.path("solar_system")
+    assert main(["convert", str(source), str(tmp_path / "converted"), "--to", "3d",
+                 "--generate-missing"]) == 0
+    assert main(["build", str(source), "-o", str(tmp_path / "built"),
+                 "--generate-missing"]) == 0
+
+    def layout(folder):
+        return sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*"))
+
+    converted = layout(tmp_path / "converted")
+    assert converted == layout(tmp_path / "built")
+    assert "textures/earth.png" in converted and "earth.png" not in converted
+    copy = read_scene(tmp_path / "converted" / "solar_system.xml")
+    textures = [m.texture for _, m in copy.models() if m.texture is not None]
+    assert textures and all(t.parent == (tmp_path / "converted" / "textures").resolve()
+                            for t in textures)
+
+
 def test_scene_to_one_mesh_flattens_and_warns(tmp_path, capsys):
     src = reference_scene(tmp_path / "src")
     assert main(["convert", str(src), str(tmp_path / "flat.ply")]) == 0
