@@ -73,7 +73,12 @@ class _Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        raise UsageError(cut_long_words(f"{self.prog}: {message}{self.suggestion(message)}"))
+        """Every usage error reads `meshgen: error: ...`, as meshgen's own checks do; a
+        sub-command's parser names its command first (`meshgen: error: scene info: ...`)."""
+        command = self.prog.removeprefix("meshgen").strip()
+        where = f"{command}: " if command else ""
+        raise UsageError(cut_long_words(
+            f"meshgen: error: {where}{message}{self.suggestion(message)}"))
 
     def options(self) -> list[str]:
         """Every long option this parser takes."""
@@ -184,7 +189,7 @@ def _main(parser: _Parser, argv: Sequence[str] | None) -> int:
                     f"unrecognized arguments: {' '.join(extra)}")
         if not getattr(args, "func", None):
             parser.print_help(sys.stderr)
-            return 2
+            parser.error("no command given; choose one of the commands above")
         return int(args.func(args) or 0)
     except UsageError as exc:
         print(str(exc), file=sys.stderr)

@@ -58,6 +58,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def _usage(parser: argparse.ArgumentParser) -> int:
     parser.print_help(sys.stderr)
+    parser.error("no sub-command given; choose one of the sub-commands above")
     return 2
 
 

@@ -6,7 +6,10 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
+
 from meshgen import exporters
+from meshgen.cli import main
 from meshgen.shapes import sphere
 
 
@@ -20,3 +23,25 @@ def test_an_unknown_gl_platform_is_a_usage_error(tmp_path):
     assert "meshgen: error:" in done.stderr and "'bogus'" in done.stderr
     assert not (tmp_path / "x.png").exists()
 
+
+
+@pytest.mark.parametrize("argv", [
+    [],                                             # no command
+    ["scene"],                                      # no sub-command
+    ["bogus"],                                      # argparse: invalid choice
+    ["--bogus"],                                    # argparse: unknown option, top level
+    ["box", "1", "--to", "obj"],                   # a sub-command's unknown option
+    ["scene", "info"],                              # a nested sub-command's missing argument
+    ["convert"],                                    # a missing argument
+    ["convert", "a.3d", "b.obj", "--to"],           # an option without its value
+    ["validate", "--format", "xx", "a.3d"],         # an invalid choice of an option
+    ["sphere", "1", "8", "8", "--max-vertices", "many", "s.3d"],  # not an int
+    ["convert", "a.3d"],                            # meshgen's own check
+    ["sphere", "1", "2", "10", "s.3d"],            # a parameter out of range
+])
+def test_every_usage_error_says_error_and_exits_2(argv, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    last = capsys.readouterr().err.rstrip().splitlines()[-1]
+    assert last.startswith("meshgen: error: "), last
+    assert list(tmp_path.iterdir()) == []
