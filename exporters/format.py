@@ -31,6 +31,9 @@ class Format:
 
     `keeps` names the ATTRIBUTES a file of this format can hold (default: the mesh ones),
     so that `convert` can warn when something the input has would be lost.
+    `containers`: the format has several kinds of file (.glb and .gltf; .usda, .usdc and
+    .usdz), which its writers pick by the extension of the name unless given
+    `container=` (one of `extensions`), as the registry does for an explicit format.
     """
 
     name: str
@@ -41,3 +44,4 @@ class Format:
     description: str = ""
     options: dict[str, Any] = field(default_factory=dict)
     keeps: frozenset[str] = MESH_ATTRIBUTES
+    containers: bool = False

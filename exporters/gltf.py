@@ -23,25 +23,31 @@ from meshgen.mesh import Mesh
 __all__ = ["read_mesh", "write_mesh", "write_scene"]
 
 
-def _is_glb(path: Path) -> bool:
-    suffix = path.suffix.lower()
+def _is_glb(path: Path, container: str | None = None) -> bool:
+    """Whether `path` is written as .glb (else .gltf): `container` when given, else the
+    name's extension."""
+    suffix = (container or path.suffix).lower()
     if suffix not in (".glb", ".gltf"):
-        raise MeshgenError(f"a glTF file name ends in .glb or .gltf, not {suffix!r}", file=path)
+        raise MeshgenError(f"a glTF file name ends in .glb or .gltf, not {suffix!r} (or give "
+                           "the format: --to glb or --to gltf)", file=path)
     return suffix == ".glb"
 
 
-def write_mesh(mesh: Mesh, path: str | Path) -> None:
-    """Write one mesh as .glb or .gltf (chosen by the extension)."""
+def write_mesh(mesh: Mesh, path: str | Path, *, container: str | None = None) -> None:
+    """Write one mesh as .glb or .gltf (`container`, else chosen by the extension)."""
     path = Path(path)
-    doc, bin_name = _document(path)
-    _write(mesh_document(mesh, path.stem, doc), path, bin_name)
+    glb = _is_glb(path, container)
+    doc, bin_name = _document(path, glb)
+    _write(mesh_document(mesh, path.stem, doc), path, bin_name, glb)
 
 
-def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO) -> None:
+def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO, *,
+                container: str | None = None) -> None:
     """Write a whole scene (hierarchy, materials, textures, lights, camera, animation)."""
     path = Path(path)
-    doc, bin_name = _document(path)
-    _write(scene_document(scene, doc, aspect_ratio), path, bin_name)
+    glb = _is_glb(path, container)
+    doc, bin_name = _document(path, glb)
+    _write(scene_document(scene, doc, aspect_ratio), path, bin_name, glb)
 
 
 def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
@@ -52,9 +58,9 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     return read_gltf_mesh(Path(path), allow_outside=allow_outside)
 
 
-def _document(path: Path) -> tuple[Document, str | None]:
+def _document(path: Path, glb: bool) -> tuple[Document, str | None]:
     """An empty document for `path`, and for a .gltf the name of its buffer file."""
-    if _is_glb(path):
+    if glb:
         return Document(embed_images=True), None
     directory = path.parent
     taken: dict[str, bytes] = {}
@@ -119,8 +125,8 @@ def _buffers_of(path: Path) -> set[str]:
 _OWN_JSON_LIMIT = 64 << 20
 
 
-def _write(doc: Document, path: Path, bin_name: str | None) -> None:
-    if _is_glb(path):
+def _write(doc: Document, path: Path, bin_name: str | None, glb: bool) -> None:
+    if glb:
         try:
             chunks = doc.glb_chunks()
         except MeshgenError as exc:
@@ -157,5 +163,6 @@ FORMAT = Format(
     write_scene=write_scene,
     description="glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin + images)",
     keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
+    containers=True,
 )
 FORMATS = (FORMAT,)

@@ -135,19 +135,34 @@ def read_mesh(path: str | Path, format: str | None = None, **options: Any) -> Me
     return fmt.read_mesh(require_file(path), **options)
 
 
+def _container(fmt: Format, path: Path, format: str | None) -> dict[str, str]:
+    """The `container=` keyword for a format with several kinds of file when an explicit
+    `format` must win over the name: `--to usdc` writes a crate file even to `x.txt` (as
+    `--to obj` writes OBJ there). The format's own name (gltf, usd) leaves the kind to a
+    name that has one of its extensions."""
+    if format is None or not fmt.containers:
+        return {}
+    wanted = "." + format.lower().lstrip(".")
+    suffix = path.suffix.lower()
+    if suffix in fmt.extensions and (wanted == suffix or format.lower() == fmt.name):
+        return {}
+    return {"container": wanted if wanted in fmt.extensions else fmt.extensions[0]}
+
+
 def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:
-    """Write a mesh with the format chosen by extension (or by `format`)."""
+    """Write a mesh with the format chosen by extension (or by `format`, which wins)."""
     path = Path(path)
     fmt = format_for(path, format)
     if fmt.write_mesh is None:
         raise MeshgenError(f"meshgen cannot write meshes as {fmt.name}", file=path)
-    fmt.write_mesh(mesh, path)
+    fmt.write_mesh(mesh, path, **_container(fmt, path, format))
 
 
 def write_scene(scene: Any, path: str | Path, format: str | None = None) -> None:
-    """Write a whole scene with the format chosen by extension (or by `format`)."""
+    """Write a whole scene with the format chosen by extension (or by `format`, which
+    wins)."""
     path = Path(path)
     fmt = format_for(path, format)
     if fmt.write_scene is None:
         raise MeshgenError(f"meshgen cannot write scenes as {fmt.name}", file=path)
-    fmt.write_scene(scene, path)
+    fmt.write_scene(scene, path, **_container(fmt, path, format))

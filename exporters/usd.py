@@ -81,10 +81,13 @@ USDZ_IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg")
 __all__ = ["EXTENSIONS", "PATH_TOLERANCE", "read_mesh", "write_mesh", "write_scene"]
 
 
-def _check_suffix(path: Path) -> str:
-    suffix = path.suffix.lower()
+def _check_suffix(path: Path, container: str | None = None) -> str:
+    """The kind of USD file `path` is written as: `container` when given, else the name's
+    extension."""
+    suffix = (container or path.suffix).lower()
     if suffix not in EXTENSIONS:
-        raise MeshgenError(f"not a USD file name (use one of {', '.join(EXTENSIONS)})", file=path)
+        raise MeshgenError(f"not a USD file name (use one of {', '.join(EXTENSIONS)}, or give "
+                           "the format: --to usda, usdc or usdz)", file=path)
     return suffix
 
 
@@ -146,15 +149,16 @@ class _Packager:
 
 def _package(stage_file: Path, target: Path) -> None:
     """Zip a stage and its dependencies into `target` (atomically)."""
-    with atomic_path(target) as tmp:
+    with atomic_path(target, ".usdz") as tmp:
         if not UsdUtils.CreateNewUsdzPackage(Sdf.AssetPath(str(stage_file)), str(tmp)):
             raise MeshgenError("usd-core could not write the .usdz package", file=target)
 
 
-def write_mesh(mesh: Mesh, path: str | Path) -> None:
-    """Write one mesh as a stage: an Xform (the defaultPrim) holding one Mesh."""
+def write_mesh(mesh: Mesh, path: str | Path, *, container: str | None = None) -> None:
+    """Write one mesh as a stage: an Xform (the defaultPrim) holding one Mesh (as the
+    `container` kind of USD file, else the one the extension names)."""
     path = Path(path)
-    suffix = _check_suffix(path)
+    suffix = _check_suffix(path, container)
     require_finite(mesh, path, f"a {suffix}")
     name = mesh.name or path.stem
 
@@ -167,7 +171,7 @@ def write_mesh(mesh: Mesh, path: str | Path) -> None:
             _save_new_stage(inner, author)
             _package(inner, path)
         return
-    with atomic_path(path) as tmp:
+    with atomic_path(path, suffix) as tmp:
         _save_new_stage(tmp, author)
 
 
@@ -178,6 +182,7 @@ def write_scene(
     tolerance: float = PATH_TOLERANCE,
     time_codes_per_second: float = TIME_CODES_PER_SECOND,
     max_samples: int = MAX_TIME_SAMPLES,
+    container: str | None = None,
 ) -> None:
     """Write a whole scene: nodes, instanced meshes, materials, lights, camera, animation.
 
@@ -186,7 +191,7 @@ def write_scene(
     `max_samples` the most time samples the whole animation may take.
     """
     path = Path(path)
-    suffix = _check_suffix(path)
+    suffix = _check_suffix(path, container)
     for mesh in getattr(scene, "meshes", list)():
         require_finite(mesh, path, f"a {suffix}")
     if not tolerance > 0:
@@ -212,7 +217,7 @@ def write_scene(
             time_codes_per_second, max_samples,
         ).write()
 
-    with atomic_path(path) as tmp:
+    with atomic_path(path, suffix) as tmp:
         _save_new_stage(tmp, author)
 
 
@@ -226,7 +231,10 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     `allow_outside`.
     """
     path = Path(path)
-    _check_suffix(path)
+    if path.suffix.lower() not in EXTENSIONS:
+        raise MeshgenError(
+            f"usd-core opens a stage by its extension, and {path.suffix or 'no extension'!r} "
+            f"is none of {', '.join(EXTENSIONS)}: rename the file to one of them", file=path)
     if not path.is_file():
         raise MeshgenError("no such file", file=path)
     return read_stage_mesh(path, allow_outside=allow_outside)
@@ -241,5 +249,6 @@ FORMATS = (
         write_scene=write_scene,
         description="OpenUSD stage (.usda text, .usdc crate, .usdz package)",
         keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
+        containers=True,
     ),
 )

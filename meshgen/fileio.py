@@ -74,19 +74,20 @@ def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterat
 
 
 @contextlib.contextmanager
-def atomic_path(path: str | Path) -> Iterator[Path]:
+def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     """A temporary path next to `path` for libraries that write by file name.
 
     The block writes to the yielded path; on success it is flushed to the disk and
     replaces `path`, on error it is removed. The temporary name keeps the target's suffix
-    so format detection still works.
+    (or ends in `suffix`, for a file named otherwise than its format) so that a library
+    that picks its format by the extension still does.
     """
     target = Path(path)
     directory = target.parent if str(target.parent) else Path(".")
     if not directory.is_dir():
         raise MeshgenError(f"cannot write {target}: folder {directory} does not exist")
     fd, tmp_name = tempfile.mkstemp(
-        prefix=f".{target.stem}.", suffix=f".tmp{target.suffix}", dir=directory
+        prefix=f".{target.stem}.", suffix=f".tmp{suffix or target.suffix}", dir=directory
     )
     os.close(fd)
     tmp = Path(tmp_name)

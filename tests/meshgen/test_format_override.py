@@ -57,6 +57,42 @@ def test_convert_to_and_from_beat_the_extensions(tmp_path):
     assert main(["convert", str(ply), str(tmp_path / "z.3d"), "--from", "obj"]) == 1
 
 
+#: the first bytes of each kind of glTF and USD file (glTF 2.0 spec, GLB header; the USD
+#: crate file's "PXR-USDC" magic; a .usdz is a zip archive; a .usda starts "#usda 1.0")
+_MAGIC = {"glb": b"glTF", "gltf": b"{", "usda": b"#usda 1.0", "usdc": b"PXR-USDC",
+          "usdz": b"PK\x03\x04"}
+
+
+@pytest.mark.parametrize("kind", sorted(_MAGIC))
+def test_convert_to_a_glTF_or_USD_kind_writes_that_kind_whatever_the_name(tmp_path, kind):
+    import json
+
+    src = tmp_path / "s.3d"
+    exporters.write_mesh(sphere(1, 10, 10), src)
+    out = tmp_path / "x.txt"
+    out.write_text("old")
+    assert main(["convert", str(src), str(out), "--to", kind]) == 0
+    assert out.read_bytes().startswith(_MAGIC[kind])
+    files = sorted(p.name for p in tmp_path.iterdir())
+    assert files == sorted(["s.3d", "x.txt"] + (["x.bin"] if kind == "gltf" else []))
+    if kind == "gltf":  # the JSON names its buffer beside it
+        assert [b["uri"] for b in json.loads(out.read_text())["buffers"]] == ["x.bin"]
+    # named as its kind, the file reads back as the sphere
+    if kind != "gltf":
+        renamed = out.rename(tmp_path / f"x.{kind}")
+        assert exporters.read_mesh(renamed).triangle_count == 180
+
+
+def test_an_explicit_kind_beats_another_kind_of_the_same_format(tmp_path):
+    src = tmp_path / "s.3d"
+    exporters.write_mesh(sphere(1, 10, 10), src)
+    assert main(["convert", str(src), str(tmp_path / "a.usdc"), "--to", "usda"]) == 0
+    assert (tmp_path / "a.usdc").read_bytes().startswith(b"#usda 1.0")
+    # the format's own name leaves the kind to the extension
+    assert main(["convert", str(src), str(tmp_path / "b.glb"), "--to", "gltf"]) == 0
+    assert (tmp_path / "b.glb").read_bytes().startswith(b"glTF")
+
+
 def test_an_unknown_extension_without_a_format_is_a_usage_error(tmp_path, capsys):
     assert main(["sphere", "1", "10", "10", str(tmp_path / "z.dat")]) == 2
     src = tmp_path / "s.3d"
