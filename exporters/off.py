@@ -16,6 +16,7 @@ import numpy as np
 from meshgen.confine import read_regular, shorten
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
+from meshgen.words import plural
 
 
 def _lines(text: str) -> list[tuple[int, list[str]]]:
@@ -84,7 +85,7 @@ def read_off(path: Path, *, allow_outside: bool = False) -> Mesh:
     with np.errstate(all="ignore"):
         for k, (line, values) in enumerate(body[:vertices]):
             if len(values) < 3:
-                raise MeshgenError(f"vertex {k} needs x y z, found {len(values)} value(s)",
+                raise MeshgenError(f"vertex {k} needs x y z, found {plural(len(values), 'value')}",
                                    file=path, line=line)
             try:
                 positions[k] = [float(v) for v in values[:3]]

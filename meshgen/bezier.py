@@ -17,6 +17,7 @@ from meshgen import parameters
 from meshgen.confine import read_regular, shorten
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.mesh import Mesh, vertex_normals
+from meshgen.words import plural
 
 #: The cubic Bezier basis matrix M of p(u, v) = U M P M^T V^T, U = [u^3 u^2 u 1].
 BEZIER_MATRIX = np.array(
@@ -68,7 +69,7 @@ def _count(fields: list[str], what: str, file: str | None, line: int) -> int:
         # key) must not have its first line printed
         numeric = sum(1 for f in fields if _FLOAT.fullmatch(f))
         raise MeshgenError(
-            f"expected the {what} (one whole number), found {len(fields)} value(s), "
+            f"expected the {what} (one whole number), found {plural(len(fields), 'value')}, "
             f"{numeric} of them numbers",
             file=file,
             line=line,
@@ -586,7 +587,7 @@ def patch_mesh_from_args(args: list[str], **options: Any) -> Mesh:
     """
     if len(args) not in (1, 2):
         raise ParameterError(
-            f"patch takes [file.patch] tessellation_level, got {len(args)} argument(s)"
+            f"patch takes [file.patch] tessellation_level, got {plural(len(args), 'argument')}"
         )
     text = args[-1].strip()
     if not _INT.fullmatch(text) or int(text) < 1:

@@ -12,6 +12,7 @@ from pathlib import Path
 from meshgen import shapes
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
+from meshgen.words import plural
 
 #: primitive -> (usage of its course arguments, one-line description)
 PRIMITIVES: dict[str, tuple[str, str]] = {
@@ -48,7 +49,8 @@ def _arity(primitive: str, args: list[str], allowed: tuple[int, ...]) -> None:
     if len(args) not in allowed:
         usage = PRIMITIVES[primitive][0]
         raise ParameterError(
-            f"{primitive} takes {usage}, got {len(args)} argument(s): {' '.join(args) or '(none)'}"
+            f"{primitive} takes {usage}, got {plural(len(args), 'argument')}: "
+            f"{' '.join(args) or '(none)'}"
         )
 
 

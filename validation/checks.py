@@ -11,6 +11,7 @@ from meshgen.validation.analysis import MeshAnalysis, finite_rows
 from meshgen.validation.findings import Finding, Severity, make
 
 from meshgen.errors import ParameterError
+from meshgen.words import plural
 
 #: a normal whose length is further than this from 1 is not unit length
 UNIT_TOLERANCE = 1e-3
@@ -47,10 +48,6 @@ class Options:
 Check = Callable[[MeshAnalysis, Options], list[Finding]]
 
 
-def _plural(count: int, word: str, plural: str | None = None) -> str:
-    return f"{count:,} {word if count == 1 else (plural or word + 's')}"
-
-
 # -- render data ---------------------------------------------------------------------------
 def check_empty(a: MeshAnalysis, o: Options) -> list[Finding]:
     """EMPTY_MESH: a mesh without triangles."""
@@ -74,7 +71,7 @@ def check_non_finite(a: MeshAnalysis, o: Options) -> list[Finding]:
         if len(bad):
             found.append(make(
                 code,
-                f"{_plural(len(bad), 'vertex', 'vertices')} with NaN or infinite {label}, "
+                f"{plural(len(bad), 'vertex', 'vertices')} with NaN or infinite {label}, "
                 f"first {bad[0]}: {array[bad[0]].tolist()}",
                 count=len(bad), sample=bad,
             ))
@@ -88,7 +85,7 @@ def check_unreferenced(a: MeshAnalysis, o: Options) -> list[Finding]:
         return []
     return [make(
         "UNREFERENCED_VERTICES",
-        f"{_plural(len(unused), 'vertex', 'vertices')} not used by any triangle",
+        f"{plural(len(unused), 'vertex', 'vertices')} not used by any triangle",
         count=len(unused), sample=unused,
     )]
 
@@ -101,7 +98,7 @@ def check_degenerate(a: MeshAnalysis, o: Options) -> list[Finding]:
     collapsed = int(np.count_nonzero(a.collapsed))
     return [make(
         "DEGENERATE_TRIANGLES",
-        f"{_plural(len(bad), 'triangle')} of zero area (height under {a.tolerance:.3g}), "
+        f"{plural(len(bad), 'triangle')} of zero area (height under {a.tolerance:.3g}), "
         f"{collapsed:,} of them with two corners on one point",
         count=len(bad), sample=bad, details={"collapsed": collapsed},
     )]
@@ -114,7 +111,7 @@ def check_duplicates(a: MeshAnalysis, o: Options) -> list[Finding]:
     if len(dup):
         found.append(make(
             "DUPLICATE_TRIANGLES",
-            f"{_plural(len(dup), 'triangle')} repeating an earlier triangle's corners and "
+            f"{plural(len(dup), 'triangle')} repeating an earlier triangle's corners and "
             "winding (left out of the topology checks)",
             count=len(dup), sample=dup,
         ))
@@ -122,7 +119,7 @@ def check_duplicates(a: MeshAnalysis, o: Options) -> list[Finding]:
     if len(twins):
         found.append(make(
             "DOUBLE_SIDED_TRIANGLES",
-            f"{_plural(len(twins), 'triangle')} back to back with an earlier triangle "
+            f"{plural(len(twins), 'triangle')} back to back with an earlier triangle "
             "(a two-sided sheet; left out of the topology checks)",
             count=len(twins), sample=twins,
         ))
@@ -148,7 +145,7 @@ def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
         first = int(not_unit[0])
         found.append(make(
             "NORMALS_NOT_UNIT",
-            f"{_plural(len(not_unit), 'normal')} not of unit length (off by more than "
+            f"{plural(len(not_unit), 'normal')} not of unit length (off by more than "
             f"{UNIT_TOLERANCE:g}), first vertex {first}: length {float(length[first]):.6g}",
             count=len(not_unit), sample=not_unit,
             details={"min_length": float(length[usable].min()),
@@ -194,7 +191,7 @@ def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
         if len(bad):
             found.append(make(
                 code,
-                f"{_plural(len(bad), 'vertex normal')} at an angle {how} from a triangle "
+                f"{plural(len(bad), 'vertex normal')} at an angle {how} from a triangle "
                 "they belong to" + (_COARSE if code == "NORMALS_DISAGREE" else ""),
                 count=len(bad), sample=bad,
             ))
@@ -224,7 +221,7 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
         out = np.flatnonzero(finite & beyond.any(axis=1))
         found.append(make(
             "UVS_OUT_OF_RANGE",
-            f"{_plural(len(out), 'vertex', 'vertices')} with texture coordinates outside "
+            f"{plural(len(out), 'vertex', 'vertices')} with texture coordinates outside "
             f"[0, 1] (u {low[0]:.4g}..{high[0]:.4g}, v {low[1]:.4g}..{high[1]:.4g}); fine "
             "if the texture repeats",
             count=len(out), sample=out,
@@ -257,7 +254,7 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
     if len(minority):
         found.append(make(
             "UV_WINDING_FLIPPED",
-            f"{_plural(len(minority), 'triangle')} wind the other way round in texture space "
+            f"{plural(len(minority), 'triangle')} wind the other way round in texture space "
             f"than the other {max(n_pos, n_neg):,} (the image is mirrored on them)",
             count=len(minority), sample=minority,
         ))
@@ -276,7 +273,7 @@ def check_boundary(a: MeshAnalysis, o: Options) -> list[Finding]:
     holes = topo.loop_count
     closed = o.expect == "closed"
     message = (
-        f"{_plural(len(halves), 'boundary edge')} in {_plural(holes, 'loop')}"
+        f"{plural(len(halves), 'boundary edge')} in {plural(holes, 'loop')}"
         + (" (holes in a mesh expected closed)" if closed else " (the mesh is expected open)")
     )
     return [make(
@@ -298,7 +295,7 @@ def check_non_manifold(a: MeshAnalysis, o: Options) -> list[Finding]:
         counts = topo.edge_count[topo.edge_count >= 3]
         found.append(make(
             "NON_MANIFOLD_EDGES",
-            f"{_plural(len(halves), 'edge')} shared by more than two triangles (up to "
+            f"{plural(len(halves), 'edge')} shared by more than two triangles (up to "
             f"{int(counts.max())})",
             count=len(halves), sample=a.render_edges(halves[:10]),
             details={"triangles_on_them": int(counts.sum())},
@@ -309,7 +306,7 @@ def check_non_manifold(a: MeshAnalysis, o: Options) -> list[Finding]:
         corners = topo.corner_of_vertex(vertices[:10])
         found.append(make(
             "NON_MANIFOLD_VERTICES",
-            f"{_plural(len(vertices), 'vertex', 'vertices')} where separate fans of triangles "
+            f"{plural(len(vertices), 'vertex', 'vertices')} where separate fans of triangles "
             f"meet (up to {int(fans.max())} fans at one point)",
             count=len(vertices), sample=a.render_corner(corners),
         ))
@@ -325,7 +322,7 @@ def check_winding(a: MeshAnalysis, o: Options) -> list[Finding]:
         return []
     return [make(
         "INCONSISTENT_WINDING",
-        f"{_plural(len(halves), 'edge')} whose two triangles are wound the same way "
+        f"{plural(len(halves), 'edge')} whose two triangles are wound the same way "
         "through it (one of them is flipped)",
         count=len(halves), sample=a.render_edges(halves[:10]),
         details={"triangles": np.unique(a.render_triangle(
@@ -344,7 +341,7 @@ def check_orientation(a: MeshAnalysis, o: Options) -> list[Finding]:
     if len(inward):
         found.append(make(
             "INWARD_FACING",
-            f"{_plural(len(inward), 'closed shell')} facing inwards (negative signed volume, "
+            f"{plural(len(inward), 'closed shell')} facing inwards (negative signed volume, "
             f"first: component {inward[0]} of {int(table['triangles'][inward[0]]):,} triangles)",
             count=len(inward), sample=inward,
             details={"volumes": table["volume"][inward][:10].tolist()},
@@ -401,7 +398,7 @@ def check_seams(a: MeshAnalysis, o: Options) -> list[Finding]:
              for label in ("uv_seam_edges", "hard_edges") if label in details]
     return [make(
         "SEAMS",
-        f"{_plural(seams, 'seam edge')} where the render mesh is split"
+        f"{plural(seams, 'seam edge')} where the render mesh is split"
         + (f" ({', '.join(parts)})" if parts else "")
         + f"; {details['render_vertices_per_point_mean']:.2f} render vertices per point "
         f"(at most {details['render_vertices_per_point_max']:,})",

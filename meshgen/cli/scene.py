@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from meshgen.cli._inputs import add_scene_options, load_scene
+from meshgen.words import plural
 
 if TYPE_CHECKING:  # the scenes package (and SciPy behind it) loads when a command runs
     from meshgen.scenes import Light, Model, Node, Scene
@@ -171,7 +172,7 @@ def run_info(args: argparse.Namespace) -> int:
         print(f"  camera     at {_v(c.position)} looking at {_v(c.look_at)}, up {_v(c.up)}, "
               f"fov {c.fov:g}, near {c.near:g}, far {c.far:g}")
     print(f"  groups     {len(scene.nodes()) - 1}")
-    print(f"  models     {len(models)} using {len(files)} file(s)")
+    print(f"  models     {len(models)} using {plural(len(files), 'file')}")
     print(f"  lights     {len(scene.lights())}")
     print(f"  animations {len(scene.animations())}: {loop_summary(scene.periods())}")
     print()
@@ -203,6 +204,6 @@ def run_build(args: argparse.Namespace) -> int:
                         progress=lambda path: print(f"wrote {path}"))
     made = f" ({built.generated} generated)" if built.generated else ""
     already = f", {built.kept} already there" if built.kept else ""
-    print(f"{built.folder}: {len(built.written)} model file(s) written{made}{already}, "
-          f"{built.textures} texture(s) copied, scene {built.scene_file.name}")
+    print(f"{built.folder}: {plural(len(built.written), 'model file')} written{made}{already}, "
+          f"{plural(built.textures, 'texture')} copied, scene {built.scene_file.name}")
     return 0

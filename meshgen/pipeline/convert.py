@@ -21,6 +21,7 @@ from meshgen.mesh import Mesh, concatenate
 from meshgen.ops.normals import MODES as NORMAL_MODES
 from meshgen.ops.repair import MAX_HOLE_EDGES
 from meshgen.ops.transform import UP_AXES
+from meshgen.words import plural
 
 SCENE_FORMATS = ("xml", "scene")
 
@@ -190,11 +191,6 @@ def describe_unwrap(result: ops.UnwrapResult) -> str:
     return (f"unwrap: the surface is laid flat in {plural(result.charts, 'uv chart')}; "
             f"{cut}; {split}; {result.vertices_before} -> {result.vertices_after} vertices "
             "(corners with the same position, normal and uv are one vertex)")
-
-
-def plural(count: int, noun: str, many: str | None = None) -> str:
-    """`1 hole`, `2 holes`: a count with its noun in the right number (`many` if not +s)."""
-    return f"{count} {noun}" if count == 1 else f"{count} {many or noun + 's'}"
 
 
 def describe_repair(result: ops.RepairResult) -> str:
