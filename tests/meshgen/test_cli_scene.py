@@ -94,7 +94,10 @@ def test_build_a_demo_into_a_complete_scene_folder(capsys, tmp_path):
     assert main(["build", str(demos.path("solar_system")), "-o", str(out),
                  "--generate-missing"]) == 0
     stdout = capsys.readouterr().out
-    assert "5 model file(s) written (5 generated)" in stdout
+    import re
+
+    textures = set(re.findall(r'texture="([^"]+)"', demos.path("solar_system").read_text()))
+    assert f"5 model files written (5 generated), {len(textures)} textures copied" in stdout
     assert sorted(p.name for p in out.glob("*.3d")) == ["asteroid.3d", "ring.3d", "sphere.3d",
                                                          "tail.3d", "teapot.3d"]
     assert (out / "solar_system.xml").read_bytes() == demos.path("solar_system").read_bytes()
@@ -119,7 +122,8 @@ def test_build_into_the_scenes_own_folder_keeps_existing_files(capsys, tmp_path)
     exporters.write_mesh(shapes.box(3.0), tmp_path / "a.3d")
     before = (tmp_path / "a.3d").read_bytes()
     assert main(["build", str(scene), "-o", str(tmp_path), "--generate-missing"]) == 0
-    assert "1 model file(s) written (1 generated), 1 already there" in capsys.readouterr().out
+    assert ("1 model file written (1 generated), 1 already there, 0 textures copied"
+            in capsys.readouterr().out)
     assert (tmp_path / "a.3d").read_bytes() == before
     assert exporters.read_mesh(tmp_path / "sub" / "b.3d") == shapes.sphere(1, 8, 4)
 
