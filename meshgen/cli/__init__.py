@@ -158,7 +158,14 @@ def _command_parser(args: argparse.Namespace, parser: _Parser) -> _Parser:
     """The parser of the command given (its options are the ones to suggest from)."""
     commands = getattr(args, "commands", None) or {}
     chosen = commands.get(getattr(args, "command", None))
-    return chosen if isinstance(chosen, _Parser) else parser
+    if not isinstance(chosen, _Parser):
+        return parser
+    while True:  # down to the sub-command given (`scene demos`)
+        inner = [a.choices.get(getattr(args, a.dest, None)) for a in chosen._actions
+                 if isinstance(a, argparse._SubParsersAction)]
+        if not inner or not isinstance(inner[0], _Parser):
+            return chosen
+        chosen = inner[0]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -45,3 +45,9 @@ def test_every_usage_error_says_error_and_exits_2(argv, capsys, tmp_path, monkey
     last = capsys.readouterr().err.rstrip().splitlines()[-1]
     assert last.startswith("meshgen: error: "), last
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_nested_sub_command_names_itself_in_its_error(capsys):
+    assert main(["scene", "demos", "extra"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "meshgen: error: scene demos: unrecognized arguments: extra")
