@@ -24,32 +24,38 @@ from meshgen.mesh import Mesh
 __all__ = ["DracoOptions", "read_mesh", "write_mesh", "write_scene"]
 
 
-def _is_glb(path: Path) -> bool:
-    suffix = path.suffix.lower()
+def _is_glb(path: Path, container: str | None = None) -> bool:
+    """Whether `path` is written as .glb (else .gltf): `container` when given, else the
+    name's extension."""
+    suffix = (container or path.suffix).lower()
     if suffix not in (".glb", ".gltf"):
-        raise MeshgenError(f"a glTF file name ends in .glb or .gltf, not {suffix!r}", file=path)
+        raise MeshgenError(f"a glTF file name ends in .glb or .gltf, not {suffix!r} (or give "
+                           "the format: --to glb or --to gltf)", file=path)
     return suffix == ".glb"
 
 
-def write_mesh(mesh: Mesh, path: str | Path, *, draco: bool | DracoOptions = False) -> None:
-    """Write one mesh as .glb or .gltf (chosen by the extension).
+def write_mesh(mesh: Mesh, path: str | Path, *, draco: bool | DracoOptions = False,
+               container: str | None = None) -> None:
+    """Write one mesh as .glb or .gltf (`container`, else chosen by the extension).
 
     `draco`: True (the default bits) or DracoOptions compresses the geometry with
     KHR_draco_mesh_compression (docs/export.md); positions, normals and uvs are then
     quantized, so they come back within the quantization step, not bit for bit.
     """
     path = Path(path)
-    doc, bin_name = _document(path, draco)
-    _write(mesh_document(mesh, path.stem, doc), path, bin_name)
+    glb = _is_glb(path, container)
+    doc, bin_name = _document(path, glb, draco)
+    _write(mesh_document(mesh, path.stem, doc), path, bin_name, glb)
 
 
 def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO, *,
-                draco: bool | DracoOptions = False) -> None:
+                draco: bool | DracoOptions = False, container: str | None = None) -> None:
     """Write a whole scene (hierarchy, materials, textures, lights, camera, animation);
-    `draco` as for write_mesh, each distinct mesh compressed once."""
+    `draco` as for write_mesh, each distinct mesh compressed once; `container` as there."""
     path = Path(path)
-    doc, bin_name = _document(path, draco)
-    _write(scene_document(scene, doc, aspect_ratio), path, bin_name)
+    glb = _is_glb(path, container)
+    doc, bin_name = _document(path, glb, draco)
+    _write(scene_document(scene, doc, aspect_ratio), path, bin_name, glb)
 
 
 def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
@@ -60,10 +66,11 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     return read_gltf_mesh(Path(path), allow_outside=allow_outside)
 
 
-def _document(path: Path, draco: bool | DracoOptions = False) -> tuple[Document, str | None]:
+def _document(path: Path, glb: bool,
+              draco: bool | DracoOptions = False) -> tuple[Document, str | None]:
     """An empty document for `path`, and for a .gltf the name of its buffer file."""
     compression = options_from(draco)
-    if _is_glb(path):
+    if glb:
         return Document(embed_images=True, draco=compression), None
     directory = path.parent
     taken: dict[str, bytes] = {}
@@ -128,8 +135,8 @@ def _buffers_of(path: Path) -> set[str]:
 _OWN_JSON_LIMIT = 64 << 20
 
 
-def _write(doc: Document, path: Path, bin_name: str | None) -> None:
-    if _is_glb(path):
+def _write(doc: Document, path: Path, bin_name: str | None, glb: bool) -> None:
+    if glb:
         try:
             chunks = doc.glb_chunks()
         except MeshgenError as exc:
@@ -166,5 +173,6 @@ FORMAT = Format(
     write_scene=write_scene,
     description="glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin + images)",
     keeps=frozenset(ATTRIBUTES),  # measured by meshgen.pipeline.preservation
+    containers=True,
 )
 FORMATS = (FORMAT,)

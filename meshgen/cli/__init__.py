@@ -73,7 +73,12 @@ class _Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        raise UsageError(cut_long_words(f"{self.prog}: {message}{self.suggestion(message)}"))
+        """Every usage error reads `meshgen: error: ...`, as meshgen's own checks do; a
+        sub-command's parser names its command first (`meshgen: error: scene info: ...`)."""
+        command = self.prog.removeprefix("meshgen").strip()
+        where = f"{command}: " if command else ""
+        raise UsageError(cut_long_words(
+            f"meshgen: error: {where}{message}{self.suggestion(message)}"))
 
     def options(self) -> list[str]:
         """Every long option this parser takes."""
@@ -153,7 +158,14 @@ def _command_parser(args: argparse.Namespace, parser: _Parser) -> _Parser:
     """The parser of the command given (its options are the ones to suggest from)."""
     commands = getattr(args, "commands", None) or {}
     chosen = commands.get(getattr(args, "command", None))
-    return chosen if isinstance(chosen, _Parser) else parser
+    if not isinstance(chosen, _Parser):
+        return parser
+    while True:  # down to the sub-command given (`scene demos`)
+        inner = [a.choices.get(getattr(args, a.dest, None)) for a in chosen._actions
+                 if isinstance(a, argparse._SubParsersAction)]
+        if not inner or not isinstance(inner[0], _Parser):
+            return chosen
+        chosen = inner[0]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -184,7 +196,7 @@ def _main(parser: _Parser, argv: Sequence[str] | None) -> int:
                     f"unrecognized arguments: {' '.join(extra)}")
         if not getattr(args, "func", None):
             parser.print_help(sys.stderr)
-            return 2
+            parser.error("no command given; choose one of the commands above")
         return int(args.func(args) or 0)
     except UsageError as exc:
         print(str(exc), file=sys.stderr)
