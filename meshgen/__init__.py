@@ -6,30 +6,18 @@ The names below are imported on first use (PEP 562), so that `import meshgen` (a
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from meshgen import lazy
 
 __version__ = "0.1.0"
 
-#: public name -> the module that defines it
+#: the module that defines each public name
 _HOMES = {
-    "Mesh": "meshgen.mesh",
-    "MeshgenError": "meshgen.errors",
-    "ParameterError": "meshgen.errors",
-    "WeldedTopology": "meshgen.mesh",
-    "bezier_patch_mesh": "meshgen.bezier",
-    "box": "meshgen.shapes",
-    "concatenate": "meshgen.mesh",
-    "cone": "meshgen.shapes",
-    "cube": "meshgen.shapes",
-    "cylinder": "meshgen.shapes",
-    "plane": "meshgen.shapes",
-    "read_patch": "meshgen.bezier",
-    "sphere": "meshgen.shapes",
-    "teapot": "meshgen.bezier",
-    "tessellate": "meshgen.bezier",
-    "torus": "meshgen.shapes",
-    "vertex_normals": "meshgen.mesh",
+    "meshgen.bezier": ("bezier_patch_mesh", "read_patch", "teapot", "tessellate"),
+    "meshgen.errors": ("MeshgenError", "ParameterError"),
+    "meshgen.mesh": ("Mesh", "WeldedTopology", "concatenate", "vertex_normals"),
+    "meshgen.shapes": ("box", "cone", "cube", "cylinder", "plane", "sphere", "torus"),
 }
 
 __all__ = [
@@ -53,18 +41,7 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str) -> Any:
-    home = _HOMES.get(name)
-    if home is None:
-        raise AttributeError(f"module 'meshgen' has no attribute {name!r}")
-    value = getattr(importlib.import_module(home), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *_HOMES})
-
+__getattr__, __dir__ = lazy.exports(__name__, _HOMES)
 
 if TYPE_CHECKING:
     from meshgen.bezier import bezier_patch_mesh, read_patch, teapot, tessellate

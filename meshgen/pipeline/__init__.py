@@ -12,15 +12,20 @@ callback the caller supplies).
   meshgen.pipeline.preservation` prints the README's table).
 """
 
-from meshgen.pipeline.batch import Job, JobResult, plan, run_batch
-from meshgen.pipeline.build import Built, build_scene
-from meshgen.pipeline.convert import (
-    Options,
-    Outcome,
-    Validation,
-    convert_file,
-    convert_scene_to_folder,
-)
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from meshgen import lazy
+
+#: the module of each public name, imported on first use: `meshgen convert a.3d a.glb`
+#: needs `convert` but neither the worker processes of `batch` nor the scene XML of `build`
+_HOMES = {
+    "meshgen.pipeline.batch": ("Job", "JobResult", "plan", "run_batch"),
+    "meshgen.pipeline.build": ("Built", "build_scene"),
+    "meshgen.pipeline.convert": ("Options", "Outcome", "Validation", "convert_file",
+                                 "convert_scene_to_folder"),
+}
 
 __all__ = [
     "Built",
@@ -35,3 +40,16 @@ __all__ = [
     "plan",
     "run_batch",
 ]
+
+__getattr__, __dir__ = lazy.exports(__name__, _HOMES)
+
+if TYPE_CHECKING:
+    from meshgen.pipeline.batch import Job, JobResult, plan, run_batch
+    from meshgen.pipeline.build import Built, build_scene
+    from meshgen.pipeline.convert import (
+        Options,
+        Outcome,
+        Validation,
+        convert_file,
+        convert_scene_to_folder,
+    )
