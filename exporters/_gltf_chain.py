@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Translate
-from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
+
+if TYPE_CHECKING:  # SciPy is imported by the first static rotation, not with this module
+    from scipy.spatial.transform import Rotation
 
 
 @dataclass
@@ -60,6 +62,8 @@ class NodeSlots:
             # a turn is periodic in 360 degrees and fmod is exact, so a huge angle (1e308)
             # gives its true rotation instead of a rotation vector scipy makes NaN of
             angle = math.radians(math.fmod(transform.angle, 360.0))
+            from scipy.spatial.transform import Rotation
+
             turn = Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle)
             self.rotation = turn if self.rotation is None else self.rotation * turn
             return True

@@ -20,7 +20,7 @@ from urllib.parse import unquote_to_bytes
 
 import numpy as np
 from meshgen.exporters._gltf_write import EXACT_V_ATTRIBUTE, GLB_BIN, GLB_JSON, GLB_MAGIC
-from scipy.spatial.transform import Rotation
+from meshgen.scenes.orientation import quaternion_matrix
 
 from meshgen.confine import Confinement, check_regular, read_regular, shorten
 from meshgen.errors import MeshgenError
@@ -341,7 +341,7 @@ class GltfFile:
             if not norm > 0:
                 raise self.error("rotation must be a unit quaternion, not all zeros",
                                  at + "/rotation")
-            m[:3, :3] = Rotation.from_quat(quat / norm).as_matrix()
+            m[:3, :3] = quaternion_matrix(quat / norm)
         if "scale" in node:
             m[:3, :3] = m[:3, :3] @ np.diag(self.numbers(node["scale"], 3, at + "/scale"))
         if "translation" in node:

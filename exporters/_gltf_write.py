@@ -29,7 +29,6 @@ from meshgen.scenes.keys import ALIGN_SAMPLES_PER_SEGMENT, align_keys, path_keys
 from meshgen.scenes.model import Camera, Light, Model, Node, Scene, light_intensity
 from meshgen.scenes.orientation import turn_minus_z_toward
 from meshgen.scenes.transforms import Spin
-from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
@@ -105,6 +104,8 @@ def add_camera(doc: Document, camera: Camera, aspect_ratio: float) -> int:
             ),
         )
     )
+    from scipy.spatial.transform import Rotation  # only scenes with a camera need it
+
     matrix = camera.matrix()
     return doc.add_node(
         g.Node(

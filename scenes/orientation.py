@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
 
@@ -75,4 +74,6 @@ def axis_angle_quaternions(axis: object, radians: np.ndarray) -> np.ndarray:
 
 def frame_quaternions(frames: np.ndarray) -> np.ndarray:
     """(K, 4) sign-continuous quaternions (x, y, z, w) of (K, 3, 3) rotation matrices."""
+    from scipy.spatial.transform import Rotation  # a second of start-up: only when animated
+
     return continuous(Rotation.from_matrix(frames).as_quat())
