@@ -12,6 +12,7 @@ gathers use np.take, which on this kind of data is several times faster than fan
 
 from __future__ import annotations
 
+import sys
 from functools import cached_property
 
 import numpy as np
@@ -44,24 +45,63 @@ def rotate_corners(per_corner: np.ndarray) -> np.ndarray:
     return out.reshape(-1, 3)
 
 
-def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
-    """Connected components of a graph given as the same number of `targets` per row.
+#: graphs with more nodes and links than this are labelled by SciPy (a C traversal, about
+#: four times faster than the NumPy rounds below, but a third of a second to import)
+SCIPY_FROM = 1 << 18
 
-    targets: int32 (anything else is converted).
+
+def connected(count: int, source: np.ndarray, target: np.ndarray) -> tuple[int, np.ndarray]:
+    """Connected components of `count` nodes joined by the links source[i] - target[i]:
+    (n, int32 label of each node), numbered in the order of each component's lowest node
+    (what scipy.sparse.csgraph.connected_components gives, and for a large graph it does).
+
+    A small graph (a mesh of the size a command-line call converts) is labelled with
+    NumPy: each link hooks the higher of its two labels onto the lower, then pointer
+    jumping makes every label its component's current root, until no link joins two
+    labels. Labels only decrease and stay within their component, so the end is each
+    component's lowest node (`connected_small`); start-up does not pay for SciPy.
     """
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
+    source = np.asarray(source).reshape(-1)
+    target = np.asarray(target).reshape(-1)
+    if count == 0:
+        return 0, np.zeros(0, dtype=np.int32)
+    if count + len(source) > SCIPY_FROM or "scipy.sparse.csgraph" in sys.modules:
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
 
+        graph = coo_matrix((np.ones(len(source), dtype=np.int8), (source, target)),
+                           shape=(count, count))
+        n, labels = connected_components(graph, directed=False)
+        return int(n), labels
+    return connected_small(count, source, target)
+
+
+def connected_small(count: int, source: np.ndarray, target: np.ndarray) -> tuple[int, np.ndarray]:
+    """`connected` in NumPy alone, for any graph (in rounds, slower than SciPy on big ones)."""
+    label = np.arange(count, dtype=np.int32 if count < 2**31 else np.int64)
+    while True:
+        a, b = label[source], label[target]
+        apart = a != b
+        if not apart.any():
+            break
+        a, b = a[apart], b[apart]
+        # of repeated writes to one label any may win: each is a lower label of its component
+        label[np.maximum(a, b)] = np.minimum(a, b)
+        while True:
+            root = label[label]
+            if np.array_equal(root, label):
+                break
+            label = root
+    roots, number = np.unique(label, return_inverse=True)
+    return len(roots), number.astype(np.int32)
+
+
+def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
+    """Connected components of a graph given as the same number of `targets` per row."""
     if rows == 0:
         return 0, np.zeros(0, dtype=np.int32)
     per_row = len(targets) // rows
-    indptr = np.arange(0, rows * per_row + 1, per_row, dtype=np.int32)
-    graph = csr_matrix(
-        (np.ones(len(targets)), targets.astype(np.int32, copy=False), indptr),
-        shape=(rows, rows),
-    )
-    count, labels = connected_components(graph, directed=False)
-    return int(count), labels
+    return connected(rows, np.repeat(np.arange(rows, dtype=np.int32), per_row), targets)
 
 
 class Topology:
@@ -337,20 +377,14 @@ class Topology:
     @cached_property
     def _loops(self) -> tuple[int, np.ndarray]:
         """Connected pieces of the boundary-edge graph, and the piece of each boundary edge."""
-        from scipy.sparse import coo_matrix
-        from scipy.sparse.csgraph import connected_components
-
         halves = self.boundary_halves
         if len(halves) == 0:
             return 0, np.zeros(0, dtype=np.int64)
         ends = np.concatenate([self.src[halves], self.dst[halves]])
         nodes, local = np.unique(ends, return_inverse=True)
         n = len(halves)
-        graph = coo_matrix(
-            (np.ones(n), (local[:n], local[n:])), shape=(len(nodes), len(nodes))
-        ).tocsr()
-        count, labels = connected_components(graph, directed=False)
-        return int(count), labels[local[:n]]
+        count, labels = connected(len(nodes), local[:n], local[n:])
+        return count, labels[local[:n]]
 
     @property
     def loop_count(self) -> int:
@@ -446,12 +480,5 @@ def row_keys(rows: np.ndarray) -> np.ndarray:
 
 def components(count: int, pairs: np.ndarray) -> tuple[int, np.ndarray]:
     """Connected components of `count` nodes joined by (K, 2) index pairs: (n, label per node)."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
-    graph = coo_matrix(
-        (np.ones(len(pairs), dtype=np.int8), (pairs[:, 0], pairs[:, 1])), shape=(count, count)
-    )
-    n, labels = connected_components(graph, directed=False)
-    return int(n), labels
+    return connected(count, pairs[:, 0], pairs[:, 1])

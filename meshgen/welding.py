@@ -30,8 +30,6 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     first cell. Classes come in cell order, the non-finite rows (each alone, in row order)
     first; deterministic, but not the rows' order.
     """
-    from scipy.spatial import cKDTree
-
     values = np.asarray(values, dtype=np.float64)
     n, width = values.shape
     if n == 0:
@@ -91,6 +89,8 @@ def close_classes(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     rows = order[np.repeat(chosen, np.diff(np.append(starts, n)))]
     # pair the rows of those cells exactly; equal rows share a cell, so one of each will do
     points, representative = np.unique(scaled[rows], axis=0, return_index=True)
+    from scipy.spatial import cKDTree  # a second of start-up: only when cells border
+
     close = cKDTree(points).query_pairs(1.0, p=np.inf, output_type="ndarray")
     pairs = group[rows[representative][close]].reshape(-1, 2)
     pairs = pairs[pairs[:, 0] != pairs[:, 1]]

@@ -73,7 +73,34 @@ def test_reading_a_3d_file_loads_no_other_format(tmp_path):
     write_mesh(sphere(1.0, 8, 8), tmp_path / "s.3d")
     code, modules, out = loaded("info", str(tmp_path / "s.3d"), cwd=tmp_path)
     assert code == 0 and "triangles" in out
-    # info welds the mesh for its volume, and welding pairs points across grid cells with
-    # SciPy's k-d tree; no other format's library is needed
-    other = set(HEAVY) - {"scipy"}
-    assert not modules & other, modules & other
+    # info welds the mesh for its volume: the cells of the weld find the sphere's repeated
+    # seam and pole points without SciPy's k-d tree, and its components need no SciPy either
+    assert not modules & set(HEAVY), modules & set(HEAVY)
+
+
+@pytest.fixture(scope="module")
+def small_3d(tmp_path_factory):
+    from meshgen.exporters import write_mesh
+
+    from meshgen import sphere
+
+    path = tmp_path_factory.mktemp("startup") / "small.3d"
+    write_mesh(sphere(1.0, 10, 10), path)
+    return path
+
+
+def test_converting_a_3d_file_to_glb_loads_pygltflib_alone(small_3d, tmp_path):
+    code, modules, out = loaded("convert", str(small_3d), str(tmp_path / "small.glb"),
+                                cwd=tmp_path)
+    assert code == 0 and (tmp_path / "small.glb").read_bytes()[:4] == b"glTF", out
+    # pygltflib builds the document; a mesh without scene animation, camera or static
+    # rotation needs no SciPy rotations, and nothing of the other formats
+    assert "pygltflib" in modules
+    assert not modules & (set(HEAVY) - {"pygltflib"}), modules & (set(HEAVY) - {"pygltflib"})
+
+
+def test_validating_a_3d_file_loads_no_heavy_library(small_3d, tmp_path):
+    code, modules, out = loaded("validate", str(small_3d), cwd=tmp_path)
+    assert code == 0 and "**passed**: 0 errors" in out, out
+    # welding, components and fans of a small mesh are NumPy's (SciPy's only for big ones)
+    assert not modules & set(HEAVY), modules & set(HEAVY)

@@ -60,3 +60,31 @@ def test_a_sphere_is_closed_once_welded_and_its_seams_are_found():
     # each pole triangle has a pole vertex of its own: 8 split edges at each pole, and
     # the u = 0 / u = 1 meridian adds its 2 edges that do not touch a pole
     assert seams.sum() == 2 * 8 + 2
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(min_value=1, max_value=40).flatmap(lambda n: st.tuples(
+    st.just(n), st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=60))))
+def test_numpy_components_label_as_scipy_does(graph):
+    # the NumPy labelling spares small meshes SciPy's import; it must number components
+    # exactly as scipy.sparse.csgraph does (by their lowest node), which large graphs use
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    count, links = graph
+    pairs = np.array(links, dtype=np.int64).reshape(-1, 2)
+    n, labels = topology.connected_small(count, pairs[:, 0], pairs[:, 1])
+    expected_n, expected = connected_components(
+        coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(count, count)),
+        directed=False)
+    assert n == expected_n
+    assert labels.dtype == expected.dtype
+    np.testing.assert_array_equal(labels, expected)
+
+
+def test_numpy_components_of_a_long_shuffled_chain():
+    # a path visiting the nodes in random order: the case that takes the most rounds
+    order = np.random.default_rng(5).permutation(5000)
+    n, labels = topology.connected_small(5001, order[:-1], order[1:])
+    assert n == 2  # the chain, and node 5000 alone
+    assert set(labels[order].tolist()) == {0} and labels[5000] == 1
