@@ -17,6 +17,7 @@ infinity, an empty or truncated file, binary data.
 from __future__ import annotations
 
 import re
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -98,7 +99,7 @@ def parse_threed(data: bytes, file: str | Path | None = None) -> Mesh:
         arrays = _parse_fast(data)
     except _NotPlainError:
         arrays = _parse_careful(data, file)
-    return Mesh(*arrays, name=name)
+    return Mesh(*arrays, name=name, _owned=True)  # fresh arrays: no copies
 
 
 class _NotPlainError(Exception):
@@ -115,19 +116,33 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
         raise _NotPlainError
     # line 1: indices, each followed by a comma (the last comma may be missing)
     end = data.find(b"\n")
-    line = bytearray(memoryview(data)[: end - 1 if data[end - 1 : end] == b"," else end])
-    raw = np.frombuffer(line, dtype=np.uint8)
-    commas = np.flatnonzero(raw == ord(","))
-    if line and (commas.size + 1) % 3:
-        raise _NotPlainError
-    raw[commas[2::3]] = ord("\n")  # three indices to a row
-    index = read_rows(line, 3, np.uint32, b",") if line else np.zeros((0, 3), np.uint32)
-    if index is None or index.size != (commas.size + 1 if line else 0):
-        raise _NotPlainError  # also an empty index (two commas in a row): no row for it
+    spans, count = _plain_spans(data, end + 1)
     view = memoryview(data)
-    blocks = []
+    if len(data) < _THREADS_FROM:
+        index = _plain_indices(data[:end])
+        blocks = [_plain_rows(view[a:b], width, count) for a, b, width in spans]
+    else:
+        # Arrow parses the three blocks in threads (it releases the GIL while NumPy parses
+        # the indices holding it), so both cores stay busy
+        with ThreadPoolExecutor(max_workers=len(spans)) as pool:
+            jobs = [pool.submit(_plain_rows, view[a:b], width, count) for a, b, width in spans]
+            index = _plain_indices(data[:end])
+            blocks = [job.result() for job in jobs]
+    if index.size and int(index.max()) >= count:
+        raise _NotPlainError
+    positions, normals, uvs = blocks
+    return positions, index, normals, uvs
+
+
+#: files of this many bytes or more are parsed in threads
+_THREADS_FROM = 1 << 20
+
+
+def _plain_spans(data: bytes, start: int) -> tuple[list[tuple[int, int, int]], int]:
+    """Where each block of numbers lies, from `start` (the first count line): (first byte,
+    end, numbers a row) of positions, normals and uvs, and the vertex count."""
+    spans = []
     count = None
-    start = end + 1  # where the count line starts
     for number, (_, width, _) in enumerate(_SECTIONS):
         stop = data.find(b"\n", start)
         text = data[start:stop]
@@ -139,16 +154,43 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
         last = data.find(b"\n%d\n" % count, stop) + 1 if number < 2 else len(data)
         if last <= 0:
             raise _NotPlainError
-        rows = read_rows(view[stop + 1 : last], width, np.float32) if count else None
-        rows = np.zeros((0, width), np.float32) if rows is None and not count else rows
-        if rows is None or len(rows) != count or not np.isfinite(rows).all():
-            raise _NotPlainError  # a short row, a wrong count, NaN, or beyond float32
-        blocks.append(rows)
+        spans.append((stop + 1, last, width))
         start = last
-    if index.size and int(index.max()) >= count:
+    return spans, count
+
+
+def _plain_rows(text: memoryview, width: int, count: int) -> np.ndarray:
+    """`count` rows of `width` finite float32 numbers, or _NotPlainError."""
+    if not count:
+        if len(text):
+            raise _NotPlainError
+        return np.zeros((0, width), np.float32)
+    rows = read_rows(text, width, np.float32)
+    if rows is None or len(rows) != count or not np.isfinite(rows).all():
+        raise _NotPlainError  # a short row, a wrong count, NaN, or beyond float32
+    return rows
+
+
+def _plain_indices(line: bytes) -> np.ndarray:
+    """The index line when it is digits and commas only, as (M, 3) uint32; else _NotPlainError.
+
+    NumPy's text reader takes the digits in one C pass (as fast as Arrow's reader, which
+    would first need every third comma made a line end); it raises on an empty token
+    ("1,,2"), and the checks below refuse anything else that the careful path would name.
+    """
+    if not line:
+        return np.zeros((0, 3), np.uint32)
+    if line.translate(None, b"0123456789,"):
+        raise _NotPlainError  # spaces, signs, CR, letters: the careful path decides
+    tokens = line.count(b",") + (not line.endswith(b","))
+    try:
+        values = np.fromstring(line, dtype=np.int64, sep=",")
+    except ValueError:
+        raise _NotPlainError from None
+    # (a number beyond int64 reads as its largest value, so the range check catches it)
+    if values.size != tokens or tokens % 3 or int(values.max()) >= 2**32:
         raise _NotPlainError
-    positions, normals, uvs = blocks
-    return positions, index, normals, uvs
+    return values.astype(np.uint32).reshape(-1, 3)
 
 
 _TEXT_BYTES = bytes(range(32, 127)) + b"\t\n\r\x0b\x0c"

@@ -367,3 +367,32 @@ def test_the_bulk_path_declines_what_the_careful_path_must_judge(change):
     with pytest.raises(threed._NotPlainError):
         threed._parse_fast(text)
     error_of(text)  # and the careful path refuses it, naming the file
+
+
+@pytest.fixture(scope="module")
+def big_text():
+    text = mesh_to_bytes(sphere(1.0, 120, 100))
+    from meshgen.exporters import threed
+
+    assert len(text) >= threed._THREADS_FROM  # the bulk path parses it in threads
+    return text
+
+
+@pytest.mark.parametrize(("where", "bad"), [
+    ("index", b"0,1,,2"), ("last position", b"0 nan 0"), ("last uv", b"0 1 0"),
+])
+def test_a_big_file_with_one_bad_line_is_declined_in_bulk_and_named_by_line(big_text, where,
+                                                                            bad):
+    # the threads of the bulk path must hand every kind of refusal to the careful path
+    from meshgen.exporters import threed
+
+    rows = big_text.split(b"\n")
+    n = int(rows[1])
+    line = {"index": 1, "last position": n + 2, "last uv": 3 * n + 4}[where]
+    rows[line - 1] = bad + rows[0][5:] if where == "index" else bad
+    text = b"\n".join(rows)
+    with pytest.raises(threed._NotPlainError):
+        threed._parse_fast(text)
+    with pytest.raises(MeshgenError) as caught:
+        parse_threed(text, file="big.3d")
+    assert f"big.3d:{line}:" in str(caught.value)
