@@ -386,6 +386,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
     The XML keeps the scene's name and is written last, so a folder with the XML in it
     is complete. Models naming the same file still share one .3d file.
     """
+    from meshgen import exporters
     from meshgen.pipeline.build import build_scene
 
     options = (options or Options()).check()
