@@ -50,6 +50,10 @@ class Code:
 
 
 _CODES = [
+    # the file
+    Code("UNREADABLE", Severity.ERROR, "file",
+         "the file could not be read (missing, corrupt, of an unknown format): nothing in "
+         "it was checked"),
     # welded topology
     Code("BOUNDARY_EDGES", Severity.ERROR, "edge",
          "edges used by one triangle only: the surface has holes (info when the mesh is "

@@ -24,6 +24,8 @@ class MeshReport(Protocol):
     def errors(self) -> int: ...
     @property
     def warnings(self) -> int: ...
+    @property
+    def readable(self) -> bool: ...
 
 
 class Report(Protocol):
@@ -99,6 +101,11 @@ def _stat_rows(stats: dict) -> list[tuple[str, str]]:
     return rows
 
 
+def _size(stats: dict, key: str) -> str:
+    """A count of the statistics, "—" for a file that was not read."""
+    return f"{stats[key]:,}" if key in stats else "—"
+
+
 def _md_cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
@@ -107,12 +114,20 @@ def _count(n: int, noun: str) -> str:
     return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
+def _checked(report: Report) -> str:
+    """"3 meshes checked", with ", 1 file not read" when some could not be."""
+    meshes = sum(1 for m in report.meshes if m.readable)
+    unread = len(report.meshes) - meshes
+    text = f"{meshes} mesh{'es' if meshes != 1 else ''} checked"
+    return text + (f", {_count(unread, 'file')} not read" if unread else "")
+
+
 def markdown(report: Report) -> str:
     """The report as Markdown: an overall summary, then a section per mesh."""
     lines = ["# Mesh validation report", ""]
     verdict = "passed" if report.passed() else "failed"
     lines += [
-        f"{len(report.meshes)} mesh{'es' if len(report.meshes) != 1 else ''} checked, "
+        f"{_checked(report)}, "
         f"**{verdict}**: {_count(report.errors, 'error')}, {_count(report.warnings, 'warning')}, "
         f"{_count(report.infos, 'note')} (validated {report.validated_at}).",
         "",
@@ -121,17 +136,18 @@ def markdown(report: Report) -> str:
     ]
     for m in report.meshes:
         lines.append(
-            f"| {_md_cell(m.name)} | {m.expect} | {m.statistics['vertices']:,} | "
-            f"{m.statistics['triangles']:,} | {m.errors} | {m.warnings} | "
+            f"| {_md_cell(m.name)} | {m.expect} | {_size(m.statistics, 'vertices')} | "
+            f"{_size(m.statistics, 'triangles')} | {m.errors} | {m.warnings} | "
             f"{m.count(Severity.INFO)} |"
         )
     for m in report.meshes:
         lines += ["", f"## {m.name}", ""]
         if m.source:
             lines += [f"Source: `{m.source}`", ""]
-        lines += ["| statistic | value |", "|---|---|"]
-        lines += [f"| {k} | {_md_cell(v)} |" for k, v in _stat_rows(m.statistics)]
-        lines.append("")
+        if m.readable:
+            lines += ["| statistic | value |", "|---|---|"]
+            lines += [f"| {k} | {_md_cell(v)} |" for k, v in _stat_rows(m.statistics)]
+            lines.append("")
         if not m.findings:
             lines.append("No findings.")
             continue
@@ -174,7 +190,8 @@ section.mesh > p.facts { margin: 0; padding: 8px 20px; color: var(--muted);
                          border-bottom: 1px solid var(--line); }
 .badge { font-size: 12px; font-weight: 600; border-radius: 99px; padding: 2px 10px;
          color: #fff; margin: 0 8px; vertical-align: middle; }
-.badge.errors { background: var(--err); } .badge.warnings { background: var(--warn); }
+.badge.errors, .badge.unreadable { background: var(--err); }
+.badge.warnings { background: var(--warn); }
 .badge.clean { background: var(--ok); }
 .body { display: flex; flex-wrap: wrap; }
 .body > div { padding: 16px 20px; }
@@ -207,6 +224,8 @@ def _image(mesh: MeshReport) -> str:
 def _facts(mesh: MeshReport) -> str:
     """One line: what kind of surface this is."""
     s = mesh.statistics
+    if not mesh.readable:
+        return "not read: nothing in this file was checked"
     parts = [f"expected {mesh.expect}", f"{s['triangles']:,} triangles"]
     if s.get("components") is not None and s["triangles"]:
         holes = s.get("holes") or 0
@@ -222,7 +241,9 @@ def _facts(mesh: MeshReport) -> str:
 
 def _mesh_section(index: int, mesh: MeshReport) -> str:
     status = _status(mesh)
-    stats = "".join(
+    if not mesh.readable:
+        status = "unreadable"
+    stats = "" if not mesh.readable else "".join(
         f"<tr><td>{_e(k)}</td><td class=num>{_e(v)}</td></tr>"
         for k, v in _stat_rows(mesh.statistics)
     )
@@ -245,13 +266,14 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
         )
     else:
         parts.append('<p class="clean">No findings: the mesh is clean.</p>')
-    parts += [
-        '<div class="body">',
-        f'<div class="numbers"><table class="stats"><tbody>{stats}</tbody></table></div>',
-        f'<div class="pictures">{_image(mesh)}</div>',
-        "</div>",
-        "</section>",
-    ]
+    if mesh.readable:
+        parts += [
+            '<div class="body">',
+            f'<div class="numbers"><table class="stats"><tbody>{stats}</tbody></table></div>',
+            f'<div class="pictures">{_image(mesh)}</div>',
+            "</div>",
+        ]
+    parts.append("</section>")
     return "\n".join(parts)
 
 
@@ -271,7 +293,7 @@ def html_page(report: Report) -> str:
     )
     overview = "".join(
         f'<tr><td><a href="#mesh-{i}">{_e(m.name)}</a></td><td>{_e(m.expect)}</td>'
-        f"<td class=num>{m.statistics['triangles']:,}</td><td class=num>{m.errors}</td>"
+        f"<td class=num>{_size(m.statistics, 'triangles')}</td><td class=num>{m.errors}</td>"
         f"<td class=num>{m.warnings}</td><td class=num>{m.count(Severity.INFO)}</td></tr>"
         for i, m in enumerate(report.meshes)
     )
@@ -286,7 +308,7 @@ def html_page(report: Report) -> str:
 </head>
 <body>
 <header><h1>Mesh validation report</h1>
-<p>{len(report.meshes)} mesh{"es" if len(report.meshes) != 1 else ""} · validated
+<p>{_e(_checked(report))} · validated
 {_e(report.validated_at)} · meshgen</p></header>
 <main>
 <div class="cards">{card_html}</div>

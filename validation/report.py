@@ -31,7 +31,11 @@ Progress = Callable[[int, int, str], None]
 
 @dataclass
 class MeshReport:
-    """The findings and statistics of one mesh, with an optional PNG picture for the HTML page."""
+    """The findings and statistics of one mesh, with an optional PNG picture for the HTML page.
+
+    A file that could not be read has a section too: no statistics (`readable` is False)
+    and one UNREADABLE finding with the reader's message.
+    """
 
     name: str
     findings: list[Finding]
@@ -39,6 +43,11 @@ class MeshReport:
     expect: str = "closed"
     source: str | None = None
     image: bytes | None = None
+
+    @property
+    def readable(self) -> bool:
+        """False for the section of a file that could not be read (it has no statistics)."""
+        return bool(self.statistics)
 
     def count(self, severity: Severity) -> int:
         """Number of findings of one severity."""
@@ -65,12 +74,17 @@ class MeshReport:
 
 @dataclass
 class Report:
-    """Validation results of one or more meshes, one section each."""
+    """Validation results of one or more meshes, one section each.
+
+    reader_warnings: what the readers warned about while the files were read (a scene's
+    extensions), for the caller to show; they are not findings.
+    """
 
     meshes: list[MeshReport]
     validated_at: str = field(
         default_factory=lambda: _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
     )
+    reader_warnings: list[str] = field(default_factory=list)
 
     @property
     def errors(self) -> int:
@@ -133,8 +147,10 @@ class Report:
             "info": {
                 "generator": f"meshgen {__version__} validate",
                 "meshCount": len(self.meshes),
-                "totalVertexCount": sum(m.statistics["vertices"] for m in self.meshes),
-                "totalTriangleCount": sum(m.statistics["triangles"] for m in self.meshes),
+                "totalVertexCount": sum(m.statistics.get("vertices", 0)
+                                         for m in self.meshes),
+                "totalTriangleCount": sum(m.statistics.get("triangles", 0)
+                                          for m in self.meshes),
                 "meshes": [
                     {
                         "name": m.name,

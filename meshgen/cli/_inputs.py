@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
-
-SCENE_SUFFIXES = (".xml",)
 
 
 def add_scene_options(parser: argparse.ArgumentParser, generate_help: str | None = None) -> None:
@@ -19,35 +18,26 @@ def add_scene_options(parser: argparse.ArgumentParser, generate_help: str | None
                         "from their <!-- generator ... --> comments (the demo scenes ship none)")
 
 
+def print_warnings(warnings: Iterable[str]) -> None:
+    """Show reader warnings on stderr, one line each."""
+    for warning in warnings:
+        print(f"meshgen: warning: {warning}", file=sys.stderr)
+
+
 def load_scene(path: Path, args: argparse.Namespace, load: bool = True) -> Any:
     """The Scene in `path`, its models loaded unless `load` is False; warnings go to stderr."""
-    from meshgen import exporters
-    from meshgen.course import course_mesh
-    from meshgen.scenes import read_scene
+    from meshgen.pipeline.inputs import read_scene_file
 
-    def read_model(model: Path) -> Any:
-        # a model's own references (a .gltf's buffers) follow the same --allow-outside
-        if args.allow_outside:
-            return exporters.read_mesh(model, allow_outside=True)
-        return exporters.read_mesh(model)
-
-    scene = read_scene(
-        Path(path),
-        mesh_loader=read_model if load else None,
-        allow_outside=args.allow_outside,
-        generate_missing=load and args.generate_missing,
-        generator=course_mesh,
-    )
-    for warning in scene.warnings:
-        print(f"meshgen: warning: {warning}", file=sys.stderr)
+    scene = read_scene_file(path, allow_outside=args.allow_outside,
+                            generate_missing=args.generate_missing, load=load)
+    print_warnings(scene.warnings)
     return scene
 
 
 def load_subject(path: Path, args: argparse.Namespace) -> Any:
     """The Mesh in a mesh file or the Scene in a scene .xml."""
-    if Path(path).suffix.lower() in SCENE_SUFFIXES:
+    from meshgen.pipeline.inputs import is_scene_file, read_mesh_file
+
+    if is_scene_file(path):
         return load_scene(path, args)
-    from meshgen import exporters
-    if getattr(args, "allow_outside", False):
-        return exporters.read_mesh(path, allow_outside=True)
-    return exporters.read_mesh(path)
+    return read_mesh_file(path, allow_outside=getattr(args, "allow_outside", False))

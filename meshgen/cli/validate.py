@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
-from meshgen.cli._inputs import SCENE_SUFFIXES, add_scene_options, load_scene
-from meshgen.errors import ParameterError
-from meshgen.fileio import atomic_output, require_file
+from meshgen.cli._inputs import add_scene_options, print_warnings
+from meshgen.fileio import atomic_output
 
 FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
 
@@ -53,63 +53,34 @@ def _format(args: argparse.Namespace) -> str:
     return "md"
 
 
-#: pixel size of the pictures in an HTML report
-PICTURE_SIZE = (360, 270)
-
-
 def run(args: argparse.Namespace) -> int:
-    """Read every file, validate them together, write the report; exit 0, 1 (errors) or 2."""
-    from meshgen import exporters
+    """Validate every file into one report and write it; exit 0, 1 (errors) or 2."""
     from meshgen.pipeline.convert import plural
-    from meshgen.validation import validate_meshes
+    from meshgen.pipeline.validate import ValidateOptions, validate_files
 
-    if args.tolerance is not None and not args.tolerance > 0:
-        raise ParameterError(f"--tolerance must be > 0, got {args.tolerance}")
-    paths = [Path(name) for name in args.files]
-    for path in paths:
-        require_file(path)
-    short = len({p.name for p in paths}) == len(paths)
-    names, meshes, expects, sources, known = [], [], [], [], []
-    for path in paths:
-        label = path.name if short else str(path)
-        if path.suffix.lower() in SCENE_SUFFIXES:
-            from meshgen.validation.scene import checked_known, recorded_expectation, scene_models
-
-            scene = load_scene(path, args)
-            for model in scene_models(scene):
-                names.append(f"{label}: {model.file}")
-                meshes.append(model.mesh)
-                expects.append(args.expect or recorded_expectation(model))
-                sources.append(str(model.path) if model.path else model.file)
-                known.append(checked_known(scene, model))
-        else:
-            names.append(label)
-            meshes.append(exporters.read_mesh(path))
-            expects.append(args.expect or "closed")
-            sources.append(str(path))
-            known.append(())
+    options = ValidateOptions(
+        expect=args.expect, tolerance=args.tolerance, allow_outside=args.allow_outside,
+        generate_missing=args.generate_missing,
+    ).check()
     fmt = _format(args)
-    images = None
-    if fmt == "html" and args.pictures:
-        from meshgen.exporters.preview import render_png_bytes
-
-        # a wireframe over the lit surface shows the tessellation the findings talk about
-        images = [render_png_bytes(mesh, size=PICTURE_SIZE, wireframe=True, background="#20252d")
-                  for mesh in meshes]
-    report = validate_meshes(
-        list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
-        images=images, known=known,
-    )
+    options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures)
+    report = validate_files(args.files, options)
+    print_warnings(report.reader_warnings)
     text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
     if args.output:
         with atomic_output(args.output, "w", encoding="utf-8") as handle:
             handle.write(text)
     else:
         sys.stdout.write(text)
+    unread = [m for m in report.meshes if not m.readable]
+    for section in unread:
+        print(f"meshgen: error: {section.findings[0].message}", file=sys.stderr)
+    meshes = len(report.meshes) - len(unread)
     verdict = "passed" if report.passed(args.strict) else "FAILED"
     where = f" -> {args.output}" if args.output else ""
+    unread_note = f" ({plural(len(unread), 'file')} not read)" if unread else ""
     print(
-        f"meshgen validate: {len(meshes)} mesh{'es' if len(meshes) != 1 else ''} {verdict}: "
+        f"meshgen validate: {meshes} mesh{'es' if meshes != 1 else ''}{unread_note} {verdict}: "
         f"{plural(report.errors, 'error')}, {plural(report.warnings, 'warning')}{where}",
         file=sys.stderr,
     )

@@ -8,6 +8,9 @@ callback the caller supplies).
 - `convert`: one conversion, IN to OUT: read, mesh operations, write, warnings as values;
 - `batch`: many inputs into a folder, in worker processes, resumable;
 - `build`: a scene's models written as mesh files into a folder (`meshgen build`);
+- `validate`: files and scenes read and checked into one Report (`meshgen validate`),
+  an unreadable file a finding of its own;
+- `inputs`: a mesh file or a scene read as every command reads them;
 - `preservation`: what a conversion between two formats keeps, measured (`python -m
   meshgen.pipeline.preservation` prints the README's table).
 """
@@ -21,6 +24,7 @@ from meshgen.pipeline.convert import (
     convert_file,
     convert_scene_to_folder,
 )
+from meshgen.pipeline.validate import ValidateOptions, validate_files
 
 __all__ = [
     "Built",
@@ -28,10 +32,12 @@ __all__ = [
     "JobResult",
     "Options",
     "Outcome",
+    "ValidateOptions",
     "Validation",
     "build_scene",
     "convert_file",
     "convert_scene_to_folder",
     "plan",
     "run_batch",
+    "validate_files",
 ]

@@ -162,3 +162,32 @@ def test_readme_preservation_table_is_what_is_measured(tmp_path):
     assert readme[start:end] == readme_table(tmp_path), (
         "README's table is stale: run `python -m meshgen.pipeline.preservation`"
     )
+
+
+SCENE_WITH_TWO_COLOURS = """<world>
+ <group><colour R="255" G="0" B="0"/><models><model file="s.3d"/></models></group>
+ <group><colour R="255" G="0" B="0"/><models><model file="s.3d"/></models></group>
+</world>
+"""
+
+
+def test_files_validate_from_python_into_one_report_and_print_nothing(tmp_path, capsys):
+    from meshgen.errors import ParameterError
+    from meshgen.pipeline import ValidateOptions, validate_files
+
+    exporters.write_mesh(sphere(1.0, 8, 4), tmp_path / "s.3d")
+    (tmp_path / "scene.xml").write_text(SCENE_WITH_TWO_COLOURS)
+    paths = [tmp_path / "missing.obj", tmp_path / "scene.xml", tmp_path / "s.3d"]
+    progress = []
+    report = validate_files(paths, ValidateOptions(expect="open"),
+                            progress=lambda i, n, path: progress.append((i, n, Path(path).name)))
+    assert capsys.readouterr() == ("", "")
+    assert progress == [(0, 3, "missing.obj"), (1, 3, "scene.xml"), (2, 3, "s.3d")]
+    assert [(m.name, m.readable, m.expect) for m in report.meshes] == [
+        ("missing.obj", False, "open"), ("scene.xml: s.3d", True, "open"), ("s.3d", True, "open")]
+    assert [f.code for f in report.meshes[0].findings] == ["UNREADABLE"]
+    assert report.errors == 1 and report.exit_code() == 1
+    # the scene's reader warnings come back as values, one per <colour> line
+    assert [w.split(" ")[0].rsplit(":", 1)[1] for w in report.reader_warnings] == ["2", "3"]
+    with pytest.raises(ParameterError):
+        validate_files(paths, ValidateOptions(tolerance=0))

@@ -145,13 +145,53 @@ def test_usage_errors_exit_2(argv, capsys, files):
     assert "Traceback" not in err
 
 
-def test_missing_or_bad_file_is_one_line_exit_1(capsys, tmp_path):
-    code, out, err = run([str(tmp_path / "nope.3d")], capsys)
-    assert code == 1 and "no such file" in err and "nope.3d" in err and out == ""
-    bad = tmp_path / "bad.3d"
-    bad.write_text("0,1,\n")
-    code, _, err = run([str(bad)], capsys)
-    assert code == 1 and "bad.3d" in err and len(err.strip().splitlines()) == 1
+def test_a_file_that_cannot_be_read_is_a_finding_and_the_others_are_checked(files, capsys,
+                                                                            tmp_path):
+    good = files("good.3d", sphere(1.0, 8, 4))
+    hole = files("hole.3d", corpus.hole().mesh)
+    corrupt = files("corrupt.3d", text="0,1,\n")
+    unknown = files("notes.xyz", text="1 2 3\n")
+    missing = str(tmp_path / "nope.3d")
+    broken_scene = files("broken.xml", text="<world><group><models>\n")
+    target = tmp_path / "report.json"
+    code, out, err = run(["-o", str(target), missing, good, corrupt, unknown, broken_scene,
+                          hole], capsys)
+    assert code == 1 and out == ""
+    report = json.loads(target.read_text())
+    meshes = report["info"]["meshes"]
+    assert [m["name"] for m in meshes] == ["nope.3d", "good.3d", "corrupt.3d", "notes.xyz",
+                                           "broken.xml", "hole.3d"]
+    by_mesh = {}
+    for message in report["issues"]["messages"]:
+        by_mesh.setdefault(meshes[int(message["pointer"].split("/")[2])]["name"],
+                           []).append(message)
+    # each unreadable file: one error, its reader's message naming the file
+    for name, says in (("nope.3d", "no such file"), ("corrupt.3d", "corrupt.3d"),
+                       ("notes.xyz", ".xyz"), ("broken.xml", "broken.xml")):
+        (only,) = by_mesh[name]
+        assert only["code"] == "UNREADABLE" and only["severity"] == 0
+        assert name in only["message"] and says in only["message"]
+        assert meshes[[m["name"] for m in meshes].index(name)]["statistics"] == {}
+        assert f"meshgen: error: {only['message']}" in err
+    # the files after them were still read and checked
+    assert meshes[1]["statistics"]["triangles"] == sphere(1.0, 8, 4).triangle_count
+    assert all(m["severity"] > 0 for m in by_mesh.get("good.3d", []))
+    assert {m["code"] for m in by_mesh["hole.3d"]} >= {"BOUNDARY_EDGES"}
+    assert meshes[-1]["statistics"]["triangles"] == corpus.hole().mesh.triangle_count
+    assert "2 meshes (4 files not read) FAILED" in err
+    assert "Traceback" not in err and "internal error" not in err
+
+
+@pytest.mark.parametrize("fmt", ["md", "html"])
+def test_unreadable_sections_in_the_reports_for_people(fmt, files, capsys, tmp_path):
+    good = files("good.3d", sphere(1.0, 8, 4))
+    code, out, _ = run(["--format", fmt, "--no-pictures", str(tmp_path / "nope.3d"), good],
+                       capsys)
+    assert code == 1
+    assert "1 mesh checked, 1 file not read" in out
+    assert "UNREADABLE" in out and "no such file" in out
+    # the unread file has no statistics table (no made-up zero counts), the good one has
+    assert out.count("surface area") == 1
 
 
 def test_report_file_is_left_alone_when_the_folder_is_missing(files, capsys, tmp_path):
