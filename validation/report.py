@@ -28,7 +28,6 @@ COMPONENT_LIMIT = 100
 
 Progress = Callable[[int, int, str], None]
 
-
 @dataclass
 class MeshReport:
     """The findings and statistics of one mesh, with an optional PNG picture for the HTML page.
@@ -182,6 +181,10 @@ class Report:
     def to_html(self) -> str:
         """The report as one self-contained HTML page (pictures embedded when given)."""
         return html_page(self)
+
+    def to_text(self, fmt: str) -> str:
+        """The report as text in a format: "json", "md" or "html"."""
+        return {"json": self.to_json, "md": self.to_markdown, "html": self.to_html}[fmt]()
 
 
 def _finite_or_none(value: float) -> float | None:

@@ -8,9 +8,36 @@ import sys
 from pathlib import Path
 
 from meshgen.cli._inputs import add_scene_options, print_warnings
+from meshgen.errors import ParameterError
 from meshgen.fileio import atomic_output
 
-FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
+#: report format -> the output suffixes it is chosen by (the first is its own)
+REPORT_FORMATS: dict[str, tuple[str, ...]] = {
+    "json": (".json",),
+    "md": (".md", ".markdown"),
+    "html": (".html", ".htm"),
+}
+
+
+def report_format(output: str | None, name: str | None = None) -> str:
+    """The format a report is written in: `name` when given (it wins over the suffix, as
+    `convert --to` does), else the one `output`'s suffix names, else Markdown (stdout).
+
+    An output whose suffix names no report format (`report.pdf`) is a usage error listing
+    the formats, rather than Markdown written under a misleading name.
+    """
+    if name is not None:
+        return name
+    if output is None:
+        return "md"
+    suffix = Path(output).suffix.lower()
+    for fmt, suffixes in REPORT_FORMATS.items():
+        if suffix in suffixes:
+            return fmt
+    known = ", ".join(f"{fmt} ({' '.join(suffixes)})" for fmt, suffixes in REPORT_FORMATS.items())
+    raise ParameterError(
+        f"{suffix or 'a name without a suffix'} is not a report format; the formats are "
+        f"{known}, and --format chooses one whatever the suffix", file=output)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -25,10 +52,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("files", nargs="+", metavar="FILE",
                    help="mesh files (any readable format), or scene .xml files: each of a "
                    "scene's distinct meshes gets a section")
-    p.add_argument("--format", choices=sorted(FORMATS), default=None,
-                   help="report format (default: from the -o suffix, else md)")
+    p.add_argument("--format", choices=list(REPORT_FORMATS), default=None,
+                   help="report format; given, it wins over the -o suffix (default: from "
+                   "the -o suffix, else md)")
     p.add_argument("-o", "--output", metavar="REPORT",
-                   help="write the report here instead of to standard output")
+                   help="write the report here instead of to standard output; its suffix "
+                   "(.json, .md, .html) chooses the format unless --format is given")
     p.add_argument("--strict", action="store_true", help="fail on warnings too")
     p.add_argument("--expect", choices=["closed", "open"], default=None,
                    help="closed: boundary edges are errors (the default for mesh files); "
@@ -42,17 +71,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _format(args: argparse.Namespace) -> str:
-    if args.format:
-        return args.format
-    if args.output:
-        suffix = Path(args.output).suffix.lower()
-        for name, ext in FORMATS.items():
-            if suffix == ext or (name == "md" and suffix == ".markdown"):
-                return name
-    return "md"
-
-
 def run(args: argparse.Namespace) -> int:
     """Validate every file into one report and write it; exit 0, 1 (errors) or 2."""
     from meshgen.pipeline.convert import plural
@@ -62,11 +80,11 @@ def run(args: argparse.Namespace) -> int:
         expect=args.expect, tolerance=args.tolerance, allow_outside=args.allow_outside,
         generate_missing=args.generate_missing,
     ).check()
-    fmt = _format(args)
+    fmt = report_format(args.output, args.format)
     options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures)
     report = validate_files(args.files, options)
     print_warnings(report.reader_warnings)
-    text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
+    text = report.to_text(fmt)
     if args.output:
         with atomic_output(args.output, "w", encoding="utf-8") as handle:
             handle.write(text)

@@ -117,10 +117,28 @@ def test_format_from_the_output_suffix(files, capsys, tmp_path):
         target = tmp_path / f"report{suffix}"
         assert run(["-o", str(target), path], capsys)[0] == 0
         assert target.read_text().startswith(start)
-    # --format wins over the suffix
-    target = tmp_path / "report.txt"
-    run(["--format", "html", "-o", str(target), path], capsys)
-    assert target.read_text().startswith("<!DOCTYPE html>")
+    target = tmp_path / "report.markdown"
+    assert run(["-o", str(target), path], capsys)[0] == 0
+    assert target.read_text().startswith("# Mesh")
+    # --format wins over the suffix, as --to does for convert
+    for name, fmt, start in (("report.txt", "html", "<!DOCTYPE html>"),
+                             ("report.html", "json", "{"), ("report.pdf", "md", "# Mesh")):
+        target = tmp_path / name
+        assert run(["--format", fmt, "-o", str(target), path], capsys)[0] == 0
+        assert target.read_text().startswith(start)
+
+
+@pytest.mark.parametrize("name", ["report.pdf", "report", "report.HTML.txt"])
+def test_an_output_suffix_that_is_no_report_format_is_a_usage_error(name, files, capsys,
+                                                                     tmp_path):
+    path = files("s.3d", sphere(1.0, 8, 4))
+    target = tmp_path / name
+    code, out, err = run(["-o", str(target), path], capsys)
+    assert code == 2 and out == ""
+    assert str(target) in err and "not a report format" in err
+    for fmt in ("json (.json)", "md (.md .markdown)", "html (.html .htm)", "--format"):
+        assert fmt in err
+    assert not target.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["s.3d"]
 
 
 def test_same_file_names_in_different_folders_keep_their_paths(files, capsys, tmp_path):
