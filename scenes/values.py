@@ -13,7 +13,7 @@ from meshgen.scenes.dialects import Table
 from meshgen.scenes.model import Color
 from meshgen.scenes.transforms import Source
 
-from meshgen.errors import MeshgenError
+from meshgen.errors import LocatedWarning, MeshgenError
 
 _NUMBER = re.compile(r"\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*")
 TRUE = ("true", "1", "yes")
@@ -21,6 +21,14 @@ FALSE = ("false", "0", "no")
 
 #: {meaning: (attribute name as written, value)}
 Attributes = dict[str, tuple[str, str]]
+
+
+def _line(el: Element | Comment | None) -> int | None:
+    return el.line if el is not None else None
+
+
+def _tag(el: Element | Comment | None, tag: str | None) -> str | None:
+    return tag or (el.tag if isinstance(el, Element) else None)
 
 
 class ElementReader:
@@ -39,13 +47,11 @@ class ElementReader:
         MeshgenError
     ):
         """The error about `el` (to raise), naming file, line and element."""
-        line = el.line if el is not None else None
-        element = tag or (el.tag if isinstance(el, Element) else None)
-        return MeshgenError(message, file=self.file, line=line, element=element)
+        return MeshgenError(message, file=self.file, line=_line(el), element=_tag(el, tag))
 
     def warn(self, el: Element | Comment | None, message: str, tag: str | None = None) -> None:
-        """Add a warning about `el` (each text once)."""
-        text = str(self.error(el, message, tag))
+        """Add a warning about `el` (each text once), naming file, line and element."""
+        text = LocatedWarning(message, file=self.file, line=_line(el), element=_tag(el, tag))
         if text not in self.warnings:
             self.warnings.append(text)
 

@@ -19,8 +19,11 @@ def add_scene_options(parser: argparse.ArgumentParser, generate_help: str | None
 
 
 def print_warnings(warnings: Iterable[str]) -> None:
-    """Show reader warnings on stderr, one line each."""
-    for warning in warnings:
+    """Show warnings on stderr, one line each, a warning repeated on many lines of one file
+    once with its count and lines (every command prints its warnings through here)."""
+    from meshgen.errors import group_warnings
+
+    for warning in group_warnings(warnings):
         print(f"meshgen: warning: {warning}", file=sys.stderr)
 
 

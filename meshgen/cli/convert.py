@@ -16,8 +16,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from meshgen.cli._inputs import add_scene_options
-from meshgen.errors import ParameterError
+from meshgen.cli._inputs import add_scene_options, print_warnings
+from meshgen.errors import ParameterError, group_warnings
 
 if TYPE_CHECKING:  # imported lazily at run time: keeps `meshgen --help` quick
     from rich.table import Table
@@ -162,8 +162,7 @@ def run_single(source: Path, output: str, options: Options) -> int:
 
 
 def _print_outcome(outcome: Outcome) -> None:
-    for warning in outcome.warnings:
-        print(f"meshgen: warning: {warning}", file=sys.stderr)
+    print_warnings(outcome.warnings)
     if outcome.reports:
         from rich.console import Console
 
@@ -310,7 +309,7 @@ def _print_batch_warnings(results: list[JobResult]) -> None:
     counts: dict[str, int] = {}
     for r in results:
         if r.outcome is not None:
-            for warning in dict.fromkeys(r.outcome.warnings):
+            for warning in dict.fromkeys(group_warnings(r.outcome.warnings)):
                 counts[warning] = counts.get(warning, 0) + 1
     for warning, count in counts.items():
         files = "1 file" if count == 1 else f"{count} files"

@@ -384,7 +384,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
                            "the scene and its model files)", file=folder)
     outcome = Outcome(source, xml_target)
     scene = read_scene(source, options, outcome.notes, outcome.reports)
-    outcome.warnings.extend(str(w) for w in scene.warnings)
+    outcome.warnings.extend(scene.warnings)
     place_scene(scene, options)
     taken: set[str] = {xml_target.name.lower()}
     mesh_files: dict[int, Path] = {}
@@ -457,7 +457,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
     fmt = target_format(target, options)
     if is_scene_input(source, options):
         scene = read_scene(source, options, outcome.notes, outcome.reports)
-        outcome.warnings.extend(str(w) for w in scene.warnings)
+        outcome.warnings.extend(scene.warnings)
         have = scene_attributes(scene)
         place_scene(scene, options)
         meshes = scene.meshes()

@@ -140,3 +140,50 @@ def test_no_internal_error_for_the_issue_cases(tmp_path, capsys, name):
     assert "root:" not in out + err  # no refused file's content, ever
     if expected:
         assert err.startswith("meshgen") and str(tmp_path) in err  # names the file
+
+
+def test_repeated_warnings_are_grouped_with_their_count_and_lines():
+    import pickle
+
+    from meshgen.errors import LocatedWarning, group_warnings
+
+    colour = "<colour> in a group is an extension"
+    warnings = [LocatedWarning(colour, file="s.xml", line=n, element="colour")
+                for n in (5, 16, 25, 34, 45, 54, 63)]
+    warnings.insert(2, LocatedWarning("a bad number", file="s.xml", line=9, element="translate"))
+    warnings += [LocatedWarning(colour, file="other.xml", line=3, element="colour"),
+                 "uvs dropped", "uvs dropped"]
+    assert group_warnings(warnings) == [
+        "s.xml <colour>: <colour> in a group is an extension "
+        "(7 times, lines 5, 16, 25, 34, 45 and 2 more)",
+        "s.xml:9 <translate>: a bad number",
+        "other.xml:3 <colour>: <colour> in a group is an extension",
+        "uvs dropped (2 times)",
+    ]
+    assert group_warnings(warnings[:2], lines_shown=1) == [
+        "s.xml <colour>: <colour> in a group is an extension (2 times, lines 5 and 1 more)"]
+    # a warning keeps its parts when it crosses to another process (a batch's workers)
+    back = pickle.loads(pickle.dumps(warnings[0]))
+    assert (back, back.file, back.line, back.element) == (warnings[0], "s.xml", 5, "colour")
+
+
+COLOURED_SCENE = """<world>
+{groups}</world>
+"""
+GROUP = """  <group><colour R="255" G="0" B="0"/><models><model file="s.3d"/></models></group>
+"""
+
+
+@pytest.mark.parametrize("command", ["validate", "scene info", "convert"])
+def test_every_command_prints_a_repeated_reader_warning_once(tmp_path, capsys, command):
+    write_threed(shapes.sphere(1.0, 8, 4), tmp_path / "s.3d")
+    scene = tmp_path / "colours.xml"
+    scene.write_text(COLOURED_SCENE.format(groups=GROUP * 8))
+    argv = {"validate": ["validate", scene], "scene info": ["scene", "info", scene],
+            "convert": ["convert", scene, tmp_path / "out.obj"]}[command]
+    code, _, err = _run(capsys, *argv)
+    assert code == 0, err
+    (line,) = [w for w in err.splitlines() if "<colour>" in w]
+    assert line == (f"meshgen: warning: {scene} <colour>: <colour> in a group is an extension; "
+                    "used as the diffuse colour of the group's models (0..255 values scaled to "
+                    "0..1) (8 times, lines 2, 3, 4, 5, 6 and 3 more)")
