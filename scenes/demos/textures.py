@@ -310,6 +310,33 @@ def comet() -> Image.Image:
                            [(0, (120, 150, 180)), (0.6, (200, 220, 240)), (1, (250, 252, 255))]))
 
 
+# -- the sky behind the pictures -----------------------------------------------------------
+SKY_W, SKY_H = 960, 540
+#: star colours by temperature, blue-white hot to orange cool (blackbody colours, rounded)
+STAR_COLOURS = np.array([(170, 191, 255), (202, 215, 255), (248, 247, 255),
+                         (255, 244, 234), (255, 210, 161), (255, 204, 111)], dtype=float)
+
+
+def starfield() -> Image.Image:
+    """The night sky behind the solar system's pictures (`meshgen render --sky`): a faint
+    blue-violet haze of value noise and 1800 stars, most faint, a few bright with a small
+    glow (brightness follows a power law, as star counts by magnitude do)."""
+    rng = np.random.default_rng(31)
+    haze = fractal(SKY_H, SKY_W, (3, 5), 5, rng, gain=0.55) ** 2.2
+    rgb = haze[..., None] * np.array([16.0, 14.0, 34.0]) + np.array([3.0, 3.0, 8.0])
+    count = 1800
+    ys, xs = rng.integers(0, SKY_H, count), rng.integers(0, SKY_W, count)
+    brightness = np.clip(0.18 + 0.82 * rng.random(count) ** 5, 0.0, 1.0)
+    colours = STAR_COLOURS[rng.integers(0, len(STAR_COLOURS), count)]
+    for y, x, b, colour in zip(ys, xs, brightness, colours):
+        rgb[y, x] = np.maximum(rgb[y, x], colour * b)
+        if b > 0.55:  # a bright star: its four neighbours glow
+            for dy, dx in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+                yy, xx = (y + dy) % SKY_H, (x + dx) % SKY_W
+                rgb[yy, xx] = np.maximum(rgb[yy, xx], colour * b * 0.45)
+    return _finish(rgb)
+
+
 # -- the seed's single-object demos --------------------------------------------------------
 def checker() -> Image.Image:
     """An 8x8 board tinted by u (red) and v (green), so the mapping's orientation shows."""
@@ -407,6 +434,7 @@ TEXTURES: dict[str, Callable[[], Image.Image]] = {
     "saturn_ring.png": saturn_ring,
     "asteroid.png": asteroid,
     "comet.png": comet,
+    "starfield.png": starfield,
     "checker.png": checker,
     "donut.png": donut,
     "cone_stripes.png": cone_stripes,
