@@ -56,6 +56,32 @@ def over_background(color: np.ndarray, depth: np.ndarray, background: RGBA) -> n
     return np.round(np.clip(out, 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
+def sky_pixels(sky: object, size: tuple[int, int]) -> np.ndarray:
+    """(H, W, 3) uint8: a sky image (a file, or pixels) scaled to cover `size` = (W, H),
+    keeping its aspect ratio (the middle is kept, the overhanging edges cut)."""
+    from PIL import Image, ImageOps, UnidentifiedImageError
+
+    from meshgen.errors import MeshgenError
+
+    if isinstance(sky, np.ndarray):
+        image = Image.fromarray(np.ascontiguousarray(sky[..., :3], dtype=np.uint8), "RGB")
+    else:
+        try:
+            with Image.open(sky) as opened:  # type: ignore[arg-type]
+                image = opened.convert("RGB")
+        except (OSError, UnidentifiedImageError) as exc:
+            raise MeshgenError(f"cannot read the sky image: {exc}", file=str(sky)) from None
+    if image.size != tuple(size):
+        image = ImageOps.fit(image, tuple(size), method=Image.Resampling.LANCZOS)
+    return np.asarray(image)
+
+
+def over_sky(rgba: np.ndarray, sky: np.ndarray) -> np.ndarray:
+    """RGB uint8 of a straight-alpha RGBA render put over opaque sky pixels of its size."""
+    alpha = rgba[..., 3:].astype(np.float64) / 255.0
+    rgb = rgba[..., :3].astype(np.float64) * alpha + sky.astype(np.float64) * (1.0 - alpha)
+    return np.round(rgb).astype(np.uint8)
+
 
 def opaque(frame: Frame, background: RGBA) -> np.ndarray:
     """A frame's RGB pixels, a transparent frame flattened onto its background colour."""

@@ -40,9 +40,14 @@ shader gamma-corrects its output (x^(1/2.2)).
   Z blue lines from the origin. Both are unlit (emissive-only line materials).
 - Animated transforms are evaluated with a fresh FrameState for every frame, so the
   picture at t depends on t alone (and repeats every loop period).
+- Orbits (show_orbits, the viewer's `o`): each Catmull-Rom path drawn as an unlit line
+  loop through points sampled on its curve, posed every frame in the frame the path is
+  evaluated in (exporters._viewer_motion.Orbit), so a moon's orbit travels with its planet.
+- Sky: an image (the demos' starfield) behind the scene, scaled to cover the picture and
+  composited under the render drawn on a clear background (exporters._compositing).
 - The interactive viewer (exporters.viewer) draws the same translated scene in a window:
-  it poses it with one FrameState carried through time, toggles the axes (show_axes),
-  turns the default rig with its camera (follow_camera) and adds line loops (line_mesh).
+  it poses it with one FrameState carried through time, toggles the axes (show_axes)
+  and the orbits (show_orbits), and turns the default rig with its camera (follow_camera).
 """
 
 from __future__ import annotations
@@ -53,10 +58,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from meshgen.exporters._compositing import Frame, over_background
+from meshgen.exporters._compositing import Frame, over_background, over_sky, sky_pixels
 from meshgen.exporters._framing import Subject, as_scene, bounding_sphere, framing_camera
 from meshgen.exporters._preview_options import DEFAULT_SIZE, MAX_SIZE, RGBA, parse_color
 from meshgen.exporters._renderer import offscreen
+from meshgen.exporters._viewer_motion import Orbit, orbits
 from meshgen.scenes.model import Camera, Light, Model, light_intensity
 from meshgen.scenes.orientation import quaternion_matrix, turn_minus_z_toward
 from meshgen.scenes.transforms import FrameState
@@ -74,6 +80,8 @@ GAMMA = 2.2  # pyrender's shader writes colour^(1/2.2)
 WIRE_OFFSET = 2e-3  # relative pull of wire lines towards the eye
 WIRE_COLOR = (0.08, 0.08, 0.1)
 AXIS_COLORS = ((1.0, 0.0, 0.0), (0.0, 0.8, 0.0), (0.1, 0.3, 1.0))
+ORBIT_COLOR = (0.55, 0.55, 0.6)
+GL_LINE_LOOP = 2
 
 # the default rig: (direction towards the light in camera space, relative strength)
 DEFAULT_RIG = (((-0.45, 0.55, 0.70), 0.8), ((0.55, -0.25, 0.80), 0.25))
@@ -105,7 +113,9 @@ class Previewer:
 
     size is (width, height) in pixels; background an RGBA colour (or anything
     parse_color reads); camera overrides the scene's; platform is "egl" or "osmesa"
-    (default: automatic, see exporters._pyrender).
+    (default: automatic, see exporters._pyrender). orbits draws the Catmull-Rom paths;
+    sky is an image file (or (H, W, 3) uint8 pixels) drawn behind the scene instead of
+    the background colour.
     """
 
     def __init__(
@@ -119,6 +129,8 @@ class Previewer:
         camera: Camera | None = None,
         wire_color: Color | None = None,
         platform: str | None = None,
+        orbits: bool = False,
+        sky: str | Path | np.ndarray | None = None,
     ) -> None:
         from meshgen.exporters import _pyrender
 
@@ -135,7 +147,10 @@ class Previewer:
         self._nodes = self.scene.nodes()
         self._index = {id(node): i for i, node in enumerate(self._nodes)}
         self.wire_color = wire_color or WIRE_COLOR
+        self.sky = None if sky is None else sky_pixels(sky, self.size)
         self._build(wireframe, axes)
+        self._orbit_nodes: list[tuple[Orbit, Any]] = []
+        self.show_orbits(orbits)
 
     # -- translation -------------------------------------------------------------------
     def _build(self, wireframe: bool, axes: bool) -> None:
@@ -215,6 +230,24 @@ class Previewer:
         elif not visible and self._axes_node is not None:
             self._pscene.remove_node(self._axes_node)
             self._axes_node = None
+
+    def show_orbits(self, visible: bool) -> None:
+        """Draw each Catmull-Rom path of the scene as a line loop, or take them out."""
+        if visible and not self._orbit_nodes:
+            for orbit in orbits(self.scene):
+                points = orbit.points()
+                loop = self.line_mesh(points, np.arange(len(points)), ORBIT_COLOR,
+                                      mode=GL_LINE_LOOP)
+                self._orbit_nodes.append((orbit, self._pscene.add(loop)))
+        elif not visible:
+            for _, pnode in self._orbit_nodes:
+                self._pscene.remove_node(pnode)
+            self._orbit_nodes.clear()
+
+    @property
+    def orbits_shown(self) -> bool:
+        """Whether the orbits are drawn (show_orbits)."""
+        return bool(self._orbit_nodes)
 
     def follow_camera(self, camera_pose: np.ndarray) -> None:
         """Turn the default light rig (scenes without lights) with a camera at this pose."""
@@ -354,7 +387,10 @@ class Previewer:
         Aligned paths start from a fresh FrameState unless one carried through increasing
         times is given (as a real-time player does, to follow the engine's rule exactly).
         """
-        worlds = self.scene.world_matrices(float(t), FrameState() if state is None else state)
+        state = FrameState() if state is None else state
+        worlds = self.scene.world_matrices(float(t), state)
+        for orbit, pnode in self._orbit_nodes:
+            self._pscene.set_pose(pnode, orbit.frame(worlds, float(t), state))
         for index, pnode in self._model_nodes:
             self._pscene.set_pose(pnode, worlds[index])
         for index, pnode in self._wire_nodes:
@@ -369,7 +405,7 @@ class Previewer:
             raise ParameterError(f"time must be a finite number of seconds, got {t}")
         self.pose(t)
         renderer = offscreen(self.size[0], self.size[1], self.platform)
-        transparent = self.background[3] < 1.0
+        transparent = self.background[3] < 1.0 or self.sky is not None
         flags = 0
         if transparent:
             # draw on a clear (0,0,0,0) background and put it over the colour afterwards
@@ -385,7 +421,9 @@ class Previewer:
         finally:
             self._pscene.bg_color = np.asarray(self.background)
         depth = np.ascontiguousarray(depth, dtype=np.float32)
-        if transparent:
+        if self.sky is not None:
+            color = over_sky(over_background(color, depth, (0.0, 0.0, 0.0, 0.0)), self.sky)
+        elif transparent:
             color = over_background(color, depth, self.background)
         else:
             color = np.ascontiguousarray(color[..., :3])

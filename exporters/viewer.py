@@ -53,11 +53,9 @@ from meshgen.scenes.transforms import FrameState
 from meshgen.errors import MeshgenError
 
 DEFAULT_SIZE = (800, 600)
-ORBIT_COLOR = (0.55, 0.55, 0.6)
 MOVE_STEP = 0.1  # free camera: one key press moves this fraction of the scene radius
 MOVE_RATE = 1.0  # ... and holding the key this many radii per second
 REFRESH_RATE = 30.0  # frames per second asked of pyrender's viewer
-GL_LINE_LOOP = 2
 
 ORBIT, FREE = "orbit", "free"
 
@@ -109,7 +107,6 @@ class _State:
     target: np.ndarray
     show_orbits: bool
     axes: bool
-    orbits: list[tuple[Orbit, Any]] = field(default_factory=list)  # (orbit, pyrender node)
     frame_state: FrameState = field(default_factory=FrameState)
     mode: str = ORBIT
     free: FreeCamera | None = None
@@ -172,26 +169,11 @@ def _window_class() -> type:
         def _mg_pose_scene(self) -> None:
             state = self._meshgen
             t = state.clock.time
-            worlds = state.previewer.pose(t, state.frame_state)
-            for orbit, pnode in state.orbits:
-                state.previewer.pyrender_scene.set_pose(
-                    pnode, orbit.frame(worlds, t, state.frame_state)
-                )
+            state.previewer.pose(t, state.frame_state)
 
         def _mg_set_orbits(self, visible: bool) -> None:
             state = self._meshgen
-            pscene = state.previewer.pyrender_scene
-            if visible and not state.orbits:
-                for orbit in orbits(state.previewer.scene):
-                    points = orbit.points()
-                    mesh = state.previewer.line_mesh(
-                        points, np.arange(len(points)), ORBIT_COLOR, mode=GL_LINE_LOOP
-                    )
-                    state.orbits.append((orbit, pscene.add(mesh)))
-            elif not visible:
-                for _, pnode in state.orbits:
-                    pscene.remove_node(pnode)
-                state.orbits.clear()
+            state.previewer.show_orbits(visible)
             state.show_orbits = visible
 
         def _render(self) -> None:

@@ -463,6 +463,66 @@ def test_size_and_model_errors():
         preview.render(object(), size=(16, 16))
 
 
+# -- orbits and sky ----------------------------------------------------------------------
+def orbit_scene(radius=2.0, ball=0.1):
+    """A small ball on a circular Catmull-Rom orbit in the XZ plane, seen from straight above."""
+    points = [(radius * math.cos(a), 0.0, radius * math.sin(a))
+              for a in np.linspace(0, 2 * math.pi, 12, endpoint=False)]
+    ball = Node(name="ball", transforms=[CatmullRomPath(points=points, time=4.0)],
+                models=[Model(file="b", mesh=sphere(ball, 16, 8))])
+    camera = Camera(position=(0.0, 8.0, 0.0), look_at=(0.0, 0.0, 0.0), up=(0.0, 0.0, -1.0),
+                    fov=45.0, near=0.5, far=50.0)
+    return Scene(root=Node(name="scene", children=[ball]), camera=camera)
+
+
+def test_orbits_are_drawn_where_the_path_projects():
+    scene = orbit_scene()
+    plain = preview.render(scene, 1.0, size=(120, 120))
+    drawn = preview.render(scene, 1.0, size=(120, 120), orbits=True)
+    lines = drawn.foreground & ~plain.foreground
+    # the circle of radius 2 at distance 8 seen with a 45-degree fov: 2 / 8 / tan(22.5)
+    # of the half height
+    expected = 2.0 / 8.0 / math.tan(math.radians(22.5)) * 60.0
+    rows, cols = np.nonzero(lines)
+    radii = np.hypot(rows + 0.5 - 60.0, cols + 0.5 - 60.0)
+    assert len(radii) > 2 * math.pi * expected * 0.8  # the whole loop, not a few pixels
+    # a Catmull-Rom loop through 12 points bulges a little between them, never by a pixel
+    assert np.abs(radii - expected).max() < 2.0
+    angles = np.arctan2(rows + 0.5 - 60.0, cols + 0.5 - 60.0)
+    assert len(np.unique(np.floor((angles + math.pi) / (2 * math.pi) * 36))) == 36
+    # the same as the viewer's: they can be taken out again
+    previewer = preview.Previewer(scene, size=(120, 120), orbits=True)
+    assert previewer.orbits_shown
+    previewer.show_orbits(False)
+    assert not previewer.orbits_shown
+    assert np.array_equal(previewer.render(1.0).foreground, plain.foreground)
+
+
+def test_the_sky_is_behind_the_scene_scaled_to_cover_the_picture(tmp_path):
+    scene = orbit_scene(ball=0.6)
+    # a sky twice as wide as the picture: the middle half is kept, so the picture shows
+    # red on the left and blue on the right of its middle column
+    sky = np.zeros((60, 240, 3), dtype=np.uint8)
+    sky[:, :120] = (200, 30, 30)
+    sky[:, 120:] = (30, 30, 200)
+    Image.fromarray(sky).save(tmp_path / "sky.png")
+    plain = preview.render(scene, 1.0, size=(120, 120))
+    frame = preview.render(scene, 1.0, size=(120, 120), sky=tmp_path / "sky.png")
+    assert frame.color.shape == (120, 120, 3)
+    empty = ~binary_dilation(plain.foreground, iterations=2)
+    left, right = empty.copy(), empty.copy()
+    left[:, 55:], right[:, :65] = False, False
+    assert np.abs(frame.color[left].astype(int) - (200, 30, 30)).max() <= 2
+    assert np.abs(frame.color[right].astype(int) - (30, 30, 200)).max() <= 2
+    # the ball is drawn over it as without a sky
+    inside = plain.foreground & ~binary_dilation(~plain.foreground, iterations=1)
+    assert inside.sum() > 50
+    assert np.abs(frame.color[inside].astype(int) - plain.color[inside].astype(int)).max() <= 2
+    (tmp_path / "broken.png").write_text("not an image")
+    with pytest.raises(MeshgenError, match="broken.png"):
+        preview.render(scene, size=(16, 16), sky=tmp_path / "broken.png")
+
+
 # -- the demo scenes ---------------------------------------------------------------------
 DEMO_COVERAGE = {  # foreground fraction each demo must reach (and not exceed)
     "solar_system": (0.003, 0.2),  # small planets seen from the scene's distant camera
