@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from meshgen.exporters._compositing import Frame, opaque
 from meshgen.exporters._framing import Subject
 from meshgen.exporters._preview_options import frame_times
@@ -13,6 +15,9 @@ from meshgen.exporters._preview_scene import Previewer, Progress
 
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import atomic_output, atomic_path
+
+#: a GIF's one palette is made from about this many of its frames
+GIF_PALETTE_FRAMES = 6
 
 
 def render(subject: Subject, t: float = 0.0, **options: Any) -> Frame:
@@ -47,14 +52,16 @@ def write_animation(
     frames: int = 48,
     duration: float | None = None,
     start: float = 0.0,
+    speed: float = 1.0,
     progress: Progress | None = None,
     **options: Any,
 ) -> None:
     """Render `frames` pictures over `duration` seconds (default: one loop) to a GIF or MP4.
 
-    The file plays in real time (each frame shows for duration / frames seconds) and
-    loops; frames are opaque (a transparent background is flattened onto its colour).
-    MP4 needs the optional package imageio-ffmpeg.
+    The file plays `speed` scene seconds per second (1: real time, each frame shown for
+    duration / frames seconds; 4: a 32 s loop plays in 8 s) and loops; frames are opaque
+    (a transparent background is flattened onto its colour). MP4 needs the optional
+    package imageio-ffmpeg.
     """
     path = Path(path)
     suffix = path.suffix.lower()
@@ -69,6 +76,8 @@ def write_animation(
                 "(pip install imageio-ffmpeg); write a .gif instead",
                 file=path,
             )
+    if not (math.isfinite(speed) and speed > 0):
+        raise ParameterError(f"speed must be > 0 scene seconds per second, got {speed}")
     previewer = Previewer(scene, **options)
     if duration is None:
         duration = previewer.scene.loop_duration()
@@ -76,11 +85,17 @@ def write_animation(
             raise ParameterError("the scene does not move; give a duration to animate it anyway")
     times = frame_times(frames, duration, start)
     pictures = [opaque(f, previewer.background) for f in previewer.frames(times, progress)]
-    seconds_per_frame = duration / len(times) if duration > 0 else 0.1
+    seconds_per_frame = duration / len(times) / speed if duration > 0 else 0.1
     if suffix == ".gif":
         from PIL import Image
 
-        images = [Image.fromarray(p) for p in pictures]
+        # one palette for every frame: what stands still (a sky) keeps its pixels from
+        # frame to frame, so the file stays small and is written quickly
+        sample = np.concatenate(pictures[:: max(1, len(pictures) // GIF_PALETTE_FRAMES)])
+        palette = Image.fromarray(sample).quantize(
+            255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+        images = [Image.fromarray(p).quantize(palette=palette, dither=Image.Dither.NONE)
+                  for p in pictures]
         # GIF delays are in hundredths of a second; viewers treat < 2 as 10
         delay = max(20, round(seconds_per_frame * 1000 / 10) * 10)
         with atomic_path(path) as tmp:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -69,3 +70,37 @@ def frame_times(frames: int, duration: float, start: float = 0.0) -> np.ndarray:
     if not (math.isfinite(duration) and duration >= 0):
         raise ParameterError(f"duration must be >= 0 seconds, got {duration}")
     return start + np.arange(int(frames)) * (duration / int(frames))
+
+
+def parse_camera(text: str, default_fov: float = 45.0) -> Any:
+    """A camera from 'X,Y,Z[:LX,LY,LZ[:FOV]]': where it is, the point it looks at (default
+    the origin) and its vertical field of view in degrees (default `default_fov`); +Y is up,
+    and the near and far planes leave room for a scene 100 times its distance."""
+    from meshgen.scenes.model import Camera
+
+    parts = text.split(":")
+    if not 1 <= len(parts) <= 3:
+        raise ParameterError(f"camera must be X,Y,Z[:LX,LY,LZ[:FOV]], got {text!r}")
+
+    def point(part: str) -> tuple[float, float, float]:
+        try:
+            values = [float(v) for v in part.split(",")]
+        except ValueError:
+            values = []
+        if len(values) != 3 or not all(math.isfinite(v) for v in values):
+            raise ParameterError(f"camera must be X,Y,Z[:LX,LY,LZ[:FOV]], got {text!r}")
+        return values[0], values[1], values[2]
+
+    position = point(parts[0])
+    look_at = point(parts[1]) if len(parts) > 1 else (0.0, 0.0, 0.0)
+    try:
+        fov = float(parts[2]) if len(parts) > 2 else default_fov
+    except ValueError:
+        fov = math.nan
+    if not 0.0 < fov < 180.0:
+        raise ParameterError(f"camera field of view must be 0..180 degrees, got {text!r}")
+    distance = math.dist(position, look_at)
+    if distance == 0.0:
+        raise ParameterError(f"the camera looks at its own position: {text!r}")
+    return Camera(position=position, look_at=look_at, up=(0.0, 1.0, 0.0), fov=fov,
+                  near=distance * 1e-2, far=distance * 100.0)

@@ -24,6 +24,7 @@ from meshgen.exporters._preview_options import (
     MAX_SIZE,
     RGBA,
     frame_times,
+    parse_camera,
     parse_color,
     parse_size,
 )
@@ -46,6 +47,7 @@ __all__ = [
     "close",
     "frame_times",
     "framing_camera",
+    "parse_camera",
     "parse_color",
     "parse_size",
     "render",

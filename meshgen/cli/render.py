@@ -36,10 +36,23 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "(default black)")
     p.add_argument("--wireframe", action="store_true", help="draw the triangle edges over it")
     p.add_argument("--axes", action="store_true", help="draw the X (red), Y (green), Z (blue) axes")
+    p.add_argument("--camera", metavar="X,Y,Z[:LX,LY,LZ[:FOV]]",
+                   help="look from X,Y,Z at LX,LY,LZ (default the origin) with a vertical "
+                   "field of view of FOV degrees (default 45), +Y up, instead of the "
+                   "scene's camera")
+    p.add_argument("--orbits", action="store_true",
+                   help="draw the Catmull-Rom paths (a scene's orbits) as thin lines")
+    p.add_argument("--sky", metavar="IMAGE",
+                   help="an image drawn behind the scene instead of --background, scaled to "
+                   "cover the picture (the demos ship a starfield: textures/starfield.png "
+                   "beside `meshgen scene demos --path solar_system`)")
     p.add_argument("--frames", type=int, metavar="N",
                    help="number of frames of an animation (default 48)")
     p.add_argument("--duration", type=float, metavar="S",
                    help="seconds of scene time the animation covers (default: one loop)")
+    p.add_argument("--speed", type=float, metavar="X",
+                   help="scene seconds the animation plays per second (default 1, real "
+                   "time): --duration 48 --speed 6 plays 48 s of the scene in 8 s")
     p.add_argument("--gl", choices=("egl", "osmesa"),
                    help="OpenGL platform (default: EGL if it works, else OSMesa; "
                    "or set MESHGEN_GL)")
@@ -68,14 +81,21 @@ def run(args: argparse.Namespace) -> int:
     suffix = dst.suffix.lower()
     if suffix not in PICTURE_SUFFIXES + MOVIE_SUFFIXES:
         raise ParameterError(f"OUT must end in .png, .gif or .mp4, got {dst.name!r}")
-    if suffix in PICTURE_SUFFIXES and (args.frames is not None or args.duration is not None):
-        raise ParameterError("--frames and --duration make an animation: write a .gif or .mp4")
+    if suffix in PICTURE_SUFFIXES and (args.frames is not None or args.duration is not None
+                                       or args.speed is not None):
+        raise ParameterError(
+            "--frames, --duration and --speed make an animation: write a .gif or .mp4")
     require_file(src)
+    if args.sky is not None:
+        require_file(args.sky)
     options = {
         "size": preview.parse_size(args.size),
         "background": preview.parse_color(args.background),
         "wireframe": args.wireframe,
         "axes": args.axes,
+        "camera": None if args.camera is None else preview.parse_camera(args.camera),
+        "orbits": args.orbits,
+        "sky": args.sky,
         "platform": args.gl,
     }
     subject = load_subject(src, args)
@@ -83,16 +103,18 @@ def run(args: argparse.Namespace) -> int:
         preview.write_png(subject, dst, t=args.time, **options)
     else:
         frames = 48 if args.frames is None else args.frames
+        speed = 1.0 if args.speed is None else args.speed
         bar = _progress_bar()
         if bar is None:
             preview.write_animation(subject, dst, frames=frames, duration=args.duration,
-                                    start=args.time, **options)
+                                    start=args.time, speed=speed, **options)
         else:
             with bar:
                 task = bar.add_task("frames", total=frames)
                 preview.write_animation(
                     subject, dst, frames=frames, duration=args.duration, start=args.time,
-                    progress=lambda done, total: bar.update(task, completed=done), **options,
+                    speed=speed, progress=lambda done, total: bar.update(task, completed=done),
+                    **options,
                 )
     print(f"wrote {dst}")
     return 0

@@ -104,6 +104,27 @@ def test_gif_has_the_frames_and_timing(tmp_path):
     assert np.abs(pictures[0] - pictures[1]).sum() > 0  # it moves
 
 
+def test_an_animation_plays_at_the_speed_asked(tmp_path):
+    target = tmp_path / "fast.gif"
+    # 2 s of scene time over 4 frames, played 2.5 times as fast: 200 ms a frame
+    preview.write_animation(spinning_scene(), target, frames=4, duration=2.0, speed=2.5,
+                            size=(48, 48), background="#102030")
+    with Image.open(target) as gif:
+        assert gif.n_frames == 4 and gif.info["duration"] == 200
+        pictures = []
+        for k in range(4):
+            gif.seek(k)
+            pictures.append(np.asarray(gif.convert("RGB")).astype(int))
+    # one palette for all frames: the still background is the same colour in each
+    corners = {tuple(p[0, 0]) for p in pictures}
+    assert len(corners) == 1 and np.abs(np.array(corners.pop()) - (16, 32, 48)).max() <= 4
+    for bad in (0.0, -1.0, float("nan")):
+        with pytest.raises(ParameterError, match="speed"):
+            preview.write_animation(spinning_scene(), tmp_path / "x.gif", frames=2,
+                                    speed=bad, size=(8, 8))
+    assert not (tmp_path / "x.gif").exists()
+
+
 def test_static_scene_needs_a_duration(tmp_path):
     with pytest.raises(ParameterError, match="does not move"):
         preview.write_animation(sphere(1.0, 8, 4), tmp_path / "x.gif", frames=2, size=(8, 8))
@@ -226,3 +247,40 @@ def test_cli_renders_a_scene_with_its_camera_and_animates_it(tmp_path, capsys):
         assert movie.n_frames == 5
         assert movie.info["duration"] == 400  # the 2 s loop over 5 frames
     assert "wrote" in capsys.readouterr().out
+
+
+def test_cli_sky_orbits_and_speed(tmp_path, capsys):
+    exporters.write_mesh(sphere(1.0, 16, 8), tmp_path / "ball.obj")
+    xml = tmp_path / "world.xml"
+    xml.write_text(WORLD)
+    Image.new("RGB", (64, 32), (10, 200, 90)).save(tmp_path / "sky.png")
+    png = tmp_path / "world.png"
+    assert main(["render", str(xml), str(png), "--size", "40x40", "--orbits",
+                 "--sky", str(tmp_path / "sky.png")]) == 0
+    picture = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    assert np.abs(picture[0, 0] - (10, 200, 90)).max() <= 2  # the sky, not black
+    capsys.readouterr()
+    assert main(["render", str(xml), str(png), "--speed", "2"]) == 2
+    assert "--speed" in capsys.readouterr().err
+    assert main(["render", str(xml), str(tmp_path / "w.gif"), "--sky",
+                 str(tmp_path / "nosky.png")]) == 1
+    assert "nosky.png" in capsys.readouterr().err and not (tmp_path / "w.gif").exists()
+
+
+def test_cli_camera_replaces_the_scenes(tmp_path, capsys):
+    exporters.write_mesh(sphere(1.0, 16, 8), tmp_path / "ball.obj")
+    xml = tmp_path / "world.xml"
+    xml.write_text(WORLD)
+    own, same, far = (tmp_path / f"{n}.png" for n in ("own", "same", "far"))
+    assert main(["render", str(xml), str(own), "--size", "40x40"]) == 0
+    # WORLD's own camera, given on the command line (its near/far do not show here)
+    assert main(["render", str(xml), str(same), "--size", "40x40",
+                 "--camera", "0,0,4:0,0,0:50"]) == 0
+    assert main(["render", str(xml), str(far), "--size", "40x40", "--camera", "0,0,8"]) == 0
+    drawn = [np.asarray(Image.open(p).convert("L")) > 0 for p in (own, same, far)]
+    assert np.array_equal(drawn[0], drawn[1])
+    assert drawn[2].sum() < drawn[0].sum() / 2  # twice as far (and a narrower fov)
+    for bad in ("1,2", "0,0,4:0,0", "0,0,4:0,0,0:0", "0,0,4:0,0,4", "a,b,c"):
+        capsys.readouterr()
+        assert main(["render", str(xml), str(own), "--camera", bad]) == 2
+        assert "camera" in capsys.readouterr().err
