@@ -46,11 +46,16 @@ done
 
 echo "== rendering the solar system"
 # the picture and the animation are made side by side (two cores); each must succeed
+# closer than the scene's camera (which keeps all eight planets in view all loop long),
+# with the orbits, over the demos' starfield; the animation is Earth's 16 s year at
+# twice its speed (8 s)
 "$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.png" --time 3 \
-  --size 960x540 &
+  --size 960x540 --camera 8,30,48:0,-4,-4:50 --orbits \
+  --sky "$(dirname "$SOLAR")/textures/starfield.png" &
 PICTURE=$!
 "$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.gif" --size 480x270 \
-  --frames 48 --duration 4
+  --frames 48 --duration 16 --speed 2 --camera 8,30,48:0,-4,-4:50 --orbits \
+  --sky "$(dirname "$SOLAR")/textures/starfield.png"
 wait "$PICTURE"
 
 echo "== done: $OUT"
