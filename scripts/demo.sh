@@ -46,8 +46,9 @@ primitives() {
 
 animation() {
   echo "== rendering the solar system's animation"
+  # the view of the picture below; the animation is Earth's 16 s year at twice its speed (8 s)
   "$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.gif" --size 480x270 \
-    --frames 48 --duration 4
+    --frames 48 --duration 16 --speed 2 "${VIEW[@]}"
 }
 
 exports() {
@@ -59,7 +60,7 @@ exports() {
   done
   echo "== rendering the solar system"
   "$MESHGEN" render "$OUT/solar_system/solar_system.xml" "$OUT/solar_system.png" --time 3 \
-    --size 960x540
+    --size 960x540 "${VIEW[@]}"
 }
 
 # a stream in the background: its output is kept and shown when it has ended
@@ -83,6 +84,9 @@ SOLAR=$("$MESHGEN" scene demos --path solar_system)
 "$MESHGEN" scene info "$OUT/solar_system/solar_system.xml" > "$OUT/solar_system/scene-info.txt"
 head -n 7 "$OUT/solar_system/scene-info.txt"
 
+# closer than the scene's camera (which keeps all eight planets in view all loop long),
+# with the orbits, over the demos' starfield
+VIEW=(--camera 8,30,48:0,-4,-4:50 --orbits --sky "$(dirname "$SOLAR")/textures/starfield.png")
 start animation
 start exports
 finish primitives

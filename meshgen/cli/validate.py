@@ -3,14 +3,41 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
-from meshgen.cli._inputs import SCENE_SUFFIXES, add_scene_options, load_scene
+from meshgen.cli._inputs import add_scene_options, print_warnings
 from meshgen.errors import ParameterError
-from meshgen.fileio import atomic_output, require_file
+from meshgen.fileio import atomic_output
 
-FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
+#: report format -> the output suffixes it is chosen by (the first is its own)
+REPORT_FORMATS: dict[str, tuple[str, ...]] = {
+    "json": (".json",),
+    "md": (".md", ".markdown"),
+    "html": (".html", ".htm"),
+}
+
+
+def report_format(output: str | None, name: str | None = None) -> str:
+    """The format a report is written in: `name` when given (it wins over the suffix, as
+    `convert --to` does), else the one `output`'s suffix names, else Markdown (stdout).
+
+    An output whose suffix names no report format (`report.pdf`) is a usage error listing
+    the formats, rather than Markdown written under a misleading name.
+    """
+    if name is not None:
+        return name
+    if output is None:
+        return "md"
+    suffix = Path(output).suffix.lower()
+    for fmt, suffixes in REPORT_FORMATS.items():
+        if suffix in suffixes:
+            return fmt
+    known = ", ".join(f"{fmt} ({' '.join(suffixes)})" for fmt, suffixes in REPORT_FORMATS.items())
+    raise ParameterError(
+        f"{suffix or 'a name without a suffix'} is not a report format; the formats are "
+        f"{known}, and --format chooses one whatever the suffix", file=output)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -25,10 +52,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("files", nargs="+", metavar="FILE",
                    help="mesh files (any readable format), or scene .xml files: each of a "
                    "scene's distinct meshes gets a section")
-    p.add_argument("--format", choices=sorted(FORMATS), default=None,
-                   help="report format (default: from the -o suffix, else md)")
+    p.add_argument("--format", choices=list(REPORT_FORMATS), default=None,
+                   help="report format; given, it wins over the -o suffix (default: from "
+                   "the -o suffix, else md)")
     p.add_argument("-o", "--output", metavar="REPORT",
-                   help="write the report here instead of to standard output")
+                   help="write the report here instead of to standard output; its suffix "
+                   "(.json, .md, .html) chooses the format unless --format is given")
     p.add_argument("--strict", action="store_true", help="fail on warnings too")
     p.add_argument("--expect", choices=["closed", "open"], default=None,
                    help="closed: boundary edges are errors (the default for mesh files); "
@@ -42,74 +71,34 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _format(args: argparse.Namespace) -> str:
-    if args.format:
-        return args.format
-    if args.output:
-        suffix = Path(args.output).suffix.lower()
-        for name, ext in FORMATS.items():
-            if suffix == ext or (name == "md" and suffix == ".markdown"):
-                return name
-    return "md"
-
-
-#: pixel size of the pictures in an HTML report
-PICTURE_SIZE = (360, 270)
-
-
 def run(args: argparse.Namespace) -> int:
-    """Read every file, validate them together, write the report; exit 0, 1 (errors) or 2."""
-    from meshgen import exporters
+    """Validate every file into one report and write it; exit 0, 1 (errors) or 2."""
     from meshgen.pipeline.convert import plural
-    from meshgen.validation import validate_meshes
+    from meshgen.pipeline.validate import ValidateOptions, validate_files
 
-    if args.tolerance is not None and not args.tolerance > 0:
-        raise ParameterError(f"--tolerance must be > 0, got {args.tolerance}")
-    paths = [Path(name) for name in args.files]
-    for path in paths:
-        require_file(path)
-    short = len({p.name for p in paths}) == len(paths)
-    names, meshes, expects, sources, known = [], [], [], [], []
-    for path in paths:
-        label = path.name if short else str(path)
-        if path.suffix.lower() in SCENE_SUFFIXES:
-            from meshgen.validation.scene import checked_known, recorded_expectation, scene_models
-
-            scene = load_scene(path, args)
-            for model in scene_models(scene):
-                names.append(f"{label}: {model.file}")
-                meshes.append(model.mesh)
-                expects.append(args.expect or recorded_expectation(model))
-                sources.append(str(model.path) if model.path else model.file)
-                known.append(checked_known(scene, model))
-        else:
-            names.append(label)
-            meshes.append(exporters.read_mesh(path))
-            expects.append(args.expect or "closed")
-            sources.append(str(path))
-            known.append(())
-    fmt = _format(args)
-    images = None
-    if fmt == "html" and args.pictures:
-        from meshgen.exporters.preview import render_png_bytes
-
-        # a wireframe over the lit surface shows the tessellation the findings talk about
-        images = [render_png_bytes(mesh, size=PICTURE_SIZE, wireframe=True, background="#20252d")
-                  for mesh in meshes]
-    report = validate_meshes(
-        list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
-        images=images, known=known,
-    )
-    text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
+    options = ValidateOptions(
+        expect=args.expect, tolerance=args.tolerance, allow_outside=args.allow_outside,
+        generate_missing=args.generate_missing,
+    ).check()
+    fmt = report_format(args.output, args.format)
+    options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures)
+    report = validate_files(args.files, options)
+    print_warnings(report.reader_warnings)
+    text = report.to_text(fmt)
     if args.output:
         with atomic_output(args.output, "w", encoding="utf-8") as handle:
             handle.write(text)
     else:
         sys.stdout.write(text)
+    unread = [m for m in report.meshes if not m.readable]
+    for section in unread:
+        print(f"meshgen: error: {section.findings[0].message}", file=sys.stderr)
+    meshes = len(report.meshes) - len(unread)
     verdict = "passed" if report.passed(args.strict) else "FAILED"
     where = f" -> {args.output}" if args.output else ""
+    unread_note = f" ({plural(len(unread), 'file')} not read)" if unread else ""
     print(
-        f"meshgen validate: {len(meshes)} mesh{'es' if len(meshes) != 1 else ''} {verdict}: "
+        f"meshgen validate: {meshes} mesh{'es' if meshes != 1 else ''}{unread_note} {verdict}: "
         f"{plural(report.errors, 'error')}, {plural(report.warnings, 'warning')}{where}",
         file=sys.stderr,
     )

@@ -401,7 +401,7 @@ def convert_scene_to_folder(source: str | Path, folder: str | Path,
                            "the scene and its model files)", file=folder)
     outcome = Outcome(source, xml_target)
     scene = read_scene(source, options, outcome.notes, outcome.reports)
-    outcome.warnings.extend(str(w) for w in scene.warnings)
+    outcome.warnings.extend(scene.warnings)
     place_scene(scene, options)
     for _, model in scene.models():
         if model.mesh is None:
@@ -455,7 +455,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
     _writer_options(options, fmt, target)  # a writer option the format lacks: before reading
     if is_scene_input(source, options):
         scene = read_scene(source, options, outcome.notes, outcome.reports)
-        outcome.warnings.extend(str(w) for w in scene.warnings)
+        outcome.warnings.extend(scene.warnings)
         have = scene_attributes(scene)
         place_scene(scene, options)
         meshes = scene.meshes()
