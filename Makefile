@@ -14,7 +14,7 @@ APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglx-mesa
 # the other PyOpenGL release the platform detection is tested against (tests/exporters)
 ALT := .tools/pyopengl-other
 
-.PHONY: setup system venv uv node_tools demo test test-latest lock lint bench clean
+.PHONY: setup system venv uv node_tools blender demo test test-latest lock lint bench clean
 
 setup: system venv
 
@@ -59,6 +59,8 @@ lock: $(UV)
 	$(UV) lock --upgrade --python $(PYTHON)
 	$(COMPILE) tools/uv-requirements.in -o tools/uv-requirements.txt
 	$(COMPILE) tools/pyopengl-other.in -o tools/pyopengl-other.txt
+	$(UV) pip compile --quiet --generate-hashes --universal --python-version 3.11 --no-header \
+	  tools/blender.in -o tools/blender.txt
 
 demo: setup
 	$(VENV)/bin/meshgen --version
@@ -76,10 +78,21 @@ tools/node_modules/.installed: tools/package.json tools/package-lock.json
 	npm ci --prefix tools --no-audit --no-fund --loglevel=error
 	touch $@
 
+# Blender as a Python module (bpy, pinned with hashes in tools/blender.txt) in a venv of its
+# own, for the tests that import meshgen's files into Blender. bpy 4.5's wheels are for
+# CPython 3.11 only: uv takes the machine's 3.11 whatever python3 is (it never downloads one).
+BLENDER := .tools/blender
+blender: $(BLENDER)/.installed
+
+$(BLENDER)/.installed: $(UV) tools/blender.txt
+	$(UV) venv --quiet --allow-existing --python 3.11 $(BLENDER)
+	$(UV) pip install --quiet --require-hashes --python $(BLENDER)/bin/python -r tools/blender.txt
+	touch $@
+
 lint: venv
 	$(VENV)/bin/ruff check .
 
-test: setup lint node_tools $(ALT)/.installed
+test: setup lint node_tools $(ALT)/.installed $(BLENDER)/.installed
 	MESHGEN_PYOPENGL_OTHER=$(abspath $(ALT)) $(PY) -m pytest -q
 	$(PY) -m benchmarks --smoke
 
