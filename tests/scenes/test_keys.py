@@ -6,24 +6,32 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from meshgen.scenes import CatmullRomPath, FrameState, Node, Scene, Spin
+from meshgen.scenes import (
+    CatmullRomPath,
+    FrameState,
+    Model,
+    Node,
+    Scale,
+    Scene,
+    Spin,
+    Translate,
+)
 from meshgen.scenes.keys import (
+    ALIGN_SAMPLES_PER_SEGMENT,
     MAX_KEYS,
-    align_keys,
-    align_quaternions,
-    check_key_budget,
+    AlignedFrames,
+    Sampler,
     key_times,
     path_keys,
     path_sample_times,
-    path_tolerance,
-    sample_count,
-    sampled_path_times,
+    repeated,
+    scene_tolerance,
     spin_angles,
-    spin_keys,
 )
 from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
+from meshgen.shapes import box
 
 period = st.floats(0.1, 20.0)
 coordinate = st.floats(-5.0, 5.0)
@@ -56,7 +64,9 @@ def test_more_keys_than_the_cap_are_refused_naming_what_needs_them():
        axis=st.tuples(coordinate, coordinate, coordinate).filter(lambda a: np.linalg.norm(a) > .1))
 def test_spin_keys_are_the_spin_at_their_times(time, duration, axis):
     spin = Spin(time, axis)
-    times, quats = spin_keys(spin, duration)
+    node = Node("n", [spin], models=[Model("b.3d", mesh=box(1.0))])
+    times, quats = Sampler(Scene(Node("s", children=[node])), duration=duration,
+                           exact_spins=True).spin_quaternions(node, spin)
     assert times[-1] == duration
     matrices = Rotation.from_quat(quats).as_matrix()
     for t, m in zip(times, matrices):
@@ -85,16 +95,17 @@ def test_hermite_path_keys_are_the_catmull_rom_curve(pts, time, duration, u):
 
 
 @settings(max_examples=30, deadline=None)
-@given(pts=points, time=period, duration=st.floats(0.1, 30.0),
-       tolerance=st.sampled_from([1e-2, 1e-3]), align=st.booleans())
-def test_sample_counts_are_the_samples_made(pts, time, duration, tolerance, align):
-    path = CatmullRomPath(pts, time, align=align)
-    times = sampled_path_times(path, duration, tolerance)
-    assert times[-1] >= duration - 1e-9 * duration and np.all(np.diff(times) > 0)
-    assert sample_count(path, duration, tolerance) == len(times) * (2 if align else 1)
-    spin = Spin(time, (0, 1, 0))
-    spin_times, _ = spin_angles(spin, duration, cover=True)
-    assert sample_count(spin, duration, tolerance) == len(spin_times)
+@given(pts=points, time=period, duration=st.floats(0.1, 30.0), cover=st.booleans())
+def test_repeated_loops_end_at_the_clip_or_cover_it(pts, time, duration, cover):
+    path = CatmullRomPath(pts, time)
+    one = path_sample_times(path, 1e-3)
+    times = repeated(one, time, duration, cover=cover)
+    assert times[0] == 0.0 and np.all(np.diff(times) > 0)
+    if cover:
+        assert times[-1] >= duration - 1e-9 * duration
+        np.testing.assert_allclose(times[: len(one)], one)
+    else:
+        assert times[-1] == duration
 
 
 @settings(max_examples=20, deadline=None)
@@ -108,23 +119,81 @@ def test_path_samples_stay_within_the_tolerance(pts, time, tolerance):
     polyline = positions[:-1, None] + (positions[1:] - positions[:-1])[:, None] * fine[:, None]
     err = np.linalg.norm(path.position(between.reshape(-1)).reshape(polyline.shape) - polyline,
                          axis=-1)
-    assert err.max() <= path_tolerance(path, tolerance) + 1e-9
+    assert err.max() <= tolerance + 1e-9
 
 
-def test_aligned_keys_are_the_course_frames_in_time_order():
-    pts = np.array([[0, 0, 0], [4, 1, 0], [5, 0, 3], [1, -1, 4], [-2, 0, 1.0]])
-    path = CatmullRomPath(pts, 5.0, align=True)
-    times, quats = align_keys(path, 7.5)
-    state = FrameState()
-    for t, q in zip(times, quats):
-        np.testing.assert_allclose(Rotation.from_quat(q).as_matrix(), path.frame(float(t), state),
-                                   atol=1e-9)
-    np.testing.assert_allclose(align_quaternions(path, times), quats)
+PTS = np.array([[0, 0, 0], [4, 1, 0], [5, 0, 3], [1, -1, 4], [-2, 0, 1.0]])
 
 
-def test_the_key_budget_names_the_transform_that_needs_most():
-    scene = Scene(Node("scene", children=[
-        Node("slow", [Spin(100.0, (0, 1, 0))]), Node("fast", [Spin(1.0, (0, 0, 1))])]))
-    check_key_budget(scene, budget=406)  # 4 + 1 and 400 + 1 keys
-    with pytest.raises(MeshgenError, match="406 time samples.*limit of 405.*this 1 s period"):
-        check_key_budget(scene, budget=405)
+def test_aligned_frames_are_the_course_rule_at_its_steps_and_continuous_between():
+    path = CatmullRomPath(PTS, 5.0, align=True)
+    frames = AlignedFrames()
+    h = path.time / len(PTS) / ALIGN_SAMPLES_PER_SEGMENT
+    steps = np.arange(200) * h
+    np.testing.assert_allclose(frames.frames(path, steps), path.frames(steps, FrameState()),
+                               atol=1e-12)
+    # just before and after a step: the same frame, within the curve's turn over 1e-9 s
+    k = 37 * h
+    before, after = frames.frames(path, np.array([k - 1e-9, k + 1e-9]))
+    np.testing.assert_allclose(before, after, atol=1e-6)
+    # in any order, and the scene evaluation agrees
+    np.testing.assert_allclose(frames.frames(path, np.array([3.3, 0.4]))[1],
+                               frames.frames(path, np.array([0.4]))[0])
+
+
+def _rotation_angle(a, b):
+    return (Rotation.from_quat(a).inv() * Rotation.from_quat(b)).magnitude()
+
+
+@settings(max_examples=10, deadline=None)
+@given(pts=points.filter(lambda p: np.ptp(p, axis=0).max() > 1.0), time=period,
+       duration=st.floats(0.5, 20.0))
+def test_aligned_keys_interpolated_either_way_stay_within_their_share(pts, time, duration):
+    path = CatmullRomPath(pts, time, align=True)
+    node = Node("n", [path], models=[Model("b.3d", mesh=box(1.0))])
+    scene = Scene(Node("s", children=[node]))
+    keys = Sampler(scene, duration=duration)
+    times, quats = keys.aligned(node, path)
+    assert times[0] == 0.0 and times[-1] == duration
+    radius = keys.reaches[(id(node), id(path))].radius
+    t = np.sort(np.random.default_rng(1).uniform(0, duration, 400))
+    k = np.clip(np.searchsorted(times, t) - 1, 0, len(times) - 2)
+    u = (t - times[k]) / (times[k + 1] - times[k])
+    q0, q1 = quats[k], quats[k + 1]
+    lerp = q0 * (1 - u)[:, None] + q1 * u[:, None]  # component-wise, as Blender
+    true = keys.frames.quaternions(path, t)
+    moved = 2 * radius * np.sin(_rotation_angle(lerp / np.linalg.norm(lerp, axis=1)[:, None],
+                                                true) / 2)
+    assert moved.max() <= keys.share
+
+
+def test_a_spin_far_from_its_axis_or_under_a_scale_gets_more_keys():
+    def keys_of(radius, factor):
+        spin = Spin(2.0, (0, 1, 0))
+        node = Node("n", [Scale((factor,) * 3), spin], models=[Model("b.3d", mesh=box(radius))])
+        far = Node("far", [Translate((50.0, 0.0, 0.0))], models=[Model("b.3d", mesh=box(1.0))])
+        scene = Scene(Node("s", children=[node, far]))
+        return len(Sampler(scene).spin(node, spin)[0])
+
+    assert keys_of(1.0, 1.0) < keys_of(8.0, 1.0)
+    assert keys_of(1.0, 1.0) < keys_of(1.0, 8.0)
+    assert keys_of(8.0, 1.0) == keys_of(1.0, 8.0)
+
+
+def test_the_tolerance_is_relative_to_the_scene_diagonal_at_t0():
+    scene = Scene(Node("s", models=[Model("b.3d", mesh=box(2.0))]))
+    assert scene_tolerance(scene) == pytest.approx(1e-4 * 2.0 * math.sqrt(3))
+    assert scene_tolerance(scene, 1e-2) == pytest.approx(1e-2 * 2.0 * math.sqrt(3))
+    assert scene_tolerance(Scene()) == 1e-4  # nothing drawn: one scene unit
+    with pytest.raises(MeshgenError, match="tolerance must be a number > 0"):
+        scene_tolerance(scene, 0.0)
+
+
+def test_periods_far_apart_are_refused_naming_duration_and_fit_a_shorter_clip():
+    fast = Spin(0.07, (0, 1, 0))
+    node = Node("fast", [fast], models=[Model("b.3d", mesh=box(1.0))])
+    scene = Scene(Node("s", children=[node, Node("slow", [Spin(9900.0, (0, 0, 1))])]))
+    with pytest.raises(MeshgenError, match="--duration SECONDS"):
+        Sampler(scene).spin(node, fast)
+    times, _ = Sampler(scene, duration=60.0).spin(node, fast)
+    assert times[-1] == 60.0 and len(times) < MAX_KEYS
