@@ -25,7 +25,7 @@ from meshgen.exporters._gltf_document import (
     unit01,
 )
 from meshgen.exporters._gltf_material import material
-from meshgen.scenes.keys import ALIGN_SAMPLES_PER_SEGMENT, align_keys, path_keys, spin_keys
+from meshgen.scenes.keys import ANIMATION_TOLERANCE, Sampler, path_keys
 from meshgen.scenes.model import Camera, Light, Model, Node, Scene, light_intensity
 from meshgen.scenes.orientation import turn_minus_z_toward
 from meshgen.scenes.transforms import Spin
@@ -35,7 +35,7 @@ from meshgen.errors import MeshgenError
 from meshgen.mesh import Mesh
 
 __all__ = [
-    "ALIGN_SAMPLES_PER_SEGMENT",
+    "ANIMATIONS",
     "DEFAULT_ASPECT_RATIO",
     "EXACT_V_ATTRIBUTE",
     "GLB_BIN",
@@ -43,13 +43,15 @@ __all__ = [
     "GLB_MAGIC",
     "Document",
     "NodeSlots",
-    "align_keys",
     "mesh_document",
-    "path_keys",
     "scene_document",
-    "spin_keys",
     "transform_chain",
 ]
+
+#: How a scene's animation is keyed (docs/export.md, "Animation"): `sampled`, LINEAR keys
+#: that every importer plays within the tolerance, also one interpolating quaternions
+#: component-wise (Blender); `cubic`, paths as exact CUBICSPLINE keys (the spec's spline).
+ANIMATIONS = ("sampled", "cubic")
 
 #: The course XML gives no aspect ratio (the window decides); a square viewport is written.
 DEFAULT_ASPECT_RATIO = 1.0
@@ -129,28 +131,43 @@ def mesh_document(mesh: Mesh, name: str, doc: Document) -> Document:
     return doc
 
 
-def scene_document(scene: Scene, doc: Document, aspect_ratio: float = DEFAULT_ASPECT_RATIO) -> (
-    Document
-):
-    """The scene's hierarchy, meshes, materials, lights, camera and one looping animation."""
-    duration = scene.loop_duration()
-    animation = g.Animation(name="loop")
+def scene_document(
+    scene: Scene, doc: Document, aspect_ratio: float = DEFAULT_ASPECT_RATIO, *,
+    animation: str = "sampled", tolerance: float = ANIMATION_TOLERANCE,
+    duration: float | None = None,
+) -> Document:
+    """The scene's hierarchy, meshes, materials, lights, camera and one looping animation.
+
+    `animation` is one of ANIMATIONS; `tolerance` (relative to the scene's size) and
+    `duration` (seconds; default one loop) are meshgen.scenes.keys.Sampler's.
+    """
+    if animation not in ANIMATIONS:
+        raise MeshgenError(f"the animation is keyed sampled or cubic, not {animation!r}")
+    keys = Sampler(scene, tolerance, duration, exact_spins=animation == "cubic")
+    clip = _Clip(g.Animation(name="loop"), keys, animation == "cubic")
     top = scene.root
     if top.transforms or top.models or top.lights:
-        roots = [_scene_node(top, doc, animation, duration)]
+        roots = [_scene_node(top, doc, clip)]
     else:  # an empty root is only a grouping: the glTF scene is that already
-        roots = [_scene_node(child, doc, animation, duration) for child in top.children]
+        roots = [_scene_node(child, doc, clip) for child in top.children]
     if scene.camera is not None:
         roots.append(add_camera(doc, scene.camera, aspect_ratio))
-    if animation.channels:
-        doc.gltf.animations.append(animation)
+    if clip.animation.channels:
+        doc.gltf.animations.append(clip.animation)
     name = scene.path.stem if scene.path is not None else None
     doc.gltf.scenes = [g.Scene(name=name, nodes=roots)]
     doc.gltf.scene = 0
     return doc
 
 
-def _scene_node(node: Node, doc: Document, animation: g.Animation, duration: float) -> int:
+class _Clip:
+    """The animation being written, the sampler its keys come from, and how paths are keyed."""
+
+    def __init__(self, animation: g.Animation, keys: Sampler, cubic: bool) -> None:
+        self.animation, self.keys, self.cubic = animation, keys, cubic
+
+
+def _scene_node(node: Node, doc: Document, clip: _Clip) -> int:
     """Write a scene node as its chain of glTF nodes; returns the outermost one's index."""
     chain = transform_chain(node.transforms)
     indices = []
@@ -165,7 +182,7 @@ def _scene_node(node: Node, doc: Document, animation: g.Animation, duration: flo
             gnode.scale = floats(slots.scale)
         index = doc.add_node(gnode)
         if slots.animated is not None:
-            _animate(doc, animation, index, slots.animated, duration)
+            _animate(doc, clip, index, node, slots.animated)
         if indices:
             doc.gltf.nodes[indices[-1]].children = [index]
         indices.append(index)
@@ -182,29 +199,35 @@ def _scene_node(node: Node, doc: Document, animation: g.Animation, duration: flo
     children = [
         add_light(doc, light, f"{node.name}_light{k}") for k, light in enumerate(node.lights)
     ]
-    children += [_scene_node(child, doc, animation, duration) for child in node.children]
+    children += [_scene_node(child, doc, clip) for child in node.children]
     if children:
         inner.children = children
     return indices[0]
 
 
-def _animate(
-    doc: Document, animation: g.Animation, node: int, transform: Any, duration: float
-) -> None:
+def _animate(doc: Document, clip: _Clip, index: int, node: Node, transform: Any) -> None:
     """Add the transform's channels, and give the node the animation's value at t = 0 as its
     rest pose, so a reader that does not play the clip still sees the scene at t = 0."""
-    gnode = doc.gltf.nodes[node]
+    gnode = doc.gltf.nodes[index]
+    keys, animation = clip.keys, clip.animation
     if isinstance(transform, Spin):
-        times, quats = spin_keys(transform, duration)
-        doc.channel(animation, node, "rotation", times, quats, "LINEAR")
+        times, quats = keys.spin_quaternions(node, transform)
+        doc.channel(animation, index, "rotation", times, quats, "LINEAR")
         gnode.rotation = _rest(times, quats, gltf_quaternion)
         return
-    times, keys = path_keys(transform, duration)
-    doc.channel(animation, node, "translation", times, keys.reshape(-1, 3), "CUBICSPLINE")
-    gnode.translation = _rest(times, keys[:, 1], floats)  # [in-tangent, value, out-tangent]
+    if clip.cubic:
+        times, hermite = path_keys(transform, keys.duration)
+        doc.channel(animation, index, "translation", times, hermite.reshape(-1, 3),
+                    "CUBICSPLINE")
+        positions = hermite[:, 1]  # [in-tangent, value, out-tangent]
+    else:
+        times = keys.path_times(node, transform)
+        positions = transform.position(times)
+        doc.channel(animation, index, "translation", times, positions, "LINEAR")
+    gnode.translation = _rest(times, positions, floats)
     if transform.align:
-        times, quats = align_keys(transform, duration)
-        doc.channel(animation, node, "rotation", times, quats, "LINEAR")
+        times, quats = keys.aligned(node, transform)
+        doc.channel(animation, index, "rotation", times, quats, "LINEAR")
         gnode.rotation = _rest(times, quats, gltf_quaternion)
 
 

@@ -10,14 +10,7 @@ from pathlib import Path
 
 import numpy as np
 from meshgen.exporters._usd_shading import author_camera, author_light, author_material
-from meshgen.scenes.keys import (
-    MAX_KEYS,
-    PATH_TOLERANCE,
-    align_quaternions,
-    check_key_budget,
-    sampled_path_times,
-    spin_angles,
-)
+from meshgen.scenes.keys import ANIMATION_TOLERANCE, MAX_KEYS, Sampler
 from meshgen.scenes.model import Model, Node, Scene
 from meshgen.scenes.orientation import axis_angle_quaternions
 from meshgen.scenes.transforms import CatmullRomPath, Rotate, Scale, Spin, Translate
@@ -171,15 +164,12 @@ def _set_samples(attr: Usd.Attribute, codes: np.ndarray, values: object) -> None
 
 
 def author_transforms(
-    xformable: UsdGeom.Xformable,
-    transforms: list,
-    loop: float,
-    tcps: float,
-    relative_tolerance: float,
+    xformable: UsdGeom.Xformable, node: Node, keys: Sampler, tcps: float
 ) -> None:
-    """One xformOp per scene transform, in the scene's order; animations as time samples."""
+    """One xformOp per transform of `node`, in the scene's order; animations as time samples
+    (from `keys`, whose runs cover the clip by whole steps: USD holds the last sample)."""
     ops = _Ops(xformable)
-    for tr in transforms:
+    for tr in node.transforms:
         if isinstance(tr, Translate):
             ops.add(UsdGeom.XformOp.TypeTranslate, None).Set(Gf.Vec3d(*tr.offset))
         elif isinstance(tr, Scale):
@@ -192,7 +182,7 @@ def author_transforms(
                 k, sign = principal
                 ops.add(_ROTATE_OPS[k], None).Set(sign * tr.angle)
         elif isinstance(tr, Spin):
-            times, angles = spin_angles(tr, loop, cover=True)
+            times, angles = keys.spin(node, tr)
             principal = _principal_axis(tr.axis)
             if principal is None:
                 op = ops.add(UsdGeom.XformOp.TypeOrient, "spin")
@@ -203,11 +193,12 @@ def author_transforms(
                 values = (sign * angles).tolist()
             _set_samples(op.GetAttr(), times * tcps, values)
         elif isinstance(tr, CatmullRomPath):
-            times = sampled_path_times(tr, loop, relative_tolerance)
+            times = keys.path_times(node, tr)
             op = ops.add(UsdGeom.XformOp.TypeTranslate, "path")
             _set_samples(op.GetAttr(), times * tcps, Vt.Vec3dArray.FromNumpy(tr.position(times)))
             if tr.align:
-                quats = align_quaternions(tr, times)  # (x, y, z, w), as QuatdArray.FromNumpy takes
+                # (x, y, z, w), as QuatdArray.FromNumpy takes
+                times, quats = keys.aligned(node, tr)
                 rot = ops.add(UsdGeom.XformOp.TypeOrient, "align")
                 _set_samples(rot.GetAttr(), times * tcps, Vt.QuatdArray.FromNumpy(quats))
         else:
@@ -224,17 +215,19 @@ class SceneWriter:
         stage: Usd.Stage,
         scene: Scene,
         texture_asset: TextureResolver,
-        relative_tolerance: float = PATH_TOLERANCE,
+        relative_tolerance: float = ANIMATION_TOLERANCE,
         tcps: float = TIME_CODES_PER_SECOND,
         max_samples: int = MAX_TIME_SAMPLES,
+        duration: float | None = None,
     ) -> None:
-        check_key_budget(scene, relative_tolerance, max_samples)
+        # USD slerps orient samples and interpolates angles linearly: quarter turns are exact
+        self.keys = Sampler(scene, relative_tolerance, duration, exact_spins=True, cover=True,
+                            budget=max_samples)
         self.stage = stage
         self.scene = scene
         self.texture_asset = texture_asset
-        self.tolerance = relative_tolerance
         self.tcps = tcps
-        self.loop = scene.loop_duration()
+        self.loop = self.keys.duration
         self.names = Namer()
         self.prototypes: dict[int, Sdf.Path] = {}
         self.materials: dict[tuple, Sdf.Path] = {}
@@ -265,7 +258,7 @@ class SceneWriter:
         xform = UsdGeom.Xform.Define(self.stage, path)
         prim = xform.GetPrim()
         prim.SetDisplayName(node.name)
-        author_transforms(xform, node.transforms, self.loop, self.tcps, self.tolerance)
+        author_transforms(xform, node, self.keys, self.tcps)
         child_paths = [self.names.child(path, child.name, "group") for child in node.children]
         for model in node.models:
             self._model(model, path)

@@ -8,19 +8,21 @@ from pathlib import Path
 
 from meshgen.exporters._gltf_read import read_gltf_mesh
 from meshgen.exporters._gltf_write import (
+    ANIMATIONS,
     DEFAULT_ASPECT_RATIO,
     Document,
     mesh_document,
     scene_document,
 )
 from meshgen.exporters.format import ATTRIBUTES, Format
+from meshgen.scenes.keys import ANIMATION_TOLERANCE
 from meshgen.scenes.model import Scene
 
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output, write_together
 from meshgen.mesh import Mesh
 
-__all__ = ["read_mesh", "write_mesh", "write_scene"]
+__all__ = ["ANIMATIONS", "read_mesh", "write_mesh", "write_scene"]
 
 
 def _is_glb(path: Path) -> bool:
@@ -37,11 +39,28 @@ def write_mesh(mesh: Mesh, path: str | Path) -> None:
     _write(mesh_document(mesh, path.stem, doc), path, bin_name)
 
 
-def write_scene(scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO) -> None:
-    """Write a whole scene (hierarchy, materials, textures, lights, camera, animation)."""
+def write_scene(
+    scene: Scene, path: str | Path, aspect_ratio: float = DEFAULT_ASPECT_RATIO, *,
+    animation: str = "sampled", tolerance: float = ANIMATION_TOLERANCE,
+    duration: float | None = None,
+) -> None:
+    """Write a whole scene (hierarchy, materials, textures, lights, camera, animation).
+
+    `animation`: "sampled" (LINEAR keys within `tolerance` for every importer) or "cubic"
+    (exact CUBICSPLINE paths); `tolerance` is a fraction of the diagonal of the scene's
+    bounding box at t = 0; `duration` the clip's length in seconds (default: one loop, the
+    longest period). docs/export.md, "Animation".
+    """
     path = Path(path)
     doc, bin_name = _document(path)
-    _write(scene_document(scene, doc, aspect_ratio), path, bin_name)
+    try:
+        document = scene_document(scene, doc, aspect_ratio, animation=animation,
+                                  tolerance=tolerance, duration=duration)
+    except MeshgenError as exc:
+        if exc.file is not None:
+            raise
+        raise MeshgenError(exc.message, file=path) from None
+    _write(document, path, bin_name)
 
 
 def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:

@@ -144,10 +144,11 @@ def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None) -> None:
     fmt.write_mesh(mesh, path)
 
 
-def write_scene(scene: Any, path: str | Path, format: str | None = None) -> None:
-    """Write a whole scene with the format chosen by extension (or by `format`)."""
+def write_scene(scene: Any, path: str | Path, format: str | None = None, **options: Any) -> None:
+    """Write a whole scene with the format chosen by extension (or by `format`); `options`
+    are the format's own keywords (glTF's and USD's animation, tolerance, duration)."""
     path = Path(path)
     fmt = format_for(path, format)
     if fmt.write_scene is None:
         raise MeshgenError(f"meshgen cannot write scenes as {fmt.name}", file=path)
-    fmt.write_scene(scene, path)
+    fmt.write_scene(scene, path, **options)

@@ -62,12 +62,12 @@ from meshgen.exporters._finite import require_finite
 from meshgen.exporters._usd_read import read_stage_mesh
 from meshgen.exporters._usd_write import (
     MAX_TIME_SAMPLES,
-    PATH_TOLERANCE,
     TIME_CODES_PER_SECOND,
     SceneWriter,
     author_single_mesh,
 )
 from meshgen.exporters.format import ATTRIBUTES, Format
+from meshgen.scenes.keys import ANIMATION_TOLERANCE
 from pxr import Sdf, Usd, UsdUtils
 
 from meshgen.errors import MeshgenError
@@ -78,7 +78,7 @@ EXTENSIONS = (".usda", ".usdc", ".usdz", ".usd")
 #: Image types a .usdz may hold as they are (others are converted to PNG).
 USDZ_IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg")
 
-__all__ = ["EXTENSIONS", "PATH_TOLERANCE", "read_mesh", "write_mesh", "write_scene"]
+__all__ = ["ANIMATION_TOLERANCE", "EXTENSIONS", "read_mesh", "write_mesh", "write_scene"]
 
 
 def _check_suffix(path: Path) -> str:
@@ -175,22 +175,24 @@ def write_scene(
     scene: object,
     path: str | Path,
     *,
-    tolerance: float = PATH_TOLERANCE,
+    tolerance: float = ANIMATION_TOLERANCE,
     time_codes_per_second: float = TIME_CODES_PER_SECOND,
     max_samples: int = MAX_TIME_SAMPLES,
+    duration: float | None = None,
 ) -> None:
     """Write a whole scene: nodes, instanced meshes, materials, lights, camera, animation.
 
-    `tolerance` is the largest distance allowed between a sampled and the true
-    Catmull-Rom path, as a fraction of the diagonal of the path's control-point box;
-    `max_samples` the most time samples the whole animation may take.
+    `tolerance` is the largest distance any vertex may stray from meshgen's evaluation of
+    the animation, as a fraction of the diagonal of the scene's bounding box at t = 0;
+    `duration` the clip's length in seconds (default one loop, the longest period);
+    `max_samples` the most time samples the whole animation may take (docs/export.md).
     """
     path = Path(path)
     suffix = _check_suffix(path)
     for mesh in getattr(scene, "meshes", list)():
         require_finite(mesh, path, f"a {suffix}")
     if not tolerance > 0:
-        raise MeshgenError(f"path tolerance must be > 0, got {tolerance}")
+        raise MeshgenError(f"the animation tolerance must be > 0, got {tolerance}")
     if suffix == ".usdz":
         with tempfile.TemporaryDirectory(prefix="meshgen-usdz-") as folder:
             packager = _Packager(Path(folder))
@@ -198,7 +200,8 @@ def write_scene(
 
             def author_packaged(stage: Usd.Stage) -> None:
                 SceneWriter(
-                    stage, scene, packager.asset, tolerance, time_codes_per_second, max_samples
+                    stage, scene, packager.asset, tolerance, time_codes_per_second, max_samples,
+                    duration,
                 ).write()
 
             _save_new_stage(inner, author_packaged)
@@ -209,7 +212,7 @@ def write_scene(
     def author(stage: Usd.Stage) -> None:
         SceneWriter(
             stage, scene, lambda tex: _relative_asset(tex, folder), tolerance,
-            time_codes_per_second, max_samples,
+            time_codes_per_second, max_samples, duration,
         ).write()
 
     with atomic_path(path) as tmp:

@@ -23,7 +23,6 @@ from meshgen.exporters import gltf
 from meshgen.scenes import (
     Camera,
     CatmullRomPath,
-    FrameState,
     Light,
     Material,
     Model,
@@ -34,7 +33,7 @@ from meshgen.scenes import (
     Spin,
     Translate,
 )
-from meshgen.scenes.keys import ALIGN_SAMPLES_PER_SEGMENT
+from meshgen.scenes.keys import AlignedFrames, scene_tolerance, world_matrices
 from scipy.spatial.transform import Rotation
 
 from meshgen.errors import MeshgenError
@@ -149,9 +148,11 @@ def textures(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def solar(textures, tmp_path_factory):
+    """The solar system keyed as cubic splines: these tests check the exact mapping (the
+    sampled keys are checked by the importers, tests/exporters/test_importers.py)."""
     scene = solar_system(textures)
     path = tmp_path_factory.mktemp("solar") / "solar.glb"
-    gltf.write_scene(scene, path)
+    gltf.write_scene(scene, path, animation="cubic")
     return scene, Loaded(path), path
 
 
@@ -266,27 +267,25 @@ animated = st.one_of(
 
 @settings(max_examples=25, deadline=None)
 @given(st.lists(st.one_of(statics, statics, animated), min_size=0, max_size=6),
-       st.floats(0.0, 3.9))
-def test_ordered_transforms_become_nodes_with_the_same_matrix(tmp_path_factory, transforms, t):
+       st.floats(0.0, 3.9), st.sampled_from(["sampled", "cubic"]))
+def test_ordered_transforms_become_nodes_with_the_same_matrix(tmp_path_factory, transforms, t,
+                                                              animation):
     node = Node("thing", transforms=transforms, models=[Model("box.3d", box(1.0))])
     top = Node("top", transforms=[Spin(4.0, (0, 1, 0))], children=[node])
     scene = Scene(root=Node("scene", children=[top]))
     path = tmp_path_factory.mktemp("chain") / "chain.glb"
-    gltf.write_scene(scene, path)
+    gltf.write_scene(scene, path, animation=animation)
     out = Loaded(path)
     index = out.node("thing")
-    # aligned paths are sampled: compare them at their own keys, evaluated in time order
-    aligned = [tr for tr in transforms if isinstance(tr, CatmullRomPath) and tr.align]
-    if aligned:
-        step = min(tr.time / len(tr.points) / ALIGN_SAMPLES_PER_SEGMENT for tr in aligned)
-        t = step * round(t / step)
-        state = FrameState()
-        for earlier in np.arange(0.0, t, step):
-            scene.world_matrices(float(earlier), state)
-        expected = scene.world_matrix_of(node, t, state)
-    else:
-        expected = scene.world_matrix_of(node, t)
-    np.testing.assert_allclose(out.world(index, t), expected, rtol=0, atol=2e-5)
+    expected = world_matrices(scene, t)[scene.nodes().index(node)]
+    got = out.world(index, t)
+    # every vertex within the tolerance, with glTF's interpolation (slerp, Hermite, linear)
+    corners = np.array([[x, y, z, 1.0] for x in (-.5, .5) for y in (-.5, .5) for z in (-.5, .5)])
+    moved = np.linalg.norm((corners @ (got - expected).T)[:, :3], axis=1).max()
+    assert moved <= scene_tolerance(scene) + 2e-5
+    aligned = any(isinstance(tr, CatmullRomPath) and tr.align for tr in transforms)
+    if animation == "cubic" and not aligned:  # exact: spins slerped, paths as splines
+        np.testing.assert_allclose(got, expected, rtol=0, atol=2e-5)
     # every glTF node of the chain has one T.R.S and at most one animated transform
     chain = [n for n in out.doc.nodes if n.name == "thing" or n.name.startswith("thing_")]
     assert len(chain) <= max(1, len(transforms))
@@ -399,7 +398,7 @@ def test_paths_are_exact_cubic_spline_keys(tmp_path):
     scene = Scene(root=Node("scene", children=[
         Node("comet", transforms=[path], models=[Model("box.3d", box(1.0))])
     ]))
-    gltf.write_scene(scene, tmp_path / "c.glb")
+    gltf.write_scene(scene, tmp_path / "c.glb", animation="cubic")
     out = Loaded(tmp_path / "c.glb")
     (sampler,) = out.doc.animations[0].samplers
     assert sampler.interpolation == "CUBICSPLINE"
@@ -438,16 +437,18 @@ def test_aligned_paths_rotate_by_the_course_frame_rule(solar):
     sampler = out.doc.animations[0].samplers[rotation[0].sampler]
     times = out.accessor(sampler.input)[:, 0].astype(np.float64)
     quats = out.accessor(sampler.output).astype(np.float64)
-    state = FrameState()
+    frames = AlignedFrames()  # the course's rule at its fixed steps (meshgen.scenes.keys)
     for t, q in zip(times, quats):
-        frame = path.frame(float(t), state)  # evaluated in time order, like the engine
+        frame = frames.frames(path, np.array([t]))[0]
         np.testing.assert_allclose(Rotation.from_quat(q).as_matrix(), frame, atol=1e-5)
     assert max(quarter_angle(a, b) for a, b in zip(quats[:-1], quats[1:])) < 30
+    # keys are placed where the frame turns: closer where it turns fast, not on a grid
+    gaps = np.diff(times)
+    assert gaps.max() > 2 * gaps.min()
     # between keys slerp stays close to the frame the engine would draw
-    state = FrameState()
     worst = 0.0
     for t in np.linspace(0, 10, 1001):
-        frame = path.frame(float(t), state)
+        frame = frames.frames(path, np.array([t]))[0]
         got = Rotation.from_quat(out.sampled(index, "rotation", float(t))).as_matrix()
         worst = max(worst, math.degrees(Rotation.from_matrix(got @ frame.T).magnitude()))
     assert worst < 1.0
@@ -602,8 +603,42 @@ def test_a_clip_that_would_need_too_many_keys_is_refused(tmp_path):
         Node("slow", transforms=[Spin(1e7, (0, 1, 0))]),
         Node("fast", transforms=[Spin(1.0, (0, 1, 0))], models=[Model("box.3d", box(1.0))]),
     ]))
-    with pytest.raises(MeshgenError, match=r"a 1 s spin would need 40,000,001 keys"):
+    with pytest.raises(MeshgenError, match=r"a 1 s spin would need 40,000,001 keys.*--duration"):
+        gltf.write_scene(scene, tmp_path / "a.glb", animation="cubic")
+    with pytest.raises(MeshgenError, match=r"a 1 s spin would need [\d,]+ keys.*--duration") as e:
         gltf.write_scene(scene, tmp_path / "a.glb")
+    assert e.value.file == str(tmp_path / "a.glb")
+    assert not (tmp_path / "a.glb").exists()
+    gltf.write_scene(scene, tmp_path / "a.glb", duration=60.0)
+    out = Loaded(tmp_path / "a.glb")
+    ends = {float(out.accessor(s.input)[-1, 0]) for s in out.doc.animations[0].samplers}
+    assert ends == {60.0}
+
+
+def test_sampled_keys_are_linear_and_placed_where_the_motion_needs_them(textures, tmp_path):
+    scene = solar_system(textures)
+    gltf.write_scene(scene, tmp_path / "s.glb")
+    out = Loaded(tmp_path / "s.glb")
+    samplers = out.doc.animations[0].samplers
+    assert {s.interpolation for s in samplers} == {"LINEAR"}
+    # a path gets keys by its bend, segment by segment: not a fixed grid
+    index = out.node("comet")
+    (channel,) = [c for c in out.doc.animations[0].channels
+                  if c.target.node == index and c.target.path == "translation"]
+    gaps = np.diff(out.accessor(samplers[channel.sampler].input)[:, 0].astype(np.float64))
+    assert gaps.max() > 2 * gaps.min()
+    # the same scene at a tolerance ten times looser needs fewer keys
+    gltf.write_scene(scene, tmp_path / "loose.glb", tolerance=1e-3)
+    loose = Loaded(tmp_path / "loose.glb")
+    count = sum(len(out.accessor(s.input)) for s in samplers)
+    assert sum(len(loose.accessor(s.input)) for s in loose.doc.animations[0].samplers) < count
+
+
+def test_an_unknown_animation_is_refused(tmp_path):
+    scene = Scene(root=Node("scene", children=[
+        Node("spin", transforms=[Spin(1.0, (0, 1, 0))], models=[Model("box.3d", box(1.0))])]))
+    with pytest.raises(MeshgenError, match="sampled or cubic, not 'bezier'"):
+        gltf.write_scene(scene, tmp_path / "a.glb", animation="bezier")
     assert not (tmp_path / "a.glb").exists()
 
 

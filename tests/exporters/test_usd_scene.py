@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 import io
 import math
 import shutil
@@ -17,7 +16,6 @@ from meshgen.exporters import usd
 from meshgen.scenes import (
     Camera,
     CatmullRomPath,
-    FrameState,
     Light,
     Material,
     Model,
@@ -28,6 +26,7 @@ from meshgen.scenes import (
     Spin,
     Translate,
 )
+from meshgen.scenes.keys import scene_tolerance, world_matrices
 from PIL import Image
 from pxr import Ar, Gf, Sdf, Usd, UsdGeom, UsdLux, UsdShade, UsdValidation
 
@@ -35,7 +34,6 @@ import meshgen
 from meshgen import MeshgenError
 
 SUFFIXES = (".usda", ".usdc", ".usdz")
-ENGINE_STEP = 1 / 240  # the align rule carries its up vector frame by frame: a 240 Hz engine
 
 
 def validation_issues(path: Path) -> list[str]:
@@ -132,31 +130,17 @@ def world(prim: Usd.Prim, t: float) -> np.ndarray:
     return np.array(m).T
 
 
-_ENGINE: dict[tuple[int, float], FrameState] = {}
 
 
 def engine_world(scene: Scene, node: Node, t: float) -> np.ndarray:
-    """meshgen's own world matrix at t, aligned paths carried frame by frame like an engine."""
-    key = (id(scene), t)
-    if key not in _ENGINE:
-        state = FrameState()
-        aligned = [tr for _, tr in scene.animations()
-                   if isinstance(tr, CatmullRomPath) and tr.align]
-        for tt in np.arange(0.0, t, ENGINE_STEP):  # only aligned paths carry state
-            for path in aligned:
-                path.frame(float(tt), state)
-        _ENGINE[key] = state
-    return scene.world_matrix_of(node, t, copy.deepcopy(_ENGINE[key]))
+    """meshgen's own world matrix at t, aligned paths by the exporters' fixed frame steps."""
+    return world_matrices(scene, t)[scene.nodes().index(node)]
 
 
 def corners(mesh: meshgen.Mesh) -> np.ndarray:
     low, high = mesh.bounds()
     return np.array([[x, y, z, 1.0] for x in (low[0], high[0]) for y in (low[1], high[1])
                      for z in (low[2], high[2])])
-
-
-def linear_norm(m: np.ndarray) -> float:
-    return float(np.linalg.norm(m[:3, :3], 2))
 
 
 # -- usd-core's own checks ---------------------------------------------------------------
@@ -244,20 +228,14 @@ def test_node_transforms_become_xform_ops_in_scene_order(written):
 
 
 # -- animation accuracy ------------------------------------------------------------------
-def path_tolerance_at(scene: Scene, node: Node, t: float) -> float:
-    """The summed path tolerances of the node and its ancestors, as seen in world space."""
+def has_path_above(scene: Scene, node: Node) -> bool:
+    """True when a path moves the node or one of its ancestors (only paths are sampled)."""
     parents = scene.parents()
-    chain = [node]
-    while parents[id(chain[-1])] is not None:
-        chain.append(parents[id(chain[-1])])
-    tol, matrix = 0.0, np.eye(4)
-    for step in reversed(chain):
-        for tr in step.transforms:
-            if isinstance(tr, CatmullRomPath):
-                diagonal = np.linalg.norm(tr.points.max(0) - tr.points.min(0))
-                tol += 1e-3 * diagonal * linear_norm(matrix)
-            matrix = matrix @ tr.matrix_at(t)
-    return tol
+    while node is not None:
+        if any(isinstance(tr, CatmullRomPath) for tr in node.transforms):
+            return True
+        node = parents[id(node)]
+    return False
 
 
 PLACED = [("written", "earth"), ("written", "moon"), ("written", "comet"), ("written", "sun"),
@@ -268,15 +246,14 @@ PLACED = [("written", "earth"), ("written", "moon"), ("written", "comet"), ("wri
 @pytest.mark.parametrize("suffix", SUFFIXES)
 @pytest.mark.parametrize("t", [1.234, 7.5])
 @pytest.mark.parametrize("which, name", PLACED)
-def test_world_transforms_match_meshgen_within_the_path_tolerance(request, which, name, t,
-                                                                  suffix):
+def test_world_transforms_match_meshgen_within_the_tolerance(request, which, name, t, suffix):
     scene, files = request.getfixturevalue(which)
     stage = Usd.Stage.Open(str(files[suffix]))
     node = scene.find(name)
     got = world(prim_of(stage, name), t)
     want = engine_world(scene, node, t)
-    tol = path_tolerance_at(scene, node, t)
-    if tol == 0:  # no path on the way: spins and static transforms are exact
+    tol = scene_tolerance(scene)
+    if not has_path_above(scene, node):  # spins and static transforms are exact
         assert np.allclose(got, want, rtol=0, atol=1e-9)
         return
     # where the model's box corners land, meshgen's engine against usd-core's reading
@@ -301,15 +278,14 @@ def _measured_path_error(stage: Usd.Stage, prim: Usd.Prim, op_name: str,
 
 @pytest.mark.parametrize("which, name", [("written", "comet"), ("demo", "Comet"),
                                          ("demo", "Earth"), ("demo", "Neptune")])
-def test_paths_stay_within_a_tenth_of_a_percent_of_their_box_diagonal(request, which, name):
+def test_paths_stay_within_the_tolerance_of_the_scene(request, which, name):
     scene, files = request.getfixturevalue(which)
     stage = Usd.Stage.Open(str(files[".usdc"]))
     node = scene.find(name)
     path = next(tr for tr in node.transforms if isinstance(tr, CatmullRomPath))
-    diagonal = np.linalg.norm(path.points.max(0) - path.points.min(0))
     prim = prim_of(stage, name)
     err = _measured_path_error(stage, prim, "xformOp:translate:path", path)
-    assert err < 1e-3 * diagonal
+    assert err < scene_tolerance(scene)  # none of these paths is under a scale
     op = UsdGeom.Xformable(prim).GetTranslateOp("path")
     repeats = math.ceil(scene.loop_duration() / path.time - 1e-9)
     # more samples than the points themselves (the polyline through them errs by more)
@@ -326,13 +302,13 @@ def test_paths_stay_within_a_tenth_of_a_percent_of_their_box_diagonal(request, w
 def test_any_path_is_sampled_within_the_requested_tolerance(tmp_path_factory, points, period,
                                                             tolerance):
     path = CatmullRomPath(points, period)
-    scene = Scene(Node("scene", children=[Node("mover", [path])]))
+    body = meshgen.shapes.box(1.0)
+    scene = Scene(Node("scene", children=[Node("mover", [path], models=[Model("b.3d", body)])]))
     out = tmp_path_factory.mktemp("path") / "p.usdc"
     usd.write_scene(scene, out, tolerance=tolerance)
     stage = Usd.Stage.Open(str(out))
-    diagonal = np.linalg.norm(points.max(0) - points.min(0))
     err = _measured_path_error(stage, prim_of(stage, "mover"), "xformOp:translate:path", path, 8)
-    assert err <= tolerance * diagonal + 1e-9
+    assert err <= scene_tolerance(scene, tolerance) + 1e-9
 
 
 def test_spins_are_exact_at_their_keys(written):
@@ -552,12 +528,17 @@ def test_a_failed_scene_write_leaves_nothing_behind(tmp_path):
             usd.write_scene(scene, tmp_path / f"s{suffix}")
     too_long = Scene(Node("scene", children=[
         Node("slow", [Spin(3.6e6, (0, 1, 0))]), Node("fast", [Spin(1.0, (0, 0, 1))])]))
-    with pytest.raises(MeshgenError, match="14400006 time samples.*1 s period"):
+    with pytest.raises(MeshgenError, match="1 s spin would need 14,400,001 keys.*--duration"):
         usd.write_scene(too_long, tmp_path / "long.usdc")
+    usd.write_scene(too_long, tmp_path / "long.usdc", duration=60.0)
+    stage = Usd.Stage.Open(str(tmp_path / "long.usdc"))
+    assert stage.GetEndTimeCode() == 60.0 * stage.GetTimeCodesPerSecond()
+    del stage
+    (tmp_path / "long.usdc").unlink()
     # by hand: 4 keys per turn plus the last; 100 s slow spin 4+1, 1 s spin 400+1 keys
     fits = Scene(Node("scene", children=[
         Node("slow", [Spin(100.0, (0, 1, 0))]), Node("fast", [Spin(1.0, (0, 0, 1))])]))
-    with pytest.raises(MeshgenError, match="406 time samples"):
+    with pytest.raises(MeshgenError, match="over 405 keys"):
         usd.write_scene(fits, tmp_path / "fits.usdc", max_samples=405)
     usd.write_scene(fits, tmp_path / "fits.usdc", max_samples=406)
     (tmp_path / "fits.usdc").unlink()
