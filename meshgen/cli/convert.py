@@ -72,6 +72,16 @@ def register(sub: argparse._SubParsersAction) -> None:
                      help="merge vertices whose position, normal and uv agree")
     ops.add_argument("--weld-tolerance", type=float, metavar="D",
                      help="--weld position tolerance (default 1e-6 of the bounding box diagonal)")
+    anim = p.add_argument_group("scene animation (glTF and USD outputs)")
+    anim.add_argument("--animation", choices=("sampled", "cubic"),
+                      help="glTF keys: sampled (default) LINEAR keys every importer plays "
+                      "within --tolerance, Blender too; cubic: exact CUBICSPLINE paths, for "
+                      "engines that follow the glTF spline")
+    anim.add_argument("--tolerance", type=float, metavar="F",
+                      help="how far any vertex may stray from meshgen's animation, as a "
+                      "fraction of the scene's bounding-box diagonal at t = 0 (default 1e-4)")
+    anim.add_argument("--duration", type=float, metavar="SECONDS",
+                      help="length of the exported clip (default: one loop, the longest period)")
     add_scene_options(p)
     p.set_defaults(func=run)
 
@@ -94,6 +104,9 @@ def options_from(args: argparse.Namespace) -> Options:
         weld_tolerance=args.weld_tolerance,
         allow_outside=args.allow_outside,
         generate_missing=args.generate_missing,
+        animation=args.animation,
+        tolerance=args.tolerance,
+        duration=args.duration,
     ).check()
 
 

@@ -23,6 +23,11 @@ from meshgen.ops.repair import MAX_HOLE_EDGES
 from meshgen.ops.transform import UP_AXES
 
 SCENE_FORMATS = ("xml", "scene")
+#: the scene formats whose animation the options shape, and the writer keywords they take
+ANIMATED_FORMATS = {"gltf": ("animation", "tolerance", "duration"),
+                    "usd": ("tolerance", "duration")}
+#: --animation's choices (exporters.gltf.ANIMATIONS, without importing the glTF writer)
+ANIMATIONS = ("sampled", "cubic")
 
 
 @dataclass(frozen=True)
@@ -42,6 +47,9 @@ class Options:
     weld_tolerance: float | None = None
     allow_outside: bool = False
     generate_missing: bool = False
+    animation: str | None = None
+    tolerance: float | None = None
+    duration: float | None = None
 
     def check(self) -> Options:
         """Refuse impossible combinations early (a ParameterError: a usage error)."""
@@ -65,7 +73,26 @@ class Options:
             )
         if self.max_hole_edges < 0:
             raise ParameterError(f"--max-hole-edges must be >= 0, got {self.max_hole_edges}")
+        if self.animation not in (None, *ANIMATIONS):
+            raise ParameterError(f"--animation takes sampled or cubic, got {self.animation}")
+        for name, value in (("tolerance", self.tolerance), ("duration", self.duration)):
+            if value is not None and not (np.isfinite(value) and value > 0):
+                raise ParameterError(f"--{name} must be a finite number > 0, got {value:g}")
         return self
+
+    def animation_options(self, fmt_name: str, target: Path) -> dict[str, Any]:
+        """The keywords of a scene writer that --animation, --tolerance and --duration ask
+        for; a usage error when the output format keeps no animation they could shape."""
+        given = {name: value for name, value in (("animation", self.animation),
+                 ("tolerance", self.tolerance), ("duration", self.duration)) if value is not None}
+        takes = ANIMATED_FORMATS.get(fmt_name, ())
+        for name in given:
+            if name not in takes:
+                where = "glTF" if name == "animation" else "glTF and USD"
+                raise ParameterError(
+                    f"--{name} shapes the animation of a scene written as {where}, not as "
+                    f"{fmt_name}", file=target)
+        return given
 
     @property
     def changes_meshes(self) -> bool:
@@ -455,6 +482,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         raise MeshgenError("refusing to overwrite the input with the output", file=target)
     outcome = Outcome(source, target)
     fmt = target_format(target, options)
+    animation = options.animation_options(fmt.name, target)
     if is_scene_input(source, options):
         scene = read_scene(source, options, outcome.notes, outcome.reports)
         outcome.warnings.extend(str(w) for w in scene.warnings)
@@ -463,7 +491,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         meshes = scene.meshes()
         if fmt.write_scene is not None:
             outcome.warnings.extend(loss_warnings(have, fmt.keeps, fmt.name))
-            exporters.write_scene(scene, target, format=options.to_format)
+            exporters.write_scene(scene, target, format=options.to_format, **animation)
             outcome.vertices = sum(m.vertex_count for m in meshes)
             outcome.triangles = sum(m.triangle_count for m in meshes)
             outcome.meshes = len(meshes)
@@ -486,6 +514,9 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
             outcome.vertices, outcome.triangles, outcome.meshes = (
                 flat.vertex_count, flat.triangle_count, 1)
     else:
+        if animation:
+            raise ParameterError("--animation, --tolerance and --duration shape a scene's "
+                                 "animation: the input is a mesh", file=source)
         mesh = exporters.read_mesh(source, format=options.from_format,
                                    **_reader_options(options))
         mesh, notes, reports = process_mesh(mesh, options)
