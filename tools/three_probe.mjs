@@ -1,7 +1,8 @@
 // Load a .glb with three.js's GLTFLoader in Node and report what it sees, as JSON:
-// node names, animation clips and their durations, textures found, and the world position
-// of named nodes at given times (AnimationMixer.setTime + updateMatrixWorld).
-// usage: node three_probe.mjs FILE.glb [--at T1,T2,...] [--nodes NAME1,NAME2,...]
+// node names, animation clips and their durations, textures found, the world position
+// of named nodes at given times (AnimationMixer.setTime + updateMatrixWorld) and, with
+// --vertices, the world-space vertex positions of every mesh (one per glTF primitive) then.
+// usage: node three_probe.mjs FILE.glb [--at T1,T2,...] [--nodes NAME1,NAME2,...] [--vertices]
 // Images are not decoded (Node has no DOM image loader): a loader plugin hands each texture
 // back as a THREE.Texture that records the embedded image's bytes, after checking them.
 import fs from "node:fs";
@@ -84,5 +85,21 @@ for (const t of times) {
     at[name] = [p.x, p.y, p.z];
   }
   report.positions[String(t)] = at;
+  if (process.argv.includes("--vertices")) {
+    const bodies = [];
+    scene.traverse((object) => {
+      if (!object.isMesh) return;
+      const position = object.geometry.getAttribute("position");
+      const v = new THREE.Vector3();
+      const points = [];
+      for (let k = 0; k < position.count; k++) {
+        v.fromBufferAttribute(position, k).applyMatrix4(object.matrixWorld);
+        points.push([v.x, v.y, v.z]);
+      }
+      bodies.push({ name: object.name, vertices: points });
+    });
+    report.vertices = report.vertices || {};
+    report.vertices[String(t)] = bodies;
+  }
 }
 process.stdout.write(JSON.stringify(report));
