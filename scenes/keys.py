@@ -483,7 +483,9 @@ class Sampler:
             probe = a[:, None] + (b - a)[:, None] * PROBES
             true = self.frames.quaternions(path, probe.reshape(-1)).reshape(*probe.shape, 4)
             error = _rotation_error(quats[:-1], quats[1:], PROBES, true).max(axis=1)
-            split = error > budget
+            # an interval a millionth of a segment long is not split again: where the frame
+            # jumps (the tangent passing through zero), no number of keys would do
+            split = (error > budget) & (b - a > 1e-6 * segment)
             if not split.any():
                 break
             self._check(len(times) + int(split.sum()), path)

@@ -4,8 +4,8 @@ vertices of its bodies, and the check that an importer's bodies are those, withi
 Importers name and split bodies their own way (Blender merges a glTF node's primitives into
 one object, three.js makes a mesh per primitive, USD instances come in as collection
 instances), so bodies are matched by shape and place: each importer body to the meshgen body
-with the same vertex count nearest to it over all the times at once (an assignment, each
-body used once), the worst vertex of the best match being the error.
+with the same vertex count whose vertices' mean stays nearest to its own over all the times
+at once (an assignment, each body used once); the error is the worst vertex of the matches.
 """
 
 from __future__ import annotations
@@ -78,15 +78,22 @@ def body_error(scene: Scene, times: tuple[float, ...], seen: list[list[np.ndarra
     ours = [meshgen_bodies(scene, t, frames, per) for t in times]
     count = len(ours[0])
     assert len(seen[0]) == count, f"the importer shows {len(seen[0])} bodies, meshgen {count}"
-    cost = np.full((count, count), np.inf)
-    for i in range(count):
-        for j in range(count):
-            if ours[0][i].shape == seen[0][j].shape:
-                cost[i, j] = max(float(np.abs(ours[k][i] - seen[k][j]).max())
-                                 for k in range(len(times)))
-    finite = np.where(np.isfinite(cost), cost, 1e300)
-    rows, cols = linear_sum_assignment(finite)
-    return float(finite[rows, cols].max())
+    worst = 0.0
+    for size in {len(body) for body in ours[0]}:
+        mine = [i for i in range(count) if len(ours[0][i]) == size]
+        theirs = [j for j in range(count) if len(seen[0][j]) == size]
+        assert len(mine) == len(theirs), f"{size}-vertex bodies: {len(theirs)}, not {len(mine)}"
+        # (bodies, times, 3) mean positions; cost: their largest distance over the times
+        a = np.array([[ours[k][i].mean(axis=0) for k in range(len(times))] for i in mine])
+        b = np.array([[np.asarray(seen[k][j]).mean(axis=0) for k in range(len(times))]
+                      for j in theirs])
+        cost = np.linalg.norm(a[:, None] - b[None, :], axis=-1).max(axis=-1)
+        rows, cols = linear_sum_assignment(cost)
+        for r, c in zip(rows, cols):
+            i, j = mine[r], theirs[c]
+            worst = max(worst, max(float(np.abs(ours[k][i] - np.asarray(seen[k][j])).max())
+                                   for k in range(len(times))))
+    return worst
 
 
 def z_up_to_y_up(points: object) -> np.ndarray:

@@ -145,14 +145,25 @@ def _rotation_angle(a, b):
     return (Rotation.from_quat(a).inv() * Rotation.from_quat(b)).magnitude()
 
 
+def loop_points(seed: int) -> np.ndarray:
+    """4 to 8 points round a tilted, jittered ellipse: a loop whose tangent never vanishes
+    (where it does, the course's frame jumps, and no keys can follow a jump)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(4, 9))
+    angle = np.arange(n) * 2 * np.pi / n + rng.uniform(-0.2, 0.2, n)
+    radius = rng.uniform(2.0, 5.0) * (1 + rng.uniform(-0.15, 0.15, n))
+    return np.stack([radius * np.cos(angle), rng.uniform(-1, 1, n), 0.6 * radius * np.sin(angle)],
+                    axis=1)
+
+
 @settings(max_examples=10, deadline=None)
-@given(pts=points.filter(lambda p: np.ptp(p, axis=0).max() > 1.0), time=period,
-       duration=st.floats(0.5, 20.0))
-def test_aligned_keys_interpolated_either_way_stay_within_their_share(pts, time, duration):
-    path = CatmullRomPath(pts, time, align=True)
+@given(seed=st.integers(0, 10_000), time=st.floats(1.0, 10.0), loops=st.floats(0.3, 2.5))
+def test_aligned_keys_interpolated_either_way_stay_within_their_share(seed, time, loops):
+    path = CatmullRomPath(loop_points(seed), time, align=True)
+    duration = loops * time
     node = Node("n", [path], models=[Model("b.3d", mesh=box(1.0))])
     scene = Scene(Node("s", children=[node]))
-    keys = Sampler(scene, duration=duration)
+    keys = Sampler(scene, 1e-3, duration=duration)
     times, quats = keys.aligned(node, path)
     assert times[0] == 0.0 and times[-1] == duration
     radius = keys.reaches[(id(node), id(path))].radius
