@@ -25,7 +25,7 @@ from meshgen.exporters._gltf_document import (
     unit01,
 )
 from meshgen.exporters._gltf_material import material
-from meshgen.scenes.keys import ANIMATION_TOLERANCE, Sampler, path_keys
+from meshgen.scenes.keys import ANIMATION_TOLERANCE, Sampler
 from meshgen.scenes.model import Camera, Light, Model, Node, Scene, light_intensity
 from meshgen.scenes.orientation import turn_minus_z_toward
 from meshgen.scenes.transforms import Spin
@@ -216,7 +216,7 @@ def _animate(doc: Document, clip: _Clip, index: int, node: Node, transform: Any)
         gnode.rotation = _rest(times, quats, gltf_quaternion)
         return
     if clip.cubic:
-        times, hermite = path_keys(transform, keys.duration)
+        times, hermite = keys.path_hermite(transform)
         doc.channel(animation, index, "translation", times, hermite.reshape(-1, 3),
                     "CUBICSPLINE")
         positions = hermite[:, 1]  # [in-tangent, value, out-tangent]

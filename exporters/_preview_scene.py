@@ -38,8 +38,9 @@ shader gamma-corrects its output (x^(1/2.2)).
   uniform scale about the eye point (so they project to the same pixels but win the
   depth test against their own faces, like glPolygonOffset). Axes: X red, Y green,
   Z blue lines from the origin. Both are unlit (emissive-only line materials).
-- Animated transforms are evaluated with a fresh FrameState for every frame, so the
-  picture at t depends on t alone (and repeats every loop period).
+- Animated transforms are evaluated as the exported files are keyed to follow
+  (meshgen.scenes.keys.world_matrices: aligned paths by the course's rule at fixed steps
+  from t = 0), so the picture at t depends on t alone and matches a .glb or .usd at t.
 - The interactive viewer (exporters.viewer) draws the same translated scene in a window:
   it poses it with one FrameState carried through time, toggles the axes (show_axes),
   turns the default rig with its camera (follow_camera) and adds line loops (line_mesh).
@@ -57,6 +58,7 @@ from meshgen.exporters._compositing import Frame, over_background
 from meshgen.exporters._framing import Subject, as_scene, bounding_sphere, framing_camera
 from meshgen.exporters._preview_options import DEFAULT_SIZE, MAX_SIZE, RGBA, parse_color
 from meshgen.exporters._renderer import offscreen
+from meshgen.scenes.keys import AlignedFrames
 from meshgen.scenes.model import Camera, Light, Model, light_intensity
 from meshgen.scenes.orientation import quaternion_matrix, turn_minus_z_toward
 from meshgen.scenes.transforms import FrameState
@@ -126,6 +128,7 @@ class Previewer:
         if not (1 <= width <= MAX_SIZE and 1 <= height <= MAX_SIZE):
             raise ParameterError(f"image size must be 1..{MAX_SIZE} pixels each, got {size}")
         self.scene = as_scene(subject)
+        self._aligned = AlignedFrames()
         self.size = (width, height)
         self.background = parse_color(background)
         self.platform = platform
@@ -351,10 +354,11 @@ class Previewer:
     def pose(self, t: float = 0.0, state: FrameState | None = None) -> list[np.ndarray]:
         """Move every model, wire and light to where it is at time t; the world matrices.
 
-        Aligned paths start from a fresh FrameState unless one carried through increasing
-        times is given (as a real-time player does, to follow the engine's rule exactly).
+        Aligned paths are where the exports put them (AlignedFrames) unless a FrameState
+        carried through increasing times is given (as a real-time player does).
         """
-        worlds = self.scene.world_matrices(float(t), FrameState() if state is None else state)
+        t = float(t)
+        worlds = self.scene.world_matrices(t, self._aligned.state(t) if state is None else state)
         for index, pnode in self._model_nodes:
             self._pscene.set_pose(pnode, worlds[index])
         for index, pnode in self._wire_nodes:

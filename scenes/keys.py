@@ -456,6 +456,11 @@ class Sampler:
         times, angles = self.spin(node, spin)
         return times, axis_angle_quaternions(spin.axis, np.radians(angles))
 
+    def path_hermite(self, path: CatmullRomPath) -> tuple[np.ndarray, np.ndarray]:
+        """Key times and exact cubic Hermite keys of a path over the clip (path_keys)."""
+        times, keys = path_keys(path, self.duration)
+        return self._counted(times, path), keys
+
     def path_times(self, node: Node, path: CatmullRomPath) -> np.ndarray:
         """Key times of a path's translation, its positions interpolated linearly."""
         reach = self._reach(node, path)

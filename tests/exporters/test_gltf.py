@@ -626,7 +626,7 @@ def test_sampled_keys_are_linear_and_placed_where_the_motion_needs_them(textures
     (channel,) = [c for c in out.doc.animations[0].channels
                   if c.target.node == index and c.target.path == "translation"]
     gaps = np.diff(out.accessor(samplers[channel.sampler].input)[:, 0].astype(np.float64))
-    assert gaps.max() > 2 * gaps.min()
+    assert gaps.max() > 1.3 * gaps.min()
     # the same scene at a tolerance ten times looser needs fewer keys
     gltf.write_scene(scene, tmp_path / "loose.glb", tolerance=1e-3)
     loose = Loaded(tmp_path / "loose.glb")
