@@ -9,6 +9,7 @@ import meshgen.scenes.demos
 import numpy as np
 import pytest
 from meshgen.exporters import gltf
+from meshgen.scenes.keys import scene_tolerance
 
 from tests.exporters._gltf_support import (
     node_tool,
@@ -159,8 +160,10 @@ def test_three_loads_the_demo_solar_system_as_meshgen_evaluates_it(demos):
     assert {node.name for node in scene.nodes()} <= set(report["names"])
     assert [c["duration"] for c in report["clips"]] == [pytest.approx(scene.loop_duration())]
     assert scene.loop_duration() == 240.0
+    # sampled keys (the default): within the tolerance, 1e-4 of the scene's diagonal
+    tolerance = scene_tolerance(scene)
     for t in TIMES:
         for name in watched:
             expected = scene.world_matrix_of(scene.find(name), t)[:3, 3]
             got = np.array(report["positions"][str(t)][name])
-            assert np.linalg.norm(got - expected) <= 1e-4 * np.linalg.norm(expected), (name, t)
+            assert np.linalg.norm(got - expected) <= tolerance, (name, t)
