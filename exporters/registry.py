@@ -161,7 +161,8 @@ def write_mesh(mesh: Mesh, path: str | Path, format: str | None = None, **option
 
 def write_scene(scene: Any, path: str | Path, format: str | None = None, **options: Any) -> None:
     """Write a whole scene with the format chosen by extension (or by `format`, which
-    wins); `options` go to the format's writer as keywords."""
+    wins); `options` are the format's own keywords (glTF's and USD's animation, tolerance,
+    duration, glTF's draco)."""
     path = Path(path)
     fmt = format_for(path, format)
     if fmt.write_scene is None:

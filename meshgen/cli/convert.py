@@ -81,6 +81,16 @@ def register(sub: argparse._SubParsersAction) -> None:
                                 ("uv", "texture coordinate", 12)):
         out.add_argument(f"--draco-{name}-bits", type=int, metavar="BITS",
                          help=f"--draco: bits per {what} (1 to 30, default {default})")
+    anim = p.add_argument_group("scene animation (glTF and USD outputs)")
+    anim.add_argument("--animation", choices=("sampled", "cubic"),
+                      help="glTF keys: sampled (default) LINEAR keys every importer plays "
+                      "within --tolerance, Blender too; cubic: exact CUBICSPLINE paths, for "
+                      "engines that follow the glTF spline")
+    anim.add_argument("--tolerance", type=float, metavar="F",
+                      help="how far any vertex may stray from meshgen's animation, as a "
+                      "fraction of the scene's bounding-box diagonal at t = 0 (default 1e-4)")
+    anim.add_argument("--duration", type=float, metavar="SECONDS",
+                      help="length of the exported clip (default: one loop, the longest period)")
     add_scene_options(p)
     p.set_defaults(func=run)
 
@@ -107,6 +117,9 @@ def options_from(args: argparse.Namespace) -> Options:
         draco_position_bits=args.draco_position_bits,
         draco_normal_bits=args.draco_normal_bits,
         draco_uv_bits=args.draco_uv_bits,
+        animation=args.animation,
+        tolerance=args.tolerance,
+        duration=args.duration,
     ).check()
 
 

@@ -24,6 +24,11 @@ from meshgen.ops.transform import UP_AXES
 from meshgen.words import plural
 
 SCENE_FORMATS = ("xml", "scene")
+#: the scene formats whose animation the options shape, and the writer keywords they take
+ANIMATED_FORMATS = {"gltf": ("animation", "tolerance", "duration"),
+                    "usd": ("tolerance", "duration")}
+#: --animation's choices (exporters.gltf.ANIMATIONS, without importing the glTF writer)
+ANIMATIONS = ("sampled", "cubic")
 
 
 @dataclass(frozen=True)
@@ -48,6 +53,9 @@ class Options:
     draco_position_bits: int | None = None
     draco_normal_bits: int | None = None
     draco_uv_bits: int | None = None
+    animation: str | None = None
+    tolerance: float | None = None
+    duration: float | None = None
 
     def check(self) -> Options:
         """Refuse impossible combinations early (a ParameterError: a usage error)."""
@@ -71,6 +79,11 @@ class Options:
             )
         if self.max_hole_edges < 0:
             raise ParameterError(f"--max-hole-edges must be >= 0, got {self.max_hole_edges}")
+        if self.animation not in (None, *ANIMATIONS):
+            raise ParameterError(f"--animation takes sampled or cubic, got {self.animation}")
+        for name, value in (("tolerance", self.tolerance), ("duration", self.duration)):
+            if value is not None and not (np.isfinite(value) and value > 0):
+                raise ParameterError(f"--{name} must be a finite number > 0, got {value:g}")
         self.draco_options()
         return self
 
@@ -87,6 +100,20 @@ class Options:
         from meshgen.exporters._gltf_draco import DracoOptions
 
         return DracoOptions(**given).check()
+
+    def animation_options(self, fmt_name: str, target: Path) -> dict[str, Any]:
+        """The keywords of a scene writer that --animation, --tolerance and --duration ask
+        for; a usage error when the output format keeps no animation they could shape."""
+        given = {name: value for name, value in (("animation", self.animation),
+                 ("tolerance", self.tolerance), ("duration", self.duration)) if value is not None}
+        takes = ANIMATED_FORMATS.get(fmt_name, ())
+        for name in given:
+            if name not in takes:
+                where = "glTF" if name == "animation" else "glTF and USD"
+                raise ParameterError(
+                    f"--{name} shapes the animation of a scene written as {where}, not as "
+                    f"{fmt_name}", file=target)
+        return given
 
     @property
     def changes_meshes(self) -> bool:
@@ -453,6 +480,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
     outcome = Outcome(source, target)
     fmt = target_format(target, options)
     _writer_options(options, fmt, target)  # a writer option the format lacks: before reading
+    animation = options.animation_options(fmt.name, target)
     if is_scene_input(source, options):
         scene = read_scene(source, options, outcome.notes, outcome.reports)
         outcome.warnings.extend(scene.warnings)
@@ -462,7 +490,7 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         if fmt.write_scene is not None:
             outcome.warnings.extend(loss_warnings(have, fmt.keeps, fmt.name))
             exporters.write_scene(scene, target, format=options.to_format,
-                                  **_writer_options(options, fmt, target))
+                                  **_writer_options(options, fmt, target), **animation)
             outcome.vertices = sum(m.vertex_count for m in meshes)
             outcome.triangles = sum(m.triangle_count for m in meshes)
             outcome.meshes = len(meshes)
@@ -485,6 +513,9 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
             outcome.vertices, outcome.triangles, outcome.meshes = (
                 flat.vertex_count, flat.triangle_count, 1)
     else:
+        if animation:
+            raise ParameterError("--animation, --tolerance and --duration shape a scene's "
+                                 "animation: the input is a mesh", file=source)
         mesh = exporters.read_mesh(source, format=options.from_format,
                                    **_reader_options(options))
         mesh, notes, reports = process_mesh(mesh, options)
