@@ -16,6 +16,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options
 from meshgen.errors import ParameterError
 
@@ -44,12 +45,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--from", dest="from_format", metavar="FORMAT", help="input format")
     p.add_argument("--to", dest="to_format", metavar="FORMAT",
                    help="output format (the extension of batch outputs)")
-    p.add_argument("-r", "--recursive", action="store_true",
-                   help="batch: descend into sub-folders of folder inputs (and ** in globs)")
-    p.add_argument("-j", "--jobs", type=int, default=min(os.cpu_count() or 1, 4), metavar="N",
-                   help="batch: worker processes (default: min(CPUs, 4))")
-    p.add_argument("--force", action="store_true",
-                   help="batch: convert even when the output is newer than the input")
     ops = p.add_argument_group("mesh operations (applied in this order)")
     ops.add_argument("--repair", action="store_true",
                      help="remove degenerate and duplicate triangles, fix winding and "
@@ -73,6 +68,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     ops.add_argument("--weld-tolerance", type=float, metavar="D",
                      help="--weld position tolerance (default 1e-6 of the bounding box diagonal)")
     add_scene_options(p)
+    add_batch_options(p, "convert")
     p.set_defaults(func=run)
 
 
@@ -176,75 +172,23 @@ def _print_outcome(outcome: Outcome) -> None:
 
 def run_batch(args: argparse.Namespace, options: Options) -> int:
     """Every input into OUTDIR, in parallel, with a progress bar and a summary table."""
-    from meshgen.pipeline import batch
+    from meshgen.cli import _batch
+    from meshgen.pipeline.tasks import ConvertTask
 
     if not args.to_format:
         raise ParameterError("a batch (-o OUTDIR) needs --to EXT for its outputs")
-    if args.jobs < 1:
-        raise ParameterError(f"--jobs must be at least 1, got {args.jobs}")
     from meshgen import exporters
     exporters.format_for(Path("x"), args.to_format)  # an unknown --to is a usage error
-    outdir = Path(args.output_dir)
-    if outdir.exists() and not outdir.is_dir():
-        raise ParameterError(f"{outdir} is not a folder")
-    jobs = batch.plan(args.paths, outdir, args.to_format, recursive=args.recursive)
-    outdir.mkdir(parents=True, exist_ok=True)
-
-    from rich.console import Console
-
-    # a terminal gets its own width; a pipe or a log gets lines that do not wrap
-    console = Console() if sys.stdout.isatty() else Console(width=250)
-    done: list[JobResult] = []
-    progress = None
-    task = None
-    if sys.stdout.isatty():
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
-        progress = Progress("[progress.description]{task.description}", BarColumn(),
-                            MofNCompleteColumn(), TimeElapsedColumn(), console=console,
-                            transient=True)
-
-    def step(result: JobResult) -> None:
-        nonlocal task
-        done.append(result)
-        if progress is None:
-            return
-        if task is None:
-            # started on the first result, after the worker processes were forked: the
-            # display's refresh thread must not exist when they are
-            progress.start()
-            task = progress.add_task("converting", total=len(jobs))
-        progress.update(task, completed=len(done), description=result.job.source.name)
-
-    try:
-        results = batch.run_batch(jobs, options, workers=args.jobs, force=args.force,
-                                  progress=step)
-    except KeyboardInterrupt as exc:
-        if progress is not None:
-            progress.stop()
-        finished = sum(1 for r in done if r.status != "failed")
-        leftovers = exc.leftovers if isinstance(exc, batch.Interrupted) else None
-        if leftovers == []:
-            state = "no partial outputs were left"
-        elif leftovers:
-            shown = ", ".join(str(p) for p in leftovers[:5])
-            more = f" and {len(leftovers) - 5} more" if len(leftovers) > 5 else ""
-            state = f"partial outputs were left ({shown}{more}); remove them"
-        else:
-            state = "check the output folder for partial outputs"
-        print(f"meshgen: interrupted after {finished} of {len(jobs)} files; {state}, run the "
-              "same command again to finish", file=sys.stderr)
-        return getattr(exc, "exit_code", 130)
-    finally:
-        if progress is not None:
-            progress.stop()
+    task = ConvertTask(options)
+    jobs = _batch.plan_jobs(args, task)
+    results = _batch.run_jobs(args, task, jobs, "converting")
+    if isinstance(results, int):
+        return results
+    console = _batch.console()
     console.print(summary_table(results))
     _print_batch_warnings(results)
-    failed = [r for r in results if r.status == "failed"]
-    counts = {s: sum(1 for r in results if r.status == s) for s in ("converted", "skipped")}
-    console.print(f"{counts['converted']} converted, {counts['skipped']} up to date, "
-                  f"{len(failed)} failed", highlight=False)
-    return 1 if failed else 0
+    console.print(_batch.counts_line(results, "converted"), highlight=False)
+    return 1 if any(r.status == "failed" for r in results) else 0
 
 
 def validation_table(reports: list) -> Table:

@@ -1,8 +1,14 @@
-"""Batch conversion: many inputs into an output folder, in worker processes, resumable.
+"""Batches: many inputs into an output folder, one task per input (convert, render, validate),
+in local worker processes or on a Dask cluster, resumable.
 
 Returns values and reports progress through a callback; prints nothing. Outputs are
-written atomically by the exporters; an interrupted run (Ctrl-C, SIGTERM) stops the
-workers, removes the temporary files of this naming, and a re-run skips what is done.
+written atomically by the tasks; an interrupted run (Ctrl-C, SIGTERM) stops the
+workers, removes the temporary files of this naming, and a re-run skips what is done:
+without a manifest, outputs newer than their inputs; with one (meshgen.pipeline.manifest),
+inputs whose last line is ok with the same contents, settings and outputs.
+
+The engine that runs the jobs is a parameter: `LocalEngine` (worker processes, the
+default) or meshgen.pipeline.cluster's `DaskEngine`; both call `run_job` on each job.
 """
 
 from __future__ import annotations
@@ -12,22 +18,27 @@ import multiprocessing
 import os
 import re
 import signal
+import socket
+import sys
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Protocol
 
 from meshgen.errors import MeshgenError, ParameterError
-from meshgen.pipeline.convert import Options, Outcome, convert_file
+from meshgen.pipeline import manifest as _manifest
+from meshgen.pipeline.convert import Options, Outcome
+from meshgen.pipeline.tasks import ConvertTask, Task
 
 GLOB_CHARS = re.compile(r"[*?\[]")
 
 
 @dataclass(frozen=True)
 class Job:
-    """One file to convert: where it comes from and where it goes."""
+    """One input of a batch: where it comes from and where its output goes."""
 
     source: Path
     target: Path
@@ -35,13 +46,31 @@ class Job:
 
 @dataclass
 class JobResult:
-    """How one job ended: "converted", "skipped" (up to date) or "failed" (with the error)."""
+    """How one job ended: the task's word for done ("converted", "rendered", "validated"),
+    "skipped" (up to date) or "failed" (with the error), and what the manifest records."""
 
     job: Job
     status: str
     outcome: Outcome | None = None
     error: str | None = None
     seconds: float = 0.0
+    #: the files written (or, when skipped, the ones already there)
+    outputs: list[Path] = field(default_factory=list)
+    #: the input's size and SHA-256 (hashed only when a manifest is kept)
+    size: int | None = None
+    sha256: str | None = None
+    #: peak resident memory in bytes of the process that ran the job, up to its end (the
+    #: worker's high-water mark: it bounds this job's use, and includes earlier jobs')
+    peak_memory: int | None = None
+    #: {"errors", "warnings", "codes": {code: count}} when the input was validated
+    validation: dict | None = None
+    #: where it ran: host:pid
+    worker: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        """Done now or before (not failed)."""
+        return self.status != "failed"
 
 
 Progress = Callable[[JobResult], None]
@@ -105,7 +134,7 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
         claimed[target] = source
         jobs.append(Job(source, target))
     if not jobs:
-        raise ParameterError("no input files to convert")
+        raise ParameterError("no input files")
     return jobs
 
 
@@ -184,29 +213,170 @@ def partial_outputs(jobs: Iterable[Job], since: float) -> list[Path]:
 # -- running ------------------------------------------------------------------------------------
 
 
-def run_job(job: Job, options: Options) -> JobResult:
-    """Convert one job; every error becomes a failed result with a one-line message."""
-    start = time.perf_counter()
+def as_task(task: Task | Options) -> Task:
+    """A task; plain convert Options (the batch runner's first interface) mean ConvertTask."""
+    return ConvertTask(task) if isinstance(task, Options) else task
+
+
+def peak_memory() -> int | None:
+    """This process's peak resident memory in bytes so far (None where it is not known)."""
     try:
+        import resource
+    except ImportError:  # (not on Windows)
+        return None
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return int(peak) if sys.platform == "darwin" else int(peak) * 1024  # Linux counts KiB
+
+
+def worker_name() -> str:
+    """host:pid of this process, as the manifest records where a job ran."""
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def run_job(job: Job, task: Task | Options, previous: dict | None = None,
+            digest: bool = False) -> JobResult:
+    """Run one job; every error becomes a failed result with a one-line message.
+
+    With `digest` the input is hashed first (for the manifest), and when `previous` (its
+    last manifest line) says it was done with the same contents, settings and outputs
+    that are still there, the job is "skipped" without being run again.
+    """
+    task = as_task(task)
+    start = time.perf_counter()
+    result = JobResult(job, "failed", worker=worker_name())
+    try:
+        if digest:
+            result.size, result.sha256 = _manifest.file_digest(job.source)
+            if _manifest.reusable(previous, result.size, result.sha256, task.kind,
+                                  task.settings()):
+                result.status = "skipped"
+                result.outputs = [Path(p) for p in previous["outputs"]]
+                result.validation = previous.get("validation")
+                return result
         job.target.parent.mkdir(parents=True, exist_ok=True)
-        outcome = convert_file(job.source, job.target, options)
-        return JobResult(job, "converted", outcome, seconds=time.perf_counter() - start)
+        performed = task.perform(job.source, job.target)
+        result.status = task.done
+        result.outcome, result.outputs = performed.outcome, performed.outputs
+        result.validation = performed.validation
     except (MeshgenError, OSError) as exc:
         message = str(exc)
         if isinstance(exc, MeshgenError) and exc.file == str(job.source) and exc.line is None:
             message = exc.message if exc.element is None else f"<{exc.element}>: {exc.message}"
         if isinstance(exc, OSError) and not isinstance(exc, MeshgenError):
             message = f"{exc.strerror or exc}" + (f": {exc.filename}" if exc.filename else "")
-        return JobResult(job, "failed", error=_one_line(message),
-                         seconds=time.perf_counter() - start)
+        result.error = _one_line(message)
     except Exception as exc:  # a bug or a library's surprise: still one line, still skipped
-        return JobResult(job, "failed", error=_one_line(f"internal error: {type(exc).__name__}: "
-                                                        f"{exc}"),
-                         seconds=time.perf_counter() - start)
+        result.error = _one_line(f"internal error: {type(exc).__name__}: {exc}")
+    finally:
+        result.seconds = time.perf_counter() - start
+        result.peak_memory = peak_memory()
+    return result
 
 
 def _one_line(text: str) -> str:
     return " ".join(text.split())
+
+
+def manifest_entry(result: JobResult, task: Task) -> dict:
+    """The manifest line of one result (docs/batch.md lists the fields)."""
+    status = result.status if result.status in ("failed", "skipped") else "ok"
+    return {
+        "input": os.path.abspath(result.job.source),
+        "size": result.size,
+        "sha256": result.sha256,
+        "task": task.kind,
+        "settings": task.settings(),
+        "outputs": [os.path.abspath(p) for p in result.outputs],
+        "status": status,
+        "error": result.error,
+        "seconds": round(result.seconds, 4),
+        "peak_memory": result.peak_memory,
+        "validation": result.validation,
+        "worker": result.worker,
+        "finished": _manifest.now(),
+    }
+
+
+class Engine(Protocol):
+    """What runs the jobs of a batch: calls `finish` with each job's result as it ends."""
+
+    def run(self, todo: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
+            finish: Progress) -> None: ...
+
+
+@dataclass(frozen=True)
+class LocalEngine:
+    """Worker processes on this machine (one: in this process)."""
+
+    workers: int = 1
+
+    def run(self, todo: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
+            finish: Progress) -> None:
+        """Run every job, in `workers` processes when there is more than one."""
+        if self.workers <= 1 or len(todo) <= 1:
+            for job in todo:
+                finish(run_job(job, task, previous.get(job), digest))
+        else:
+            _run_parallel(todo, task, previous, digest, self.workers, finish)
+
+
+def run_batch(
+    jobs: list[Job],
+    task: Task | Options,
+    workers: int = 1,
+    force: bool = False,
+    progress: Progress | None = None,
+    manifest: _manifest.Manifest | None = None,
+    engine: Engine | None = None,
+) -> list[JobResult]:
+    """Run the task on every job; results come back in the order of `jobs`.
+
+    `progress` is called as each job ends. Without a manifest, outputs newer than their
+    inputs are skipped; with one, inputs whose last manifest line is ok with the same
+    contents (SHA-256), settings and existing outputs, and a line is appended for every
+    job as it ends. `force` redoes everything. The engine defaults to
+    LocalEngine(workers): there a job that crashes its worker process is retried alone,
+    then reported failed. KeyboardInterrupt (Ctrl-C, or SIGTERM turned into it by the
+    caller) stops the workers, removes their temporary files and raises Interrupted,
+    which lists any partial file still left.
+    """
+    task = as_task(task).check()
+    engine = engine or LocalEngine(workers)
+    started = time.time() - 1.0  # (a margin for file systems with coarse times)
+    report = progress or (lambda result: None)
+    results: dict[Job, JobResult] = {}
+    previous: dict[Job, dict] = {}
+    todo: list[Job] = []
+
+    def finish(result: JobResult) -> None:
+        results[result.job] = result
+        if manifest is not None:
+            manifest.append(manifest_entry(result, task))
+        report(result)
+
+    for job in jobs:
+        if manifest is not None:
+            if not force:
+                entry = manifest.previous.get(os.path.abspath(job.source))
+                if entry is not None:
+                    previous[job] = entry
+            todo.append(job)
+        elif not force and up_to_date(job):
+            finish(JobResult(job, "skipped", outputs=[job.target]))
+        else:
+            todo.append(job)
+    sweep_temporaries(jobs)
+    try:
+        engine.run(todo, task, previous, manifest is not None, finish)
+    except KeyboardInterrupt as exc:
+        sweep_temporaries(jobs)
+        raise Interrupted(partial_outputs(jobs, started),
+                          getattr(exc, "exit_code", 130)) from None
+    except BaseException:
+        sweep_temporaries(jobs)
+        raise
+    sweep_temporaries(jobs)  # (a worker killed on a cluster leaves its temporary behind)
+    return [results[job] for job in jobs]
 
 
 def _worker_start() -> None:
@@ -219,10 +389,6 @@ def _worker_start() -> None:
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-
-
-def _worker_job(job: Job, options: Options) -> JobResult:
-    return run_job(job, options)
 
 
 def _context() -> multiprocessing.context.BaseContext:
@@ -246,70 +412,21 @@ def _stop(executor: ProcessPoolExecutor, grace: float = 5.0) -> None:
     executor.shutdown(wait=True, cancel_futures=True)
 
 
-def run_batch(
-    jobs: list[Job],
-    options: Options,
-    workers: int = 1,
-    force: bool = False,
-    progress: Progress | None = None,
-) -> list[JobResult]:
-    """Convert every job (skipping outputs newer than their inputs unless `force`).
-
-    Results come back in the order of `jobs`; `progress` is called as each one ends.
-    `workers` > 1 runs jobs in that many processes. A job that crashes its worker process
-    is retried alone, then reported failed. KeyboardInterrupt (Ctrl-C, or SIGTERM turned
-    into it by the caller) stops the workers, removes their temporary files and raises
-    Interrupted, which lists any partial file still left.
-    """
-    options.check()
-    started = time.time() - 1.0  # (a margin for file systems with coarse times)
-    report = progress or (lambda result: None)
-    results: dict[Job, JobResult] = {}
-    todo: list[Job] = []
-    for job in jobs:
-        if not force and up_to_date(job):
-            results[job] = JobResult(job, "skipped")
-            report(results[job])
-        else:
-            todo.append(job)
-    sweep_temporaries(jobs)
-    try:
-        if workers <= 1 or len(todo) <= 1:
-            for job in todo:
-                results[job] = run_job(job, options)
-                report(results[job])
-        else:
-            _run_parallel(todo, options, workers, results, report)
-    except KeyboardInterrupt as exc:
-        sweep_temporaries(jobs)
-        raise Interrupted(partial_outputs(jobs, started),
-                          getattr(exc, "exit_code", 130)) from None
-    except BaseException:
-        sweep_temporaries(jobs)
-        raise
-    return [results[job] for job in jobs]
-
-
-def preload(options: Options) -> None:
+def preload(task: Task | Options) -> None:
     """Import, once in the parent, what every worker needs (forked workers then share it)."""
     import importlib
 
-    names = ["meshgen.exporters", "meshgen.ops", "trimesh", "trimesh.exchange.load"]
-    if options.repair:
-        names += ["pymeshlab", "meshgen.validation"]
-    if options.unwrap:
-        names.append("xatlas")
-    for name in names:
+    for name in as_task(task).preload():
         try:
             importlib.import_module(name)
         except ImportError:  # the job itself will report it
             pass
 
 
-def _run_parallel(todo: list[Job], options: Options, workers: int,
-                  results: dict[Job, JobResult], report: Progress) -> None:
+def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
+                  workers: int, finish: Progress) -> None:
     if _context().get_start_method() == "fork":
-        preload(options)
+        preload(task)
     attempts: dict[Job, int] = {}
     pending = list(todo)
     while pending:
@@ -319,41 +436,41 @@ def _run_parallel(todo: list[Job], options: Options, workers: int,
         for batch, size in ([(together, workers)] if together else []) + [
             ([job], 1) for job in alone
         ]:
-            broken.extend(_run_pool(batch, options, size, results, report))
+            broken.extend(_run_pool(batch, task, previous, digest, size, finish))
         pending = []
         for job in broken:
             attempts[job] = attempts.get(job, 0) + 1
             if attempts[job] > 2:
-                results[job] = JobResult(job, "failed", error="the worker process crashed "
-                                         "converting this file")
-                report(results[job])
+                finish(JobResult(job, "failed", error="the worker process crashed "
+                                 f"on this file ({attempts[job]} tries)"))
             else:
                 pending.append(job)
 
 
-def _run_pool(batch: list[Job], options: Options, workers: int,
-              results: dict[Job, JobResult], report: Progress) -> list[Job]:
+def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
+              workers: int, finish: Progress) -> list[Job]:
     """Run `batch` in one pool; return the jobs left unfinished because the pool broke."""
     executor = ProcessPoolExecutor(max_workers=min(workers, len(batch)), mp_context=_context(),
                                    initializer=_worker_start)
     futures = {}
     broken: list[Job] = []
     try:
-        futures = {executor.submit(_worker_job, job, options): job for job in batch}
+        futures = {executor.submit(run_job, job, task, previous.get(job), digest): job
+                   for job in batch}
         waiting = set(futures)
         while waiting:
             done, waiting = wait(waiting, return_when=FIRST_COMPLETED)
             for future in done:
                 job = futures[future]
                 try:
-                    results[job] = future.result()
+                    result = future.result()
                 except BrokenProcessPool:
                     broken.append(job)
                     continue
                 except Exception as exc:  # e.g. a result that cannot be pickled back
-                    results[job] = JobResult(job, "failed", error=_one_line(
+                    result = JobResult(job, "failed", error=_one_line(
                         f"internal error: {type(exc).__name__}: {exc}"))
-                report(results[job])
+                finish(result)
     except BaseException:
         _stop(executor)
         raise

@@ -1,0 +1,147 @@
+"""What convert, validate and render share in batch mode (-o OUTDIR): the options, the
+progress bar (on a terminal only), the manifest, the engine, and an interrupt's message.
+
+The batches themselves are meshgen.pipeline.batch's; this module only parses and prints.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from meshgen.errors import ParameterError
+
+if TYPE_CHECKING:
+    from meshgen.pipeline.batch import Job, JobResult
+    from meshgen.pipeline.tasks import Task
+
+
+def add_batch_options(parser: argparse.ArgumentParser, noun: str) -> None:
+    """-r, -j, --force, --manifest and --scheduler, with the same meaning for every command."""
+    group = parser.add_argument_group("batches (-o OUTDIR)")
+    group.add_argument("-r", "--recursive", action="store_true",
+                       help="descend into sub-folders of folder inputs (and ** in globs)")
+    group.add_argument("-j", "--jobs", type=int, default=min(os.cpu_count() or 1, 4),
+                       metavar="N", help="worker processes (default: min(CPUs, 4))")
+    group.add_argument("--force", action="store_true",
+                       help=f"{noun} again what is up to date (or done, by the manifest)")
+    group.add_argument("--manifest", metavar="FILE",
+                       help="record each input in FILE (JSON Lines) as it finishes; a re-run "
+                       "skips what it records as done with the same contents and outputs")
+    group.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                       help="run on this Dask scheduler's workers (default: $MESHGEN_SCHEDULER, "
+                       "else local worker processes)")
+
+
+def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = ()) -> list[Job]:
+    """The jobs of a batch into args.output_dir (made), with the options checked first."""
+    from meshgen.pipeline import batch
+
+    if args.jobs < 1:
+        raise ParameterError(f"--jobs must be at least 1, got {args.jobs}")
+    task.check()
+    outdir = Path(args.output_dir)
+    if outdir.exists() and not outdir.is_dir():
+        raise ParameterError(f"{outdir} is not a folder")
+    jobs = batch.plan(args.paths, outdir, task.extension, recursive=args.recursive)
+    for job in jobs:
+        if job.target.parent == outdir and job.target.name in reserved:
+            raise ParameterError(f"{job.source} would be written to {job.target}, which the "
+                                 "batch keeps for itself")
+    outdir.mkdir(parents=True, exist_ok=True)
+    return jobs
+
+
+def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -> (
+    list[JobResult] | int
+):
+    """Run the batch with a progress bar on a terminal; the results, or the exit code of an
+    interrupted run (its message printed)."""
+    from meshgen.pipeline import batch
+    from meshgen.pipeline.cluster import DaskEngine, scheduler_address
+    from meshgen.pipeline.manifest import Manifest
+
+    address = scheduler_address(args.scheduler)
+    engine = DaskEngine(address) if address else None
+    manifest = Manifest(args.manifest) if args.manifest else None
+    done: list[JobResult] = []
+    progress: Any = None
+    task_id: Any = None
+    if sys.stdout.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+        progress = Progress("[progress.description]{task.description}", BarColumn(),
+                            MofNCompleteColumn(), TimeElapsedColumn(), console=console(),
+                            transient=True)
+
+    def step(result: JobResult) -> None:
+        nonlocal task_id
+        done.append(result)
+        if progress is None:
+            return
+        if task_id is None:
+            # started on the first result, after the worker processes were forked: the
+            # display's refresh thread must not exist when they are
+            progress.start()
+            task_id = progress.add_task(verb, total=len(jobs))
+        progress.update(task_id, completed=len(done), description=result.job.source.name)
+
+    try:
+        if manifest is not None:
+            manifest.__enter__()
+        return batch.run_batch(jobs, task, workers=args.jobs, force=args.force,
+                               progress=step, manifest=manifest, engine=engine)
+    except KeyboardInterrupt as exc:
+        if progress is not None:
+            progress.stop()
+        finished = sum(1 for r in done if r.status != "failed")
+        leftovers = exc.leftovers if isinstance(exc, batch.Interrupted) else None
+        if leftovers == []:
+            state = "no partial outputs were left"
+        elif leftovers:
+            shown = ", ".join(str(p) for p in leftovers[:5])
+            more = f" and {len(leftovers) - 5} more" if len(leftovers) > 5 else ""
+            state = f"partial outputs were left ({shown}{more}); remove them"
+        else:
+            state = "check the output folder for partial outputs"
+        print(f"meshgen: interrupted after {finished} of {len(jobs)} files; {state}, run the "
+              "same command again to finish", file=sys.stderr)
+        return getattr(exc, "exit_code", 130)
+    finally:
+        if progress is not None:
+            progress.stop()
+        if manifest is not None:
+            manifest.close()
+
+
+def console() -> Any:
+    """stdout's rich Console: a terminal's own width; a pipe or a log gets unwrapped lines."""
+    from rich.console import Console
+
+    return Console() if sys.stdout.isatty() else Console(width=250)
+
+
+def failures_table(results: list[JobResult], title: str) -> Any:
+    """A rich Table of the failed inputs and why (None when nothing failed)."""
+    failed = [r for r in results if r.status == "failed"]
+    if not failed:
+        return None
+    from rich.table import Table
+
+    table = Table(title=title, title_justify="left")
+    table.add_column("file", overflow="fold")
+    table.add_column("error", overflow="fold")
+    for r in failed:
+        table.add_row(str(r.job.source), r.error or "")
+    return table
+
+
+def counts_line(results: list[JobResult], done: str) -> str:
+    """'N <done>, N up to date, N failed'."""
+    made = sum(1 for r in results if r.status not in ("skipped", "failed"))
+    skipped = sum(1 for r in results if r.status == "skipped")
+    failed = sum(1 for r in results if r.status == "failed")
+    return f"{made} {done}, {skipped} up to date, {failed} failed"

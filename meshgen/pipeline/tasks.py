@@ -1,0 +1,233 @@
+"""The three kinds of batch work, one input file each: convert, render a thumbnail, validate.
+
+A task is a small frozen (picklable) value: what to do with one input and where the
+output goes. meshgen.pipeline.batch plans the jobs and runs a task's `perform` on each
+of them, in local worker processes or on a Dask cluster; this module knows nothing of
+either. Every `perform` writes its outputs atomically and returns what it wrote.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import threading
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from meshgen.errors import ParameterError
+from meshgen.fileio import atomic_output, require_file
+from meshgen.pipeline.convert import Options, Outcome, convert_file
+
+SCENE_SUFFIXES = (".xml",)
+
+
+@dataclass
+class Performed:
+    """What one task did to one input: the files written, and what it found on the way."""
+
+    outputs: list[Path]
+    outcome: Outcome | None = None
+    #: {"errors": n, "warnings": n, "codes": {code: count}} when the input was validated
+    validation: dict | None = None
+
+
+def _fingerprint(kind: str, settings: dict) -> str:
+    """A short stable digest of a task's settings (a manifest entry is reused only when they
+    are the same: a thumbnail of another size is not the one asked for)."""
+    text = json.dumps({"kind": kind, **settings}, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class ConvertTask:
+    """`meshgen convert`: each input to OUTDIR/<name>.<to_format> (convert_file)."""
+
+    options: Options
+    kind = "convert"
+    done = "converted"
+
+    def check(self) -> ConvertTask:
+        """Refuse impossible options before any file is read (ParameterError)."""
+        self.options.check()
+        return self
+
+    @property
+    def extension(self) -> str:
+        """The suffix of the outputs planned (each job's target suffix picks the format)."""
+        if not self.options.to_format:
+            raise ParameterError("a batch needs --to EXT for its outputs")
+        return "." + str(self.options.to_format).lower().lstrip(".")
+
+    def settings(self) -> str:
+        """Digest of what changes the output (see _fingerprint)."""
+        return _fingerprint(self.kind, asdict(self.options))
+
+    def preload(self) -> list[str]:
+        """Modules every worker needs (imported once in a parent that forks its workers)."""
+        names = ["meshgen.exporters", "meshgen.ops", "trimesh", "trimesh.exchange.load"]
+        if self.options.repair:
+            names += ["pymeshlab", "meshgen.validation"]
+        if self.options.unwrap:
+            names.append("xatlas")
+        return names
+
+    def perform(self, source: Path, target: Path) -> Performed:
+        """Convert one file."""
+        outcome = convert_file(source, target, self.options)
+        validation = None
+        if outcome.reports:  # --repair: what the mesh has after it
+            last = outcome.reports[-1]
+            validation = {"errors": last.errors, "warnings": last.warnings,
+                          "codes": {code: count for code, _, count in last.findings}}
+        return Performed(list(outcome.written), outcome, validation)
+
+
+# -- inputs shared by render and validate -------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Inputs:
+    """How render and validate read an input: a mesh file, or a scene .xml with its models."""
+
+    allow_outside: bool = False
+    generate_missing: bool = False
+
+    def load(self, path: Path) -> Any:
+        """The Mesh in a mesh file, or the Scene (models loaded) in a scene .xml."""
+        from meshgen import exporters
+
+        require_file(path)
+        keywords = {"allow_outside": True} if self.allow_outside else {}
+        if path.suffix.lower() not in SCENE_SUFFIXES:
+            return exporters.read_mesh(path, **keywords)
+        from meshgen.scenes import read_scene
+        from meshgen.scenes.generators import course_mesh
+
+        return read_scene(path, mesh_loader=lambda model: exporters.read_mesh(model, **keywords),
+                          allow_outside=self.allow_outside,
+                          generate_missing=self.generate_missing, generator=course_mesh)
+
+
+# -- render ----------------------------------------------------------------------------------
+
+#: one thread per process does all OpenGL work: a context is current in the thread that made
+#: it, and a Dask worker runs its tasks in a pool of threads
+_GL_THREAD: list[ThreadPoolExecutor] = []
+_GL_LOCK = threading.Lock()
+
+
+def _in_gl_thread(fn: Any, *args: Any, **kwargs: Any) -> Any:
+    if threading.current_thread() is threading.main_thread():
+        return fn(*args, **kwargs)
+    with _GL_LOCK:
+        if not _GL_THREAD:
+            _GL_THREAD.append(ThreadPoolExecutor(1, thread_name_prefix="meshgen-gl"))
+    return _GL_THREAD[0].submit(fn, *args, **kwargs).result()
+
+
+@dataclass(frozen=True)
+class RenderTask:
+    """`meshgen render -o OUTDIR`: one PNG thumbnail per input, seen by the framing camera
+    (exporters/_framing.py) unless a scene has a camera of its own."""
+
+    size: tuple[int, int] = (256, 256)
+    background: tuple[float, ...] | str = "black"
+    wireframe: bool = False
+    platform: str | None = None
+    inputs: Inputs = field(default_factory=Inputs)
+    kind = "render"
+    done = "rendered"
+    extension = ".png"
+
+    def check(self) -> RenderTask:
+        """Refuse impossible settings before any file is read (ParameterError)."""
+        from meshgen.exporters.preview import parse_color, parse_size
+
+        parse_size(f"{self.size[0]}x{self.size[1]}")
+        parse_color(self.background)
+        return self
+
+    def settings(self) -> str:
+        """Digest of what changes the output (see _fingerprint)."""
+        return _fingerprint(self.kind, asdict(self))
+
+    def preload(self) -> list[str]:
+        """Modules every worker needs (no OpenGL: a context must not be made before a fork)."""
+        return ["meshgen.exporters", "trimesh", "trimesh.exchange.load"]
+
+    def perform(self, source: Path, target: Path) -> Performed:
+        """Render one input to a PNG."""
+        from meshgen.exporters import preview
+
+        subject = self.inputs.load(source)
+        _in_gl_thread(preview.write_png, subject, target, size=self.size,
+                      background=preview.parse_color(self.background),
+                      wireframe=self.wireframe, platform=self.platform)
+        return Performed([target])
+
+
+# -- validate --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ValidateTask:
+    """`meshgen validate -o OUTDIR`: one JSON report per input (meshgen.validation)."""
+
+    expect: str | None = None
+    tolerance: float | None = None
+    inputs: Inputs = field(default_factory=Inputs)
+    kind = "validate"
+    done = "validated"
+    extension = ".json"
+
+    def check(self) -> ValidateTask:
+        """Refuse impossible settings before any file is read (ParameterError)."""
+        if self.expect not in (None, "closed", "open"):
+            raise ParameterError(f"--expect must be closed or open, got {self.expect}")
+        if self.tolerance is not None and not self.tolerance > 0:
+            raise ParameterError(f"--tolerance must be > 0, got {self.tolerance}")
+        return self
+
+    def settings(self) -> str:
+        """Digest of what changes the output (see _fingerprint)."""
+        return _fingerprint(self.kind, asdict(self))
+
+    def preload(self) -> list[str]:
+        """Modules every worker needs."""
+        return ["meshgen.exporters", "meshgen.validation", "trimesh", "trimesh.exchange.load"]
+
+    def perform(self, source: Path, target: Path) -> Performed:
+        """Validate one input and write its report as JSON."""
+        report = self.report(source)
+        text = report.to_json()
+        with atomic_output(target, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        codes: dict[str, int] = {}
+        for section in report.meshes:
+            for finding in section.findings:
+                codes[finding.code] = codes.get(finding.code, 0) + int(finding.count)
+        return Performed([target], validation={"errors": int(report.errors),
+                                               "warnings": int(report.warnings),
+                                               "codes": codes})
+
+    def report(self, source: Path) -> Any:
+        """The validation Report of one input (a scene: one section per distinct mesh)."""
+        from meshgen.validation import validate_meshes
+
+        subject = self.inputs.load(source)
+        if source.suffix.lower() not in SCENE_SUFFIXES:
+            return validate_meshes([(source.name, subject)], self.expect or "closed",
+                                   sources=[str(source)], tolerance=self.tolerance)
+        from meshgen.validation.scene import checked_known, recorded_expectation, scene_models
+
+        models = scene_models(subject)
+        return validate_meshes(
+            [(f"{source.name}: {m.file}", m.mesh) for m in models],
+            [self.expect or recorded_expectation(m) for m in models],
+            sources=[str(m.path) if m.path else m.file for m in models],
+            tolerance=self.tolerance, known=[checked_known(subject, m) for m in models])
+
+
+Task = ConvertTask | RenderTask | ValidateTask
