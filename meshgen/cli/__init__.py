@@ -39,6 +39,7 @@ COMMANDS = [
     "meshgen.cli.scene",
     "meshgen.cli.render",
     "meshgen.cli.view",
+    "meshgen.cli.batch",
 ]
 
 

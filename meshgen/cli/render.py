@@ -1,4 +1,5 @@
-"""`meshgen render IN OUT`: a lit preview picture (PNG) or animation (GIF, MP4) of a mesh/scene."""
+"""`meshgen render IN OUT`: a lit preview picture (PNG) or animation (GIF, MP4) of a mesh/scene;
+`meshgen render IN... -o OUTDIR`: a PNG thumbnail of each input (a batch)."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, load_subject
 from meshgen.errors import ParameterError
 from meshgen.fileio import require_file
@@ -23,14 +25,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Render IN (a mesh file, or a scene .xml) off-screen with pyrender. "
         "OUT.png is one picture at --time; OUT.gif / OUT.mp4 an animation of --frames "
         "pictures over --duration seconds (default: one loop of the scene). Uses the "
-        "scene's camera and lights, or a framing camera and a default light rig.",
+        "scene's camera and lights, or a framing camera and a default light rig. With -o "
+        "OUTDIR every IN (files, quoted glob patterns, folders) gets a PNG thumbnail "
+        "OUTDIR/<name>.png (default --size 256x256), in parallel.",
     )
-    p.add_argument("input", metavar="IN", help="mesh file (any readable format) or scene .xml")
-    p.add_argument("output", metavar="OUT", help="output .png, .gif or .mp4")
+    p.add_argument("paths", nargs="+", metavar="IN",
+                   help="mesh file (any readable format) or scene .xml, then OUT (a .png, "
+                   ".gif or .mp4); with -o OUTDIR, every one is an input")
+    p.add_argument("-o", "--output-dir", metavar="OUTDIR",
+                   help="batch mode: a PNG thumbnail of every IN into this folder")
     p.add_argument("--time", type=float, default=0.0, metavar="T",
                    help="scene time in seconds of the picture (of the first frame) (default 0)")
-    p.add_argument("--size", default="512x512", metavar="WxH",
-                   help="image size in pixels (default 512x512)")
+    p.add_argument("--size", default=None, metavar="WxH",
+                   help="image size in pixels (default 512x512; 256x256 for a batch)")
     p.add_argument("--background", default="black", metavar="COLOR",
                    help="background: a name, #rrggbb[aa], r,g,b[,a] or 'transparent' "
                    "(default black)")
@@ -44,6 +51,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="OpenGL platform (default: EGL if it works, else OSMesa; "
                    "or set MESHGEN_GL)")
     add_scene_options(p)
+    add_batch_options(p, "render")
     p.set_defaults(func=run)
 
 
@@ -61,10 +69,15 @@ def _progress_bar() -> Any:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Read IN, render it, write OUT."""
+    """Read IN, render it, write OUT; or a thumbnail of each IN with -o OUTDIR."""
     from meshgen.exporters import preview
 
-    src, dst = Path(args.input), Path(args.output)
+    if args.output_dir is not None:
+        return run_batch(args)
+    if len(args.paths) != 2:
+        raise ParameterError("render needs IN and OUT (or -o OUTDIR for thumbnails of "
+                             "several inputs)")
+    src, dst = Path(args.paths[0]), Path(args.paths[1])
     suffix = dst.suffix.lower()
     if suffix not in PICTURE_SUFFIXES + MOVIE_SUFFIXES:
         raise ParameterError(f"OUT must end in .png, .gif or .mp4, got {dst.name!r}")
@@ -72,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError("--frames and --duration make an animation: write a .gif or .mp4")
     require_file(src)
     options = {
-        "size": preview.parse_size(args.size),
+        "size": preview.parse_size(args.size or "512x512"),
         "background": preview.parse_color(args.background),
         "wireframe": args.wireframe,
         "axes": args.axes,
@@ -96,3 +109,28 @@ def run(args: argparse.Namespace) -> int:
                 )
     print(f"wrote {dst}")
     return 0
+
+
+def run_batch(args: argparse.Namespace) -> int:
+    """A PNG thumbnail of every input into OUTDIR, in parallel."""
+    from meshgen.cli import _batch
+    from meshgen.exporters import preview
+    from meshgen.pipeline.tasks import RenderTask
+
+    if args.frames is not None or args.duration is not None or args.time:
+        raise ParameterError("a batch (-o OUTDIR) makes one PNG per input at t = 0; "
+                             "--time, --frames and --duration are for one IN OUT")
+    task = RenderTask(size=preview.parse_size(args.size or "256x256"),
+                      background=args.background, wireframe=args.wireframe,
+                      axes=args.axes, platform=args.gl, allow_outside=args.allow_outside,
+                      generate_missing=args.generate_missing)
+    jobs = _batch.plan_jobs(args, task)
+    results = _batch.run_jobs(args, task, jobs, "rendering")
+    if isinstance(results, int):
+        return results
+    console = _batch.console()
+    failures = _batch.failures_table(results, "meshgen render: failed")
+    if failures is not None:
+        console.print(failures)
+    console.print(_batch.counts_line(results, "rendered"), highlight=False)
+    return 1 if any(r.status == "failed" for r in results) else 0

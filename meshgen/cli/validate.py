@@ -1,14 +1,26 @@
-"""`meshgen validate FILE...`: check meshes and write one report (JSON, Markdown or HTML)."""
+"""`meshgen validate FILE...`: check meshes and write one report (JSON, Markdown or HTML), or
+with -o OUTDIR one JSON report per input plus a summary over all of them (a batch).
+
+-o names a folder (a batch) when it is an existing folder, ends in a path separator, or
+has no suffix at all (`-o reports`); otherwise it is the one report file, as before.
+"""
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
+from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, print_warnings
+from meshgen.errors import ParameterError
 from meshgen.fileio import atomic_output
+
+if TYPE_CHECKING:
+    from meshgen.pipeline.validate import ValidateOptions
 
 FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
 
@@ -19,22 +31,27 @@ def register(sub: argparse._SubParsersAction) -> None:
         "validate",
         help="check meshes: watertight, manifold, oriented, normals, texture coordinates",
         description="Check each mesh FILE (on its welded and its render topology) and write "
-        "one report with a section per file. Exit status: 0 clean, 1 errors (or warnings "
-        "with --strict), 2 usage errors.",
+        "one report with a section per file. With -o OUTDIR (an existing folder, a name "
+        "ending in /, or one without a suffix) every FILE (files, quoted globs, folders) "
+        "gets its own JSON report in OUTDIR, plus summary.json and summary.html over all "
+        "of them, worst files first. Exit status: 0 clean, 1 errors (or warnings with "
+        "--strict, or unreadable files), 2 usage errors.",
     )
     p.add_argument("files", nargs="+", metavar="FILE",
                    help="mesh files (any readable format), or scene .xml files: each of a "
                    "scene's distinct meshes gets a section")
     p.add_argument("--format", choices=sorted(FORMATS), default=None,
                    help="report format (default: from the -o suffix, else md)")
-    p.add_argument("-o", "--output", metavar="REPORT",
-                   help="write the report here instead of to standard output")
+    p.add_argument("-o", "--output", metavar="REPORT|OUTDIR",
+                   help="write the report here instead of to standard output; a folder "
+                   "(see above): one report per file and a summary")
     p.add_argument("--strict", action="store_true", help="fail on warnings too")
     p.add_argument("--expect", choices=["closed", "open"], default=None,
                    help="closed: boundary edges are errors (the default for mesh files); "
                    "open: they are notes. A scene's planes and Bezier patches are "
                    "expected open unless this is given")
     add_scene_options(p)
+    add_batch_options(p, "validate")
     p.add_argument("--no-pictures", dest="pictures", action="store_false",
                    help="html: leave out the preview picture of each mesh (rendered headless)")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
@@ -62,6 +79,8 @@ def run(args: argparse.Namespace) -> int:
         expect=args.expect, tolerance=args.tolerance, allow_outside=args.allow_outside,
         generate_missing=args.generate_missing,
     ).check()
+    if args.output is not None and is_folder(args.output):
+        return run_batch(args, options)
     fmt = _format(args)
     options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures)
     report = validate_files(args.files, options)
@@ -85,3 +104,39 @@ def run(args: argparse.Namespace) -> int:
         file=sys.stderr,
     )
     return report.exit_code(args.strict)
+
+
+def is_folder(output: str) -> bool:
+    """-o names a folder: an existing one, a name ending in a separator, or one without a
+    suffix (a report file has one: .json, .md, .html)."""
+    return (output.endswith(("/", os.sep)) or Path(output).is_dir()
+            or not Path(output).suffix)
+
+
+def run_batch(args: argparse.Namespace, options: ValidateOptions) -> int:
+    """One JSON report per input into OUTDIR, then the summary (JSON and HTML) over all."""
+    from meshgen.cli import _batch
+    from meshgen.pipeline.summary import NAMES, write_summary
+    from meshgen.pipeline.tasks import ValidateTask
+
+    if args.format not in (None, "json"):
+        raise ParameterError("a batch (-o OUTDIR) writes a JSON report per file and the "
+                             "summary as JSON and HTML; leave out --format")
+    args.paths, args.output_dir = args.files, args.output
+    task = ValidateTask(options)
+    jobs = _batch.plan_jobs(args, task, reserved=NAMES)
+    results = _batch.run_jobs(args, task, jobs, "validating")
+    if isinstance(results, int):
+        return results
+    summary, written = write_summary(results, args.output_dir)
+    console = _batch.console()
+    failures = _batch.failures_table(results, "meshgen validate: not validated")
+    if failures is not None:
+        console.print(failures)
+    for row in summary.codes():
+        if row["severity"] in ("error", "warning"):
+            console.print(f"{row['code']} ({row['severity']}): {row['files']:,} files",
+                          highlight=False)
+    console.print(f"{_batch.counts_line(results, 'validated')}; "
+                  f"{summary.with_errors} with errors -> {written[1]}", highlight=False)
+    return 0 if summary.passed(args.strict) else 1

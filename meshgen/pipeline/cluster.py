@@ -86,7 +86,7 @@ class DaskEngine:
         owners: dict[str, Job] = {}
         live: dict[str, Any] = {}  # submitted, not yet back
         queue = iter(enumerate(todo))
-        running = as_completed()
+        running = as_completed(loop=client.loop)
 
         def submit_next() -> None:
             index, job = next(queue, (None, None))

@@ -171,11 +171,16 @@ class Manifest:
 
 
 def summary(entries: list[dict]) -> dict:
-    """Totals over the latest line of each input, and the failures (input, error)."""
+    """Totals over the last line of each input, and the failures as (input, error).
+
+    totals["ok"] counts inputs that are done, whether their last line did it ("ok") or
+    found it done before ("skipped", also counted on its own); totals["failed"] the rest.
+    """
     last = latest(entries)
-    totals = {status: 0 for status in STATUSES}
+    totals = {"ok": 0, "skipped": 0, "failed": 0}
     for entry in last.values():
-        totals[entry["status"]] += 1
+        totals["failed" if entry["status"] == "failed" else "ok"] += 1
+        totals["skipped"] += entry["status"] == "skipped"
     failures = [(name, str(e.get("error") or "")) for name, e in last.items()
                 if e["status"] == "failed"]
     return {"inputs": len(last), "lines": len(entries), "totals": totals, "failures": failures}

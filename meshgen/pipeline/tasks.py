@@ -16,11 +16,11 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from meshgen.errors import ParameterError
+from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import atomic_output, require_file
 from meshgen.pipeline.convert import Options, Outcome, convert_file
-
-SCENE_SUFFIXES = (".xml",)
+from meshgen.pipeline.inputs import is_scene_file, read_mesh_file, read_scene_file
+from meshgen.pipeline.validate import ValidateOptions, validate_files
 
 
 @dataclass
@@ -84,32 +84,6 @@ class ConvertTask:
         return Performed(list(outcome.written), outcome, validation)
 
 
-# -- inputs shared by render and validate -------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Inputs:
-    """How render and validate read an input: a mesh file, or a scene .xml with its models."""
-
-    allow_outside: bool = False
-    generate_missing: bool = False
-
-    def load(self, path: Path) -> Any:
-        """The Mesh in a mesh file, or the Scene (models loaded) in a scene .xml."""
-        from meshgen import exporters
-
-        require_file(path)
-        keywords = {"allow_outside": True} if self.allow_outside else {}
-        if path.suffix.lower() not in SCENE_SUFFIXES:
-            return exporters.read_mesh(path, **keywords)
-        from meshgen.scenes import read_scene
-        from meshgen.scenes.generators import course_mesh
-
-        return read_scene(path, mesh_loader=lambda model: exporters.read_mesh(model, **keywords),
-                          allow_outside=self.allow_outside,
-                          generate_missing=self.generate_missing, generator=course_mesh)
-
-
 # -- render ----------------------------------------------------------------------------------
 
 #: one thread per process does all OpenGL work: a context is current in the thread that made
@@ -135,8 +109,10 @@ class RenderTask:
     size: tuple[int, int] = (256, 256)
     background: tuple[float, ...] | str = "black"
     wireframe: bool = False
+    axes: bool = False
     platform: str | None = None
-    inputs: Inputs = field(default_factory=Inputs)
+    allow_outside: bool = False
+    generate_missing: bool = False
     kind = "render"
     done = "rendered"
     extension = ".png"
@@ -161,10 +137,15 @@ class RenderTask:
         """Render one input to a PNG."""
         from meshgen.exporters import preview
 
-        subject = self.inputs.load(source)
+        require_file(source)
+        if is_scene_file(source):
+            subject = read_scene_file(source, allow_outside=self.allow_outside,
+                                      generate_missing=self.generate_missing)
+        else:
+            subject = read_mesh_file(source, allow_outside=self.allow_outside)
         _in_gl_thread(preview.write_png, subject, target, size=self.size,
                       background=preview.parse_color(self.background),
-                      wireframe=self.wireframe, platform=self.platform)
+                      wireframe=self.wireframe, axes=self.axes, platform=self.platform)
         return Performed([target])
 
 
@@ -173,37 +154,35 @@ class RenderTask:
 
 @dataclass(frozen=True)
 class ValidateTask:
-    """`meshgen validate -o OUTDIR`: one JSON report per input (meshgen.validation)."""
+    """`meshgen validate -o OUTDIR`: one JSON report per input (meshgen.pipeline.validate)."""
 
-    expect: str | None = None
-    tolerance: float | None = None
-    inputs: Inputs = field(default_factory=Inputs)
+    options: ValidateOptions = field(default_factory=ValidateOptions)
     kind = "validate"
     done = "validated"
     extension = ".json"
 
     def check(self) -> ValidateTask:
         """Refuse impossible settings before any file is read (ParameterError)."""
-        if self.expect not in (None, "closed", "open"):
-            raise ParameterError(f"--expect must be closed or open, got {self.expect}")
-        if self.tolerance is not None and not self.tolerance > 0:
-            raise ParameterError(f"--tolerance must be > 0, got {self.tolerance}")
+        self.options.check()
         return self
 
     def settings(self) -> str:
         """Digest of what changes the output (see _fingerprint)."""
-        return _fingerprint(self.kind, asdict(self))
+        return _fingerprint(self.kind, asdict(self.options))
 
     def preload(self) -> list[str]:
         """Modules every worker needs."""
         return ["meshgen.exporters", "meshgen.validation", "trimesh", "trimesh.exchange.load"]
 
     def perform(self, source: Path, target: Path) -> Performed:
-        """Validate one input and write its report as JSON."""
-        report = self.report(source)
-        text = report.to_json()
+        """Validate one input and write its report as JSON (none for an unreadable input:
+        it fails, with the reader's message)."""
+        report = validate_files([source], self.options)
+        for section in report.meshes:
+            if not section.readable:
+                raise MeshgenError(section.findings[0].message)
         with atomic_output(target, "w", encoding="utf-8") as handle:
-            handle.write(text)
+            handle.write(report.to_json())
         codes: dict[str, int] = {}
         for section in report.meshes:
             for finding in section.findings:
@@ -211,23 +190,6 @@ class ValidateTask:
         return Performed([target], validation={"errors": int(report.errors),
                                                "warnings": int(report.warnings),
                                                "codes": codes})
-
-    def report(self, source: Path) -> Any:
-        """The validation Report of one input (a scene: one section per distinct mesh)."""
-        from meshgen.validation import validate_meshes
-
-        subject = self.inputs.load(source)
-        if source.suffix.lower() not in SCENE_SUFFIXES:
-            return validate_meshes([(source.name, subject)], self.expect or "closed",
-                                   sources=[str(source)], tolerance=self.tolerance)
-        from meshgen.validation.scene import checked_known, recorded_expectation, scene_models
-
-        models = scene_models(subject)
-        return validate_meshes(
-            [(f"{source.name}: {m.file}", m.mesh) for m in models],
-            [self.expect or recorded_expectation(m) for m in models],
-            sources=[str(m.path) if m.path else m.file for m in models],
-            tolerance=self.tolerance, known=[checked_known(subject, m) for m in models])
 
 
 Task = ConvertTask | RenderTask | ValidateTask

@@ -1,0 +1,19 @@
+"""A task for the batch-engine tests that the Dask workers import too (the cluster fixture puts
+this folder on their PYTHONPATH): a conversion that dies on some files."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+
+from meshgen.pipeline.tasks import ConvertTask
+
+
+@dataclasses.dataclass(frozen=True)
+class CrashingConvert(ConvertTask):
+    """A conversion whose reader dies like a segfaulting native library on 'crash' files."""
+
+    def perform(self, source, target):
+        if "crash" in source.name:
+            os._exit(7)
+        return super().perform(source, target)
