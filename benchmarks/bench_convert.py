@@ -23,7 +23,7 @@ FILES = scaled(200, 4)
 LOOP_FILES = scaled(int(os.environ.get("MESHGEN_BENCH_LOOP_FILES", "30")), 2)
 
 
-def _generate(folder: Path) -> None:
+def _generate(folder: Path, count: int = FILES) -> None:
     from meshgen import box, cylinder, exporters, sphere, torus
 
     makers = [
@@ -34,7 +34,7 @@ def _generate(folder: Path) -> None:
         lambda i: box(1.0, 2.0, 3.0, 40 + i % 6),
     ]
     folder.mkdir(parents=True)
-    for i in range(FILES):
+    for i in range(count):
         exporters.write_mesh(makers[i % len(makers)](i), folder / f"mesh{i:03d}.3d")
 
 

@@ -6,7 +6,11 @@ values and raises MeshgenError; it never prints (a batch reports progress throug
 callback the caller supplies).
 
 - `convert`: one conversion, IN to OUT: read, mesh operations, write, warnings as values;
-- `batch`: many inputs into a folder, in worker processes, resumable;
+- `batch`: many inputs into a folder, one task each, in worker processes, resumable;
+- `tasks`: what a batch does to one input: convert, render a thumbnail, validate;
+- `manifest`: the JSON Lines record of a batch (docs/batch.md);
+- `cluster`: the same jobs on a Dask scheduler's workers (`distributed`, imported lazily);
+- `summary`: the summary report of a validated batch;
 - `build`: a scene's models written as mesh files into a folder (`meshgen build`);
 - `validate`: files and scenes read and checked into one Report (`meshgen validate`),
   an unreadable file a finding of its own;

@@ -1,0 +1,67 @@
+"""Whole-library batches, 400 generated meshes .3d -> .glb, the same `meshgen convert -o`
+command each time: the local engine on 2 workers against 1, a 2-worker Dask cluster on
+localhost (`--scheduler`) against the local engine on 2, and the cluster against a shell
+loop of single `meshgen convert` calls, in one run.
+
+Every number is the wall time per file of the whole command, start-up included (the
+cluster's command pays for importing distributed and connecting). The cluster is
+distributed's LocalCluster (two worker processes of one thread, as the tests' `dask
+worker --nthreads 1`), started once and warmed by a first batch like the local engine.
+The shell loop runs over the first LOOP_FILES meshes only, as in bench_convert.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from benchmarks.bench_convert import LOOP_FILES, _generate, _loop, _timed
+from benchmarks.bench_startup import meshgen_command
+from benchmarks.harness import SMOKE, Result, scaled
+
+FILES = scaled(400, 4)
+
+
+def _command(meshgen: str, src: Path, out: Path, *engine: str) -> list[str]:
+    return [meshgen, "convert", str(src), "-o", str(out), "--to", "glb", "--force", *engine]
+
+
+def run() -> list[Result]:
+    from distributed import LocalCluster
+
+    meshgen = meshgen_command()
+    count = max(1, min(LOOP_FILES, FILES))
+    with tempfile.TemporaryDirectory() as tmp, LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+        local_directory=tmp,
+    ) as cluster:
+        root = Path(tmp)
+        src = root / "in"
+        _generate(src, FILES)
+        engines = {"j1": ("-j", "1"), "j2": ("-j", "2"),
+                   "dask": ("--scheduler", cluster.scheduler_address)}
+        commands = {k: _command(meshgen, src, root / k, *v) for k, v in engines.items()}
+        if not SMOKE:  # page cache, bytecode and the workers' imports warm for everyone
+            for command in commands.values():
+                _timed(command)
+        # interleaved, best of two each: the machine's other load shifts between runs
+        times: dict[str, list[float]] = {k: [] for k in commands}
+        for _ in range(1 if SMOKE else 2):
+            for key, command in commands.items():
+                times[key].append(_timed(command))
+        per_file = {k: min(v) / FILES for k, v in times.items()}
+        loop = _loop(meshgen, src, root / "loop", count) / count
+        for key in commands:
+            written = len(list((root / key).glob("*.glb")))
+            if written != FILES:
+                raise AssertionError(f"the {key} batch wrote {written} of {FILES} files")
+    loop_name = f"shell loop of single calls ({count} of the {FILES} files), per file"
+    return [
+        Result("batch", f"local engine, 2 workers, {FILES} .3d -> .glb, per file",
+               per_file["j2"], "local engine, 1 worker, per file", per_file["j1"],
+               target=1.6),
+        Result("batch", "Dask cluster on localhost, 2 workers, per file", per_file["dask"],
+               "local engine, 2 workers, per file", per_file["j2"], target=0.8),
+        Result("batch", "Dask cluster, 2 workers, per file", per_file["dask"], loop_name, loop,
+               target=10.0),
+    ]
