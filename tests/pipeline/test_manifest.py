@@ -1,0 +1,110 @@
+"""The batch manifest on its own: whole lines only (a torn last line ignored and cut off), a
+bad line named by its number, an interrupted batch's lines, and `meshgen batch status`."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import pytest
+from meshgen.exporters import registry
+
+from meshgen import exporters, torus
+from meshgen.cli import main
+from meshgen.errors import MeshgenError
+from meshgen.fileio import atomic_output
+from meshgen.pipeline.batch import Interrupted, plan, run_batch
+from meshgen.pipeline.convert import Options
+from meshgen.pipeline.manifest import Manifest, read_entries, summary
+from meshgen.pipeline.tasks import ConvertTask, RenderTask, ValidateTask
+
+
+def line(name, status="ok", **fields):
+    return json.dumps({"input": name, "status": status, **fields}) + "\n"
+
+
+def test_a_torn_last_line_is_ignored_by_readers_and_cut_off_by_the_next_writer(tmp_path):
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("/a") + line("/b", "failed", error="bad") + '{"input": "/c", "sta')
+    assert [e["input"] for e in read_entries(path)] == ["/a", "/b"]
+    with Manifest(path) as manifest:
+        assert set(manifest.previous) == {"/a", "/b"}
+        manifest.append({"input": "/c", "status": "ok"})
+    text = path.read_text()
+    assert text.endswith("\n") and text.count("\n") == 3
+    assert [json.loads(x)["input"] for x in text.splitlines()] == ["/a", "/b", "/c"]
+
+
+def test_a_bad_line_in_the_middle_is_an_error_naming_the_line(tmp_path):
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("/a") + "not json\n" + line("/b"))
+    with pytest.raises(MeshgenError, match=r"m\.jsonl:2: not a manifest line"):
+        read_entries(path)
+    path.write_text(line("/a") + json.dumps({"input": "/b", "status": "maybe"}) + "\n")
+    with pytest.raises(MeshgenError, match=r"m\.jsonl:2: .*ok, failed, skipped"):
+        Manifest(path)
+
+
+def test_the_status_of_the_last_line_of_each_input_counts(tmp_path, capsys):
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("/a", "failed", error="first try") + line("/b") + line("/a")
+                    + line("/c", "failed", error="cannot read it") + line("/b", "skipped"))
+    found = summary(read_entries(path))
+    assert found["totals"] == {"ok": 2, "skipped": 1, "failed": 1}
+    assert found["failures"] == [("/c", "cannot read it")]
+    assert main(["batch", "status", str(path)]) == 1
+    out = capsys.readouterr().out.splitlines()
+    assert out == [f"{path}: 3 inputs (5 lines): 2 ok (1 found done before), 1 failed",
+                   "failed: /c: cannot read it"]
+    path.write_text(line("/a"))
+    assert main(["batch", "status", str(path)]) == 0
+    assert main(["batch", "status", str(tmp_path / "none.jsonl")]) == 1
+    assert "no such manifest" in capsys.readouterr().err
+
+
+def test_settings_decide_whether_an_entry_is_reused(tmp_path):
+    (tmp_path / "in").mkdir()
+    for i in range(2):
+        exporters.write_mesh(torus(2, 0.5, 6 + i, 4), tmp_path / "in" / f"t{i}.obj")
+    path = tmp_path / "m.jsonl"
+    for task, expected in [(RenderTask(size=(16, 16)), "rendered"),
+                           (RenderTask(size=(16, 16)), "skipped"),
+                           (RenderTask(size=(24, 16)), "rendered"),  # another size: redone
+                           (ValidateTask(), "validated")]:
+        jobs = plan([str(tmp_path / "in")], tmp_path / task.kind, task.extension)
+        with Manifest(path) as manifest:
+            results = run_batch(jobs, task, manifest=manifest)
+        assert [r.status for r in results] == [expected] * 2, task
+    assert len(read_entries(path)) == 8
+
+
+def test_an_interrupted_batch_leaves_whole_lines_and_a_rerun_finishes(tmp_path, monkeypatch):
+    (tmp_path / "in").mkdir()
+    for i in range(4):
+        exporters.write_mesh(torus(2, 0.5, 6 + i, 4), tmp_path / "in" / f"t{i}.obj")
+    real = registry.format_for("x.ply")
+
+    def write_mesh(mesh, path):
+        if Path(path).stem == "t2":
+            with atomic_output(path, "wb") as handle:
+                handle.write(b"ply\n")  # half a file, then Ctrl-C
+                raise KeyboardInterrupt
+        real.write_mesh(mesh, path)
+
+    fake = dataclasses.replace(real, write_mesh=write_mesh)
+    monkeypatch.setitem(registry._BY_EXTENSION, ".ply", fake)
+    monkeypatch.setitem(registry._BY_NAME, "ply", fake)
+    path = tmp_path / "m.jsonl"
+    task = ConvertTask(Options(to_format="ply"))
+    jobs = plan([str(tmp_path / "in")], tmp_path / "out", task.extension)
+    with pytest.raises(Interrupted) as stopped, Manifest(path) as manifest:
+        run_batch(jobs, task, manifest=manifest)
+    assert stopped.value.leftovers == []
+    assert path.read_text().endswith("\n")
+    assert [Path(e["input"]).name for e in read_entries(path)] == ["t0.obj", "t1.obj"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["t0.ply", "t1.ply"]
+    monkeypatch.undo()
+    with Manifest(path) as manifest:
+        again = run_batch(jobs, task, manifest=manifest)
+    assert [r.status for r in again] == ["skipped", "skipped", "converted", "converted"]
