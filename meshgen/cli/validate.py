@@ -1,8 +1,8 @@
 """`meshgen validate FILE...`: check meshes and write one report (JSON, Markdown or HTML), or
 with -o OUTDIR one JSON report per input plus a summary over all of them (a batch).
 
--o names a folder (a batch) when it is an existing folder, ends in a path separator, or
-has no suffix at all (`-o reports`); otherwise it is the one report file, as before.
+-o names a folder (a batch) when it is an existing folder or ends in a path separator
+(`-o reports/`); otherwise it is the one report file, as before.
 """
 
 from __future__ import annotations
@@ -22,7 +22,34 @@ from meshgen.fileio import atomic_output
 if TYPE_CHECKING:
     from meshgen.pipeline.validate import ValidateOptions
 
-FORMATS = {"json": ".json", "md": ".md", "html": ".html"}
+#: report format -> the output suffixes it is chosen by (the first is its own)
+REPORT_FORMATS: dict[str, tuple[str, ...]] = {
+    "json": (".json",),
+    "md": (".md", ".markdown"),
+    "html": (".html", ".htm"),
+}
+
+
+def report_format(output: str | None, name: str | None = None) -> str:
+    """The format a report is written in: `name` when given (it wins over the suffix, as
+    `convert --to` does), else the one `output`'s suffix names, else Markdown (stdout).
+
+    An output whose suffix names no report format (`report.pdf`) is a usage error listing
+    the formats, rather than Markdown written under a misleading name.
+    """
+    if name is not None:
+        return name
+    if output is None:
+        return "md"
+    suffix = Path(output).suffix.lower()
+    for fmt, suffixes in REPORT_FORMATS.items():
+        if suffix in suffixes:
+            return fmt
+    known = ", ".join(f"{fmt} ({' '.join(suffixes)})" for fmt, suffixes in REPORT_FORMATS.items())
+    raise ParameterError(
+        f"{suffix or 'a name without a suffix'} is not a report format; the formats are "
+        f"{known}, and --format chooses one whatever the suffix (a folder, a name ending "
+        "in /, gets a report per file)", file=output)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -31,8 +58,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "validate",
         help="check meshes: watertight, manifold, oriented, normals, texture coordinates",
         description="Check each mesh FILE (on its welded and its render topology) and write "
-        "one report with a section per file. With -o OUTDIR (an existing folder, a name "
-        "ending in /, or one without a suffix) every FILE (files, quoted globs, folders) "
+        "one report with a section per file. With -o OUTDIR (an existing folder, or a "
+        "name ending in /) every FILE (files, quoted globs, folders) "
         "gets its own JSON report in OUTDIR, plus summary.json and summary.html over all "
         "of them, worst files first. Exit status: 0 clean, 1 errors (or warnings with "
         "--strict, or unreadable files), 2 usage errors.",
@@ -40,11 +67,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("files", nargs="+", metavar="FILE",
                    help="mesh files (any readable format), or scene .xml files: each of a "
                    "scene's distinct meshes gets a section")
-    p.add_argument("--format", choices=sorted(FORMATS), default=None,
-                   help="report format (default: from the -o suffix, else md)")
-    p.add_argument("-o", "--output", metavar="REPORT|OUTDIR",
-                   help="write the report here instead of to standard output; a folder "
-                   "(see above): one report per file and a summary")
+    p.add_argument("--format", choices=list(REPORT_FORMATS), default=None,
+                   help="report format; given, it wins over the -o suffix (default: from "
+                   "the -o suffix, else md)")
+    p.add_argument("-o", "--output", metavar="REPORT|OUTDIR/",
+                   help="write the report here instead of to standard output; its suffix "
+                   "(.json, .md, .html) chooses the format unless --format is given. A "
+                   "folder (see above): one report per file and a summary")
     p.add_argument("--strict", action="store_true", help="fail on warnings too")
     p.add_argument("--expect", choices=["closed", "open"], default=None,
                    help="closed: boundary edges are errors (the default for mesh files); "
@@ -59,17 +88,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _format(args: argparse.Namespace) -> str:
-    if args.format:
-        return args.format
-    if args.output:
-        suffix = Path(args.output).suffix.lower()
-        for name, ext in FORMATS.items():
-            if suffix == ext or (name == "md" and suffix == ".markdown"):
-                return name
-    return "md"
-
-
 def run(args: argparse.Namespace) -> int:
     """Validate every file into one report and write it; exit 0, 1 (errors) or 2."""
     from meshgen.pipeline.convert import plural
@@ -81,11 +99,11 @@ def run(args: argparse.Namespace) -> int:
     ).check()
     if args.output is not None and is_folder(args.output):
         return run_batch(args, options)
-    fmt = _format(args)
+    fmt = report_format(args.output, args.format)
     options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures)
     report = validate_files(args.files, options)
     print_warnings(report.reader_warnings)
-    text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
+    text = report.to_text(fmt)
     if args.output:
         with atomic_output(args.output, "w", encoding="utf-8") as handle:
             handle.write(text)
@@ -107,10 +125,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def is_folder(output: str) -> bool:
-    """-o names a folder: an existing one, a name ending in a separator, or one without a
-    suffix (a report file has one: .json, .md, .html)."""
-    return (output.endswith(("/", os.sep)) or Path(output).is_dir()
-            or not Path(output).suffix)
+    """-o names a folder: an existing one, or a name ending in a path separator."""
+    return output.endswith(("/", os.sep)) or Path(output).is_dir()
 
 
 def run_batch(args: argparse.Namespace, options: ValidateOptions) -> int:
