@@ -287,10 +287,7 @@ def html_page(report: Report) -> str:
         ("info", report.infos, "notes"),
         ("info", len(report.meshes), "meshes"),
     ]
-    card_html = "".join(
-        f'<div class="card {cls}"><b>{_e(value)}</b>{_e(label)}</div>'
-        for cls, value, label in cards
-    )
+    card_html = card_row(cards)
     overview = "".join(
         f'<tr><td><a href="#mesh-{i}">{_e(m.name)}</a></td><td>{_e(m.expect)}</td>'
         f"<td class=num>{_size(m.statistics, 'triangles')}</td><td class=num>{m.errors}</td>"
@@ -298,24 +295,37 @@ def html_page(report: Report) -> str:
         for i, m in enumerate(report.meshes)
     )
     sections = "\n".join(_mesh_section(i, m) for i, m in enumerate(report.meshes))
+    body = f"""<div class="cards">{card_html}</div>
+<table><thead><tr><th>mesh</th><th>expected</th><th class=num>triangles</th>
+<th class=num>errors</th><th class=num>warnings</th><th class=num>notes</th></tr></thead>
+<tbody>{overview}</tbody></table>
+{sections}"""
+    return page("Mesh validation report",
+                f"{_e(_checked(report))} · validated\n{_e(report.validated_at)} · meshgen", body)
+
+
+def card_row(cards: list[tuple[str, object, str]]) -> str:
+    """The summary cards of a page: (css class ok/err/warn/info, value, label) each."""
+    return "".join(f'<div class="card {cls}"><b>{_e(value)}</b>{_e(label)}</div>'
+                   for cls, value, label in cards)
+
+
+def page(title: str, subtitle: str, body: str) -> str:
+    """A self-contained HTML page in the reports' style: a header (`subtitle` is HTML),
+    then `body` (HTML)."""
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
-<title>Mesh validation report</title>
+<title>{_e(title)}</title>
 <style>{_CSS}</style>
 </head>
 <body>
-<header><h1>Mesh validation report</h1>
-<p>{_e(_checked(report))} · validated
-{_e(report.validated_at)} · meshgen</p></header>
+<header><h1>{_e(title)}</h1>
+<p>{subtitle}</p></header>
 <main>
-<div class="cards">{card_html}</div>
-<table><thead><tr><th>mesh</th><th>expected</th><th class=num>triangles</th>
-<th class=num>errors</th><th class=num>warnings</th><th class=num>notes</th></tr></thead>
-<tbody>{overview}</tbody></table>
-{sections}
+{body}
 </main>
 </body>
 </html>

@@ -12,7 +12,7 @@ import json
 from dataclasses import dataclass, field
 
 from meshgen.validation.findings import CODES, Severity
-from meshgen.validation.render import _CSS, _e
+from meshgen.validation.render import _e, card_row, page
 
 from meshgen import __version__
 
@@ -114,8 +114,7 @@ class Summary:
             ("err" if self.unreadable else "ok", self.unreadable, "unreadable"),
             ("err" if self.with_errors else "ok", self.with_errors, "with errors"),
         ]
-        card_html = "".join(f'<div class="card {c}"><b>{_e(v)}</b>{_e(label)}</div>'
-                            for c, v, label in cards)
+        card_html = card_row(cards)
         code_rows = "".join(
             f"<tr><td>{_e(r['code'])}</td><td>{_e(r['severity'])}</td>"
             f"<td class=num>{r['files']:,}</td><td class=num>{r['count']:,}</td></tr>"
@@ -131,28 +130,15 @@ class Summary:
                              f"<td class=num>{f.warnings}</td><td>{found}</td></tr>")
         more = (f"<p>{total - HTML_ROWS:,} more files in summary.json.</p>"
                 if total > HTML_ROWS else "")
-        return f"""<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<title>Library validation summary</title>
-<style>{_CSS}</style>
-</head>
-<body>
-<header><h1>Library validation summary</h1>
-<p>{total:,} file{"s" if total != 1 else ""} · {_e(self.created_at)} · meshgen</p></header>
-<main>
-<div class="cards">{card_html}</div>
+        body = f"""<div class="cards">{card_html}</div>
 <h2>Findings</h2>
 <table><thead><tr><th>code</th><th>severity</th><th class=num>files</th>
 <th class=num>count</th></tr></thead><tbody>{code_rows}</tbody></table>
 <h2>Files, worst first</h2>
 <table><thead><tr><th>file</th><th class=num>errors</th><th class=num>warnings</th>
 <th>errors and warnings</th></tr></thead><tbody>{"".join(file_rows)}</tbody></table>
-{more}
-</main>
-</body>
-</html>
-"""
+{more}"""
+        return page("Library validation summary",
+                    f"{total:,} file{'s' if total != 1 else ''} · {_e(self.created_at)} · "
+                    "meshgen", body)
 

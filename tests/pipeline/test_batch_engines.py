@@ -348,6 +348,6 @@ def test_the_commands_on_a_cluster_and_the_status(cluster, library, tmp_path, ca
     out = tmp_path / "thumbs"
     assert main(["render", pattern, "-o", str(out), "--size", "24x24"]) == 0
     assert sorted(p.name for p in out.iterdir()) == [f"m00{i}.png" for i in range(10)]
-    assert main(["validate", pattern, "-o", str(tmp_path / "reports")]) == 0
+    assert main(["validate", pattern, "-o", f"{tmp_path / 'reports'}/"]) == 0
     assert (tmp_path / "reports" / "summary.html").is_file()
     assert len(triangles) == FILES
