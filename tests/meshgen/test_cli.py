@@ -134,5 +134,11 @@ def test_a_folder_as_input_is_named_as_a_folder(command, tmp_path, capsys):
     if argv == command:
         argv = [*command, str(folder)]
     assert main(argv) == 1
-    err = capsys.readouterr().err.strip()
-    assert err.endswith("adir.3d: is a folder, not a file"), err
+    lines = capsys.readouterr().err.strip().splitlines()
+    # validate goes on past an unreadable file and ends with its verdict line
+    said = [line for line in lines if line.endswith("adir.3d: is a folder, not a file")]
+    assert len(said) == 1 and said[0].startswith("meshgen: error: "), lines
+    if command == ["validate"]:
+        assert lines[-1].startswith("meshgen validate: 0 meshes (1 file not read) FAILED"), lines
+    else:
+        assert lines[-1] == said[0], lines
