@@ -129,33 +129,28 @@ def check_duplicates(a: MeshAnalysis, o: Options) -> list[Finding]:
     return found
 
 
-def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
-    """NO_NORMALS, NORMALS_NOT_UNIT, NORMALS_DISAGREE, NORMALS_DEVIATE."""
+def normal_classes(a: MeshAnalysis, o: Options) -> dict[str, np.ndarray] | None:
+    """The vertices of each normal finding: "not_unit", "disagree", "deviate" (all of them).
+
+    None when the mesh has no normals; also "length" (N,), each normal's length.
+    """
     normals = a.mesh.normals
     if normals is None:
-        return [make("NO_NORMALS", "the mesh has no normals (a renderer will make its own)")]
-    found = []
+        return None
     length = np.sqrt(np.einsum("ij,ij->i", normals, normals))
     usable = np.isfinite(length)
     all_usable = bool(usable.all())
     off = np.abs(length - 1) > UNIT_TOLERANCE
     not_unit = np.flatnonzero(off & usable if not all_usable else off)
-    if len(not_unit):
-        first = int(not_unit[0])
-        found.append(make(
-            "NORMALS_NOT_UNIT",
-            f"{_plural(len(not_unit), 'normal')} not of unit length (off by more than "
-            f"{UNIT_TOLERANCE:g}), first vertex {first}: length {float(length[first]):.6g}",
-            count=len(not_unit), sample=not_unit,
-            details={"min_length": float(length[usable].min()),
-                     "max_length": float(length[usable].max())},
-        ))
+    none = np.zeros(0, dtype=np.int64)
+    found = {"length": length, "usable": usable, "not_unit": not_unit,
+             "disagree": none, "deviate": none}
     if a.mesh.triangle_count == 0:
         return found
     # compare directions only: normalise both, skip zero, NaN and degenerate cases
     unit = normals
     if len(not_unit) or not all_usable:
-        usable &= length > 0
+        usable = usable & (length > 0)
         all_usable = bool(usable.all())
         unit = np.divide(normals, length[:, None], out=np.zeros_like(normals),
                          where=usable[:, None])
@@ -180,11 +175,31 @@ def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
     flagged = np.flatnonzero(cosine < warning_limit)  # index k * M + t
     error = np.take(cosine, flagged) < error_limit
     vertices = np.take(cols, flagged)
-    disagree = np.unique(vertices[error])
-    deviate = np.setdiff1d(vertices[~error], disagree)
+    found["disagree"] = np.unique(vertices[error])
+    found["deviate"] = np.setdiff1d(vertices[~error], found["disagree"])
+    return found
+
+
+def check_normals(a: MeshAnalysis, o: Options) -> list[Finding]:
+    """NO_NORMALS, NORMALS_NOT_UNIT, NORMALS_DISAGREE, NORMALS_DEVIATE."""
+    classes = normal_classes(a, o)
+    if classes is None:
+        return [make("NO_NORMALS", "the mesh has no normals (a renderer will make its own)")]
+    found = []
+    not_unit, length, usable = classes["not_unit"], classes["length"], classes["usable"]
+    if len(not_unit):
+        first = int(not_unit[0])
+        found.append(make(
+            "NORMALS_NOT_UNIT",
+            f"{_plural(len(not_unit), 'normal')} not of unit length (off by more than "
+            f"{UNIT_TOLERANCE:g}), first vertex {first}: length {float(length[first]):.6g}",
+            count=len(not_unit), sample=not_unit,
+            details={"min_length": float(length[usable].min()),
+                     "max_length": float(length[usable].max())},
+        ))
     for code, bad, how in (
-        ("NORMALS_DISAGREE", disagree, f"over {o.normal_error_angle:g}°"),
-        ("NORMALS_DEVIATE", deviate,
+        ("NORMALS_DISAGREE", classes["disagree"], f"over {o.normal_error_angle:g}°"),
+        ("NORMALS_DEVIATE", classes["deviate"],
          f"between {o.normal_warning_angle:g}° and {o.normal_error_angle:g}°"),
     ):
         if len(bad):
@@ -203,29 +218,28 @@ _COARSE = ("; wrong normals, or exact ones on triangles too coarse for a sharp b
            "course teapot's spout lip and knob below level 6): a finer tessellation fixes those")
 
 
-def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
-    """NO_UVS, UVS_OUT_OF_RANGE, UV_WINDING_FLIPPED, UV_MIRRORED."""
+def uv_classes(a: MeshAnalysis) -> dict | None:
+    """What the texture-coordinate findings are about, all elements: None without UVs.
+
+    "low"/"high": per-axis range of the finite UVs; "outside": vertices outside [0, 1]
+    (None when the range is inside); "positive"/"negative": counts of counter-clockwise
+    and clockwise triangles in texture space; "mirrored": most wind clockwise;
+    "minority": the triangles winding the other way than most.
+    """
     uvs = a.mesh.uvs
     if uvs is None:
-        return [make("NO_UVS", "the mesh has no texture coordinates")]
-    found = []
+        return None
     finite = finite_rows(uvs)
     all_finite = bool(finite.all())
     u, v = np.ascontiguousarray(uvs.T)
     shown = (u, v) if all_finite else (u[finite], v[finite])
     low = np.array([x.min() if len(x) else 0.0 for x in shown])
     high = np.array([x.max() if len(x) else 1.0 for x in shown])
+    found: dict = {"low": low, "high": high, "outside": None, "positive": 0, "negative": 0,
+                   "mirrored": False, "minority": np.zeros(0, dtype=np.int64)}
     if (low < -UV_RANGE_TOLERANCE).any() or (high > 1 + UV_RANGE_TOLERANCE).any():
         beyond = (uvs < -UV_RANGE_TOLERANCE) | (uvs > 1 + UV_RANGE_TOLERANCE)
-        out = np.flatnonzero(finite & beyond.any(axis=1))
-        found.append(make(
-            "UVS_OUT_OF_RANGE",
-            f"{_plural(len(out), 'vertex', 'vertices')} with texture coordinates outside "
-            f"[0, 1] (u {low[0]:.4g}..{high[0]:.4g}, v {low[1]:.4g}..{high[1]:.4g}); fine "
-            "if the texture repeats",
-            count=len(out), sample=out,
-            details={"min": low.tolist(), "max": high.tolist()},
-        ))
+        found["outside"] = np.flatnonzero(finite & beyond.any(axis=1))
     if a.mesh.triangle_count == 0:
         return found
     cols = a.corner_columns
@@ -242,8 +256,31 @@ def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
     negative = considered & (signed < 0)
     n_pos, n_neg = int(np.count_nonzero(positive)), int(np.count_nonzero(negative))
     mirrored = n_neg > n_pos
-    minority = np.flatnonzero(positive if mirrored else negative)
-    if mirrored:
+    found.update(positive=n_pos, negative=n_neg, mirrored=mirrored,
+                 minority=np.flatnonzero(positive if mirrored else negative))
+    return found
+
+
+def check_uvs(a: MeshAnalysis, o: Options) -> list[Finding]:
+    """NO_UVS, UVS_OUT_OF_RANGE, UV_WINDING_FLIPPED, UV_MIRRORED."""
+    classes = uv_classes(a)
+    if classes is None:
+        return [make("NO_UVS", "the mesh has no texture coordinates")]
+    found = []
+    low, high, out = classes["low"], classes["high"], classes["outside"]
+    if out is not None:
+        found.append(make(
+            "UVS_OUT_OF_RANGE",
+            f"{_plural(len(out), 'vertex', 'vertices')} with texture coordinates outside "
+            f"[0, 1] (u {low[0]:.4g}..{high[0]:.4g}, v {low[1]:.4g}..{high[1]:.4g}); fine "
+            "if the texture repeats",
+            count=len(out), sample=out,
+            details={"min": low.tolist(), "max": high.tolist()},
+        ))
+    if a.mesh.triangle_count == 0:
+        return found
+    n_pos, n_neg, minority = classes["positive"], classes["negative"], classes["minority"]
+    if classes["mirrored"]:
         found.append(make(
             "UV_MIRRORED",
             f"{n_neg:,} of {n_neg + n_pos:,} triangles wind clockwise in texture space: the "
@@ -356,15 +393,18 @@ def check_orientation(a: MeshAnalysis, o: Options) -> list[Finding]:
     return found
 
 
-def check_seams(a: MeshAnalysis, o: Options) -> list[Finding]:
-    """SEAMS: welded edges whose two triangles use different render vertices."""
+def seam_edges(a: MeshAnalysis) -> tuple[np.ndarray, ...] | None:
+    """Every seam edge: the render vertices (a1, b1) and (a2, b2) of its two sides, or None.
+
+    A seam is a welded edge whose two triangles use different render vertices.
+    """
     if a.mesh.triangle_count == 0:
-        return []
+        return None
     topo = a.topology
     per_point = np.bincount(a.welded.vertex_map, minlength=len(a.welded.positions))
     copies = per_point > 1
     if topo.face_count == 0 or not copies.any():
-        return []
+        return None
     # only an edge with an end on a point of several render vertices can be split
     near = np.flatnonzero(np.take(copies, topo.src) | np.take(copies, topo.dst))
     other = np.take(topo.partner, near)
@@ -378,10 +418,19 @@ def check_seams(a: MeshAnalysis, o: Options) -> list[Finding]:
     same_way = np.take(topo.src, first) == np.take(topo.src, second)
     a2, b2 = np.where(same_way, b2, a2), np.where(same_way, a2, b2)
     split = np.flatnonzero((a1 != a2) | (b1 != b2))
-    seams = len(split)
-    if seams == 0:
+    if len(split) == 0:
+        return None
+    return tuple(np.take(x, split) for x in (a1, b1, a2, b2))
+
+
+def check_seams(a: MeshAnalysis, o: Options) -> list[Finding]:
+    """SEAMS: welded edges whose two triangles use different render vertices."""
+    edges = seam_edges(a)
+    if edges is None:
         return []
-    a1, b1, a2, b2 = (np.take(x, split) for x in (a1, b1, a2, b2))
+    a1, b1, a2, b2 = edges
+    seams = len(a1)
+    per_point = np.bincount(a.welded.vertex_map, minlength=len(a.welded.positions))
     details: dict = {"seam_edges": seams}
     for label, array in (("uv_seam_edges", a.mesh.uvs), ("hard_edges", a.mesh.normals)):
         if array is None:
