@@ -123,3 +123,28 @@ def transform_normals(normals: Any, linear: Any) -> np.ndarray:
     n = np.asarray(normals, dtype=np.float64) @ normal_matrix(linear).T
     length = np.linalg.norm(n, axis=1, keepdims=True)
     return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+
+def ray_hits(origin: Any, direction: Any, a: np.ndarray, b: np.ndarray, c: np.ndarray,
+             t_min: float = 0.0, t_max: float = np.inf) -> int:
+    """How many of the triangles (a, b, c), (M, 3) rows each, the ray origin + t direction
+    crosses for t_min < t < t_max, from either side.
+
+    The Moller-Trumbore test (T. Moller and B. Trumbore, "Fast, minimum storage
+    ray-triangle intersection", Journal of Graphics Tools 2(1), 1997): barycentric u, v
+    and the distance t from three triple products, no plane equation.
+    """
+    o = np.asarray(origin, dtype=np.float64)
+    d = np.asarray(direction, dtype=np.float64)
+    e1, e2 = b - a, c - a
+    p = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, p)
+    usable = np.abs(det) > 1e-30
+    inv = np.divide(1.0, det, out=np.zeros_like(det), where=usable)
+    s = o - a
+    u = np.einsum("ij,ij->i", s, p) * inv
+    q = np.cross(s, e1)
+    v = (q @ d) * inv
+    t = np.einsum("ij,ij->i", e2, q) * inv
+    hit = usable & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > t_min) & (t < t_max)
+    return int(np.count_nonzero(hit))
