@@ -141,15 +141,8 @@ class Previewer:
     def _build(self, wireframe: bool, axes: bool) -> None:
         pr = self._pr
         self._pscene = pr.Scene(bg_color=list(self.background), ambient_light=[0.0, 0.0, 0.0])
-        cam = self.camera
-        if not (0.0 < cam.fov < 180.0):
-            raise MeshgenError(f"camera fov must be between 0 and 180 degrees, got {cam.fov}")
-        if not (0.0 < cam.near < cam.far):
-            raise MeshgenError(f"camera needs 0 < near < far, got near {cam.near} far {cam.far}")
-        self._pscene.add(
-            pr.PerspectiveCamera(yfov=math.radians(cam.fov), znear=cam.near, zfar=cam.far),
-            pose=self._camera_pose,
-        )
+        self._camera_node: Any = None
+        self._place_camera(self.camera)
         lights = self.scene.lights()
         ambient = np.full(3, GLOBAL_AMBIENT)
         for _, light in lights:
@@ -180,12 +173,6 @@ class Previewer:
                     wires[id(model.mesh)] = self._wire(model.mesh)
                 wire_node = self._pscene.add(wires[id(model.mesh)])
                 self._wire_nodes.append((self._index[id(node)], wire_node))
-        # the eye-centred scale that pulls wire lines in front of their faces
-        eye = self._camera_pose[:3, 3]
-        pull = np.eye(4)
-        pull[:3, :3] *= 1.0 - WIRE_OFFSET
-        pull[:3, 3] = eye * WIRE_OFFSET
-        self._wire_pull = pull
         # lights
         self._light_nodes: list[tuple[int, Light, Any]] = []
         self._rig_nodes: list[tuple[Any, np.ndarray]] = []  # (node, pose relative to camera)
@@ -202,6 +189,31 @@ class Previewer:
                 self._rig_nodes.append((rig, relative))
         self._axes_node: Any = None
         self.show_axes(axes)
+
+    def _place_camera(self, cam: Camera) -> None:
+        """Look through `cam`: its pyrender camera node, and the wire pull towards its eye."""
+        if not (0.0 < cam.fov < 180.0):
+            raise MeshgenError(f"camera fov must be between 0 and 180 degrees, got {cam.fov}")
+        if not (0.0 < cam.near < cam.far):
+            raise MeshgenError(f"camera needs 0 < near < far, got near {cam.near} far {cam.far}")
+        pose = cam.matrix()
+        if self._camera_node is not None:
+            self._pscene.remove_node(self._camera_node)
+        self._camera_node = self._pscene.add(
+            self._pr.PerspectiveCamera(yfov=math.radians(cam.fov), znear=cam.near, zfar=cam.far),
+            pose=pose,
+        )
+        self.camera, self._camera_pose = cam, pose
+        # the eye-centred scale that pulls wire lines in front of their faces
+        pull = np.eye(4)
+        pull[:3, :3] *= 1.0 - WIRE_OFFSET
+        pull[:3, 3] = pose[:3, 3] * WIRE_OFFSET
+        self._wire_pull = pull
+
+    def look_through(self, camera: Camera) -> None:
+        """Render through another camera from now on (the translated scene is kept)."""
+        self._place_camera(camera)
+        self.follow_camera(self._camera_pose)
 
     @property
     def pyrender_scene(self) -> Any:

@@ -125,26 +125,48 @@ def transform_normals(normals: Any, linear: Any) -> np.ndarray:
     return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
 
 
-def ray_hits(origin: Any, direction: Any, a: np.ndarray, b: np.ndarray, c: np.ndarray,
-             t_min: float = 0.0, t_max: float = np.inf) -> int:
-    """How many of the triangles (a, b, c), (M, 3) rows each, the ray origin + t direction
-    crosses for t_min < t < t_max, from either side.
+
+#: ray-triangle pairs tested at once in `ray_hits` (bounds its temporary arrays)
+RAY_CHUNK = 1 << 20
+
+
+def ray_hits(origins: Any, directions: Any, a: np.ndarray, b: np.ndarray, c: np.ndarray,
+             t_min: Any = 0.0, t_max: Any = np.inf) -> np.ndarray:
+    """(R,) how many of the triangles (a, b, c), (M, 3) rows each, each ray
+    origins[r] + t directions[r] crosses for t_min < t < t_max (per ray or one for all),
+    from either side.
 
     The Moller-Trumbore test (T. Moller and B. Trumbore, "Fast, minimum storage
     ray-triangle intersection", Journal of Graphics Tools 2(1), 1997): barycentric u, v
     and the distance t from three triple products, no plane equation.
     """
-    o = np.asarray(origin, dtype=np.float64)
-    d = np.asarray(direction, dtype=np.float64)
-    e1, e2 = b - a, c - a
-    p = np.cross(d, e2)
-    det = np.einsum("ij,ij->i", e1, p)
-    usable = np.abs(det) > 1e-30
-    inv = np.divide(1.0, det, out=np.zeros_like(det), where=usable)
-    s = o - a
-    u = np.einsum("ij,ij->i", s, p) * inv
-    q = np.cross(s, e1)
-    v = (q @ d) * inv
-    t = np.einsum("ij,ij->i", e2, q) * inv
-    hit = usable & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > t_min) & (t < t_max)
-    return int(np.count_nonzero(hit))
+    o = np.asarray(origins, dtype=np.float64).reshape(-1, 3)
+    d = np.asarray(directions, dtype=np.float64).reshape(-1, 3)
+    low = np.broadcast_to(np.asarray(t_min, dtype=np.float64), (len(o),))[:, None]
+    high = np.broadcast_to(np.asarray(t_max, dtype=np.float64), (len(o),))[:, None]
+    counts = np.zeros(len(o), dtype=np.int64)
+    step = max(256, RAY_CHUNK // max(len(o), 1))
+    for start in range(0, len(a), step):
+        a0 = np.asarray(a[start:start + step], dtype=np.float64)
+        e1 = np.asarray(b[start:start + step], dtype=np.float64) - a0
+        e2 = np.asarray(c[start:start + step], dtype=np.float64) - a0
+
+        def cross(x: np.ndarray, y: np.ndarray) -> list[np.ndarray]:
+            # (R, k) or (k,) rows: x cross y, component by component
+            return [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2],
+                    x[0] * y[1] - x[1] * y[0]]
+
+        dd = [d[:, k:k + 1] for k in range(3)]              # (R, 1)
+        e1c, e2c = [e1[:, k] for k in range(3)], [e2[:, k] for k in range(3)]  # (k,)
+        p = cross(dd, e2c)                                     # (R, k)
+        det = p[0] * e1c[0] + p[1] * e1c[1] + p[2] * e1c[2]
+        usable = np.abs(det) > 1e-30
+        inv = np.divide(1.0, det, out=np.zeros_like(det), where=usable)
+        s = [o[:, k:k + 1] - a0[:, k] for k in range(3)]       # (R, k)
+        u = (s[0] * p[0] + s[1] * p[1] + s[2] * p[2]) * inv
+        q = cross(s, e1c)
+        v = (q[0] * dd[0] + q[1] * dd[1] + q[2] * dd[2]) * inv
+        t = (q[0] * e2c[0] + q[1] * e2c[1] + q[2] * e2c[2]) * inv
+        hit = usable & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > low) & (t < high)
+        counts += np.count_nonzero(hit, axis=1)
+    return counts

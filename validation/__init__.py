@@ -2,7 +2,14 @@
 
 from meshgen.validation.checks import CHECKS, Options
 from meshgen.validation.findings import CODES, Finding, Severity
-from meshgen.validation.report import MeshReport, Report, validate, validate_mesh, validate_meshes
+from meshgen.validation.report import (
+    MeshReport,
+    Picture,
+    Report,
+    validate,
+    validate_mesh,
+    validate_meshes,
+)
 from meshgen.validation.scene import validate_scene
 
 __all__ = [
@@ -11,6 +18,7 @@ __all__ = [
     "Finding",
     "MeshReport",
     "Options",
+    "Picture",
     "Report",
     "Severity",
     "validate",

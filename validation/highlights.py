@@ -84,11 +84,6 @@ COLORS: dict[str, str] = {
 }
 
 
-def rgb(color: str) -> tuple[int, int, int]:
-    """(r, g, b) 0..255 of a "#rrggbb" colour."""
-    return int(color[1:3], 16), int(color[3:5], 16), int(color[5:7], 16)
-
-
 @dataclass(frozen=True)
 class View:
     """A look-at perspective camera: eye, target, up, vertical fov (degrees), near, far."""
@@ -457,10 +452,10 @@ class Occluders:
             return cls(_empty(3), np.zeros((0, 3), dtype=np.int64))
         return cls(np.concatenate(positions), np.concatenate(triangles))
 
-    def hits(self, origin: np.ndarray, direction: np.ndarray, t_min: float,
-             t_max: float = np.inf) -> int:
-        """Triangles the ray crosses between t_min and t_max."""
-        return geometry.ray_hits(origin, direction, self.a, self.b, self.c, t_min, t_max)
+    def hits(self, origins: np.ndarray, directions: np.ndarray, t_min: np.ndarray | float,
+             t_max: np.ndarray | float = np.inf) -> np.ndarray:
+        """(R,) triangles each ray crosses between t_min and t_max."""
+        return geometry.ray_hits(origins, directions, self.a, self.b, self.c, t_min, t_max)
 
 
 def _candidates(preferred: np.ndarray, radial: np.ndarray) -> list[np.ndarray]:
@@ -485,6 +480,25 @@ def _up(direction: np.ndarray) -> tuple[float, float, float]:
     return (0.0, 0.0, -1.0) if direction[1] > 0 else (0.0, 0.0, 1.0)
 
 
+def _seen(occluders: Occluders, target: np.ndarray, tries: list[tuple[np.ndarray, float]],
+          samples: np.ndarray, slack: float) -> np.ndarray:
+    """Per (direction, distance): the fraction of samples that see the eye; -1 when the eye
+    is inside a closed surface (an odd number of triangles behind it)."""
+    eyes = np.array([target + d * dist for d, dist in tries])
+    outward = np.array([d for d, _ in tries])
+    # one ray back from every eye, then one from every sample to every eye
+    origins = np.concatenate([eyes, np.repeat(samples[None], len(eyes), 0).reshape(-1, 3)])
+    towards = np.repeat(eyes, len(samples), axis=0) - origins[len(eyes):]
+    length = np.linalg.norm(towards, axis=1)
+    directions = np.concatenate([outward, towards])
+    t_min = np.concatenate([np.zeros(len(eyes)), slack / np.maximum(length, 1e-30)])
+    t_max = np.concatenate([np.full(len(eyes), np.inf), np.ones(len(towards))])
+    hits = occluders.hits(origins, directions, t_min, t_max)
+    inside = hits[: len(eyes)] % 2 == 1
+    clear = (hits[len(eyes):] == 0).reshape(len(eyes), len(samples)).mean(axis=1)
+    return np.where(inside, -1.0, clear)
+
+
 def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -> View | None:
     """A view that frames the highlight's elements from outside, where they can be seen.
 
@@ -505,25 +519,19 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -
     half = math.radians(fov) / 2.0
     distance = radius / math.sin(half) * 1.1
     slack = 1e-4 * diagonal
-    best: tuple[float, np.ndarray, float] | None = None
-    for direction in _candidates(highlight.directions, target - occluders.centre):
-        for scale in (1.0, 2.5):
-            eye = target + direction * distance * scale
-            if occluders.hits(eye, direction, 0.0) % 2:
-                continue  # the eye is inside a closed surface
-            seen = sum(
-                occluders.hits(p, eye - p, slack / max(np.linalg.norm(eye - p), 1e-30), 1.0)
-                == 0
-                for p in samples
-            ) / len(samples)
-            if best is None or seen > best[0]:
-                best = (seen, direction, distance * scale)
-            if seen == 1.0:
-                break
-        if best is not None and best[0] == 1.0:
+    candidates = _candidates(highlight.directions, target - occluders.centre)
+    best: tuple[float, np.ndarray, float] = (-1.0, candidates[0], distance)
+    first = len(highlight.directions)
+    for batch in (candidates[:first], candidates[first:]):
+        tries = [(d, distance * scale) for d in batch for scale in (1.0, 2.5)]
+        if not tries:
+            continue
+        seen = _seen(occluders, target, tries, samples, slack)
+        pick = int(np.argmax(seen))  # the first best one
+        if seen[pick] > best[0]:
+            best = (float(seen[pick]), *tries[pick])
+        if best[0] == 1.0:
             break
-    if best is None:
-        best = (0.0, _candidates(highlight.directions, target - occluders.centre)[0], distance)
     _, direction, distance = best
     eye = target + direction * distance
     reach = float(np.linalg.norm(eye - occluders.centre)) + diagonal
@@ -612,5 +620,4 @@ __all__ = [
     "highlights",
     "mesh_highlights",
     "placed",
-    "rgb",
 ]

@@ -19,11 +19,20 @@ class MeshReport(Protocol):
     statistics: dict
     findings: list[Finding]
     image: bytes | None
+    pictures: Sequence[Picture]
 
     @property
     def errors(self) -> int: ...
     @property
     def warnings(self) -> int: ...
+
+
+class Picture(Protocol):
+    """What the page reads of one picture (validation.report.Picture)."""
+
+    png: bytes
+    caption: str
+    code: str | None
 
 
 class Report(Protocol):
@@ -183,6 +192,10 @@ section.mesh > p.facts { margin: 0; padding: 8px 20px; color: var(--muted);
 .stats td:first-child { color: var(--muted); }
 .pictures img { max-width: 100%; border-radius: 8px; border: 1px solid var(--line); }
 .pictures .none { color: var(--muted); font-style: italic; }
+.figures { display: flex; flex-wrap: wrap; gap: 12px; }
+.figures figure { margin: 0; flex: 0 1 360px; }
+.figures figcaption { color: var(--muted); font-size: 12px; margin-top: 2px; }
+.figures figure.close-up img { border-color: #9aa5b1; }
 .sev { font-weight: 600; white-space: nowrap; }
 .sev.error { color: var(--err); } .sev.warning { color: var(--warn); }
 .sev.info, .sev.hint { color: var(--info); }
@@ -197,11 +210,25 @@ def _e(text: object) -> str:
     return html.escape(str(text), quote=True)
 
 
+def _png(data: bytes, alt: str) -> str:
+    encoded = base64.b64encode(data).decode("ascii")
+    return f'<img alt="{_e(alt)}" src="data:image/png;base64,{encoded}">'
+
+
 def _image(mesh: MeshReport) -> str:
+    pictures = list(getattr(mesh, "pictures", None) or [])
+    if pictures:
+        figures = "".join(
+            f'<figure class="{"overview" if p.code is None else "close-up"}"'
+            + (f' data-code="{_e(p.code)}"' if p.code else "") + ">"
+            + _png(p.png, f"{p.caption} ({mesh.name})")
+            + f"<figcaption>{_e(p.caption)}</figcaption></figure>"
+            for p in pictures
+        )
+        return f'<div class="figures">{figures}</div>'
     if not mesh.image:
         return '<p class="none">No picture (the preview renderer was not run).</p>'
-    data = base64.b64encode(mesh.image).decode("ascii")
-    return f'<img alt="preview of {_e(mesh.name)}" src="data:image/png;base64,{data}">'
+    return _png(mesh.image, f"preview of {mesh.name}")
 
 
 def _facts(mesh: MeshReport) -> str:

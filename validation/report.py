@@ -14,6 +14,7 @@ from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
+from meshgen.validation.highlights import Highlight, mesh_highlights
 from meshgen.validation.render import html_page, markdown
 
 from meshgen import __version__
@@ -29,9 +30,23 @@ COMPONENT_LIMIT = 100
 Progress = Callable[[int, int, str], None]
 
 
+@dataclass(frozen=True)
+class Picture:
+    """A PNG for the HTML page: the overview (code None) or the close-up of one code."""
+
+    png: bytes
+    caption: str
+    code: str | None = None
+
+
 @dataclass
 class MeshReport:
-    """The findings and statistics of one mesh, with an optional PNG picture for the HTML page."""
+    """The findings and statistics of one mesh, with optional pictures for the HTML page.
+
+    image: one PNG shown as it is; pictures: the overview and close-ups with the findings
+    drawn (shown instead when there are any); highlights: the findings' elements as
+    drawable primitives (validation.highlights), when asked for.
+    """
 
     name: str
     findings: list[Finding]
@@ -39,6 +54,8 @@ class MeshReport:
     expect: str = "closed"
     source: str | None = None
     image: bytes | None = None
+    highlights: list[Highlight] | None = None
+    pictures: list[Picture] = field(default_factory=list)
 
     def count(self, severity: Severity) -> int:
         """Number of findings of one severity."""
@@ -257,9 +274,13 @@ def validate_mesh(
     tolerance: float | None = None,
     image: bytes | None = None,
     known: Collection[str] = (),
+    highlight: bool = False,
     **thresholds: float,
 ) -> MeshReport:
     """The section of a report for one mesh.
+
+    highlight: also turn every finding's elements into drawable primitives
+    (`MeshReport.highlights`, for pictures that point at the defects).
 
     Findings whose code is in `known` (what the mesh's scene records it to have, such as
     the course teapot's single-point contacts) are kept, as notes saying so, rather than
@@ -270,6 +291,7 @@ def validate_mesh(
         analysis = MeshAnalysis(mesh, tolerance)
         findings = [_as_known(f) if f.code in known else f for f in run_checks(analysis, options)]
         stats = statistics(analysis)
+        drawn = mesh_highlights(analysis, findings, options) if highlight else None
     return MeshReport(
         name=name or mesh.name or "mesh",
         findings=findings,
@@ -277,6 +299,7 @@ def validate_mesh(
         expect=expect,
         source=source,
         image=image,
+        highlights=drawn,
     )
 
 
@@ -298,6 +321,7 @@ def validate_meshes(
     tolerance: float | None = None,
     progress: Progress | None = None,
     known: Sequence[Collection[str]] | None = None,
+    highlight: bool = False,
     **thresholds: float,
 ) -> Report:
     """Check several named meshes into one report (a scene's meshes, a list of files).
@@ -305,6 +329,7 @@ def validate_meshes(
     expect: one expectation for all, or one per mesh. progress(i, n, name) is called
     before each mesh. known: per mesh, the codes it is known to have (a scene's
     `known=`); those findings become notes that say so (see `validate_mesh`).
+    highlight: keep each mesh's findings as drawable primitives (see `validate_mesh`).
     """
     items = list(items)
     expects = [expect] * len(items) if isinstance(expect, str) else list(expect)
@@ -320,6 +345,6 @@ def validate_meshes(
                 progress(i, len(items), name)
             sections.append(validate_mesh(
                 mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
-                image=images[i], known=knowns[i], **thresholds,
+                image=images[i], known=knowns[i], highlight=highlight, **thresholds,
             ))
     return Report(sections)

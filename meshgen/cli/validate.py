@@ -53,10 +53,6 @@ def _format(args: argparse.Namespace) -> str:
     return "md"
 
 
-#: pixel size of the pictures in an HTML report
-PICTURE_SIZE = (360, 270)
-
-
 def run(args: argparse.Namespace) -> int:
     """Read every file, validate them together, write the report; exit 0, 1 (errors) or 2."""
     from meshgen import exporters
@@ -69,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
     for path in paths:
         require_file(path)
     short = len({p.name for p in paths}) == len(paths)
-    names, meshes, expects, sources, known = [], [], [], [], []
+    names, meshes, expects, sources, known, subjects = [], [], [], [], [], []
     for path in paths:
         label = path.name if short else str(path)
         if path.suffix.lower() in SCENE_SUFFIXES:
@@ -82,24 +78,24 @@ def run(args: argparse.Namespace) -> int:
                 expects.append(args.expect or recorded_expectation(model))
                 sources.append(str(model.path) if model.path else model.file)
                 known.append(checked_known(scene, model))
+                subjects.append((scene, model.mesh))
         else:
             names.append(label)
             meshes.append(exporters.read_mesh(path))
             expects.append(args.expect or "closed")
             sources.append(str(path))
             known.append(())
+            subjects.append(meshes[-1])
     fmt = _format(args)
-    images = None
-    if fmt == "html" and args.pictures:
-        from meshgen.exporters.preview import render_png_bytes
-
-        # a wireframe over the lit surface shows the tessellation the findings talk about
-        images = [render_png_bytes(mesh, size=PICTURE_SIZE, wireframe=True, background="#20252d")
-                  for mesh in meshes]
+    drawing = fmt == "html" and args.pictures
     report = validate_meshes(
         list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
-        images=images, known=known,
+        known=known, highlight=drawing,
     )
+    if drawing:
+        from meshgen.pipeline.report_pictures import add_pictures
+
+        add_pictures(report, subjects)
     text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
     if args.output:
         with atomic_output(args.output, "w", encoding="utf-8") as handle:
