@@ -100,6 +100,13 @@ class View:
         return Camera(position=self.eye, look_at=self.target, up=self.up, fov=self.fov,
                       near=self.near, far=self.far)
 
+    @classmethod
+    def of(cls, camera: Camera) -> View:
+        """A scene Camera as a View."""
+        return cls(eye=tuple(camera.position), target=tuple(camera.look_at),
+                   up=tuple(camera.up), fov=float(camera.fov), near=float(camera.near),
+                   far=float(camera.far))
+
     def to_dict(self) -> dict:
         """JSON-safe values."""
         return {"eye": list(self.eye), "target": list(self.target), "up": list(self.up),

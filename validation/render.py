@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import html
+import json
 from collections.abc import Sequence
 from typing import Protocol
 
@@ -33,6 +34,7 @@ class Picture(Protocol):
     png: bytes
     caption: str
     code: str | None
+    view: object | None  # validation.highlights.View: to_dict()
 
 
 class Report(Protocol):
@@ -220,7 +222,8 @@ def _image(mesh: MeshReport) -> str:
     if pictures:
         figures = "".join(
             f'<figure class="{"overview" if p.code is None else "close-up"}"'
-            + (f' data-code="{_e(p.code)}"' if p.code else "") + ">"
+            + (f' data-code="{_e(p.code)}"' if p.code else "")
+            + (f" data-view='{_e(json.dumps(p.view.to_dict()))}'" if p.view else "") + ">"
             + _png(p.png, f"{p.caption} ({mesh.name})")
             + f"<figcaption>{_e(p.caption)}</figcaption></figure>"
             for p in pictures

@@ -14,7 +14,7 @@ from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
-from meshgen.validation.highlights import Highlight, mesh_highlights
+from meshgen.validation.highlights import Highlight, View, mesh_highlights
 from meshgen.validation.render import html_page, markdown
 
 from meshgen import __version__
@@ -32,11 +32,13 @@ Progress = Callable[[int, int, str], None]
 
 @dataclass(frozen=True)
 class Picture:
-    """A PNG for the HTML page: the overview (code None) or the close-up of one code."""
+    """A PNG for the HTML page: the overview (code None) or a close-up of its codes
+    (space-separated), and the view it was rendered from (the page records it)."""
 
     png: bytes
     caption: str
     code: str | None = None
+    view: View | None = None
 
 
 @dataclass

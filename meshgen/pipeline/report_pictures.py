@@ -24,7 +24,7 @@ from meshgen.exporters.preview import Previewer
 from meshgen.mesh import Mesh
 from meshgen.scenes.model import Scene
 from meshgen.scenes.transforms import FrameState
-from meshgen.validation.highlights import Highlight, Occluders, close_up_codes, placed
+from meshgen.validation.highlights import Highlight, Occluders, View, close_up_codes, placed
 from meshgen.validation.report import MeshReport, Picture, Report
 
 #: pixel size of the rendered part of each picture (the legend strip goes below it)
@@ -47,7 +47,8 @@ def _picture(previewer: Previewer, marks: Sequence[Highlight], caption: str,
     frame = previewer.render(0.0)
     pixels = draw_marks(frame.color, frame.depth, previewer.camera, marks)
     pixels = with_legend(pixels, [(h.color, h.label) for h in marks])
-    return Picture(png=png_bytes(pixels), caption=caption, code=code)
+    return Picture(png=png_bytes(pixels), caption=caption, code=code,
+                   view=View.of(previewer.camera))
 
 
 #: close-ups whose views are this close (target apart by this fraction of the viewing
@@ -137,7 +138,8 @@ def section_pictures(section: MeshReport, subject: Subject, *,
         caption = "the mesh"
     if not marks:
         frame = previewer.render(0.0)
-        return [Picture(png=frame.png_bytes(), caption=f"{caption}: no findings to draw")]
+        return [Picture(png=frame.png_bytes(), caption=f"{caption}: no findings to draw",
+                        view=View.of(previewer.camera))]
     return pictures(previewer, marks)
 
 

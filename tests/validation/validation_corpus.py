@@ -308,6 +308,34 @@ def mirrored_uv_face() -> Case:
                 {"UV_WINDING_FLIPPED": 2})
 
 
+def issue_sphere() -> Case:
+    """Issue 16's mesh: a 24 x 12 sphere, two neighbouring quads (four triangles) deleted,
+    one hole, and one triangle on the far side flipped.
+
+    facts: "hole" the (6, 2, 3) positions of the hole's edges (the edges of the deleted
+    patch that only one deleted triangle has), "flipped" the (3, 3) corners of the
+    flipped triangle, "flipped_vertices" its render vertices.
+    """
+    mesh = sphere(1.0, 24, 12)
+    pos, tri, nrm, uvs = _arrays(mesh)
+    drop = [_band_triangle(24, 12, 4, c, w) for c in (3, 4) for w in (0, 1)]
+    flip = _band_triangle(24, 12, 6, 15, 1)
+    patch = tri[drop]
+    edges = [tuple(sorted((int(t[k]), int(t[(k + 1) % 3])))) for t in patch for k in range(3)]
+    # welded: the sphere's seam copies sit at +Z, far from the patch, so indices compare
+    outer = [e for e in edges if edges.count(e) == 1]
+    flipped = tri[flip].copy()
+    tri[flip] = tri[flip, ::-1]
+    tri = np.delete(tri, drop, axis=0)
+    return Case("issue 16 sphere", Mesh(pos, tri, nrm, uvs, name="defects"), "closed",
+                {"BOUNDARY_EDGES": 6, "INCONSISTENT_WINDING": 3, "NORMALS_DISAGREE": 3,
+                 "UV_WINDING_FLIPPED": 1},
+                facts={"holes": 1, "boundary_edges": 6,
+                       "hole": pos[np.array(outer)].astype(np.float64),
+                       "flipped": pos[flipped].astype(np.float64),
+                       "flipped_vertices": sorted(int(v) for v in flipped)})
+
+
 def all_cases() -> list[Case]:
     """Every planted defect."""
     return [
@@ -316,4 +344,5 @@ def all_cases() -> list[Case]:
         cones_touching(),
         inside_out(), nan_normal(), degenerate_needle(), collapsed_triangle(),
         seed_cone_normals(), seed_cone_base_uvs(), unreferenced_vertex(), mirrored_uv_face(),
+        issue_sphere(),
     ]
