@@ -15,7 +15,8 @@ The elements are all those the analysis has, not only the first ones a finding l
 up to `MAX_DRAWN` per finding. Each highlight has a colour of its own (`COLORS`), the
 bounding box of its elements and a `View` aimed at them: from outside the mesh, on a
 side from which straight lines to the elements cross no other triangle (the Moller-
-Trumbore test of `meshgen.geometry.ray_hits`). `placed` moves highlights to where a scene
+Trumbore test of `meshgen.geometry.ray_hits`); notes (information findings) get an
+untested view. `placed` moves highlights to where a scene
 puts the mesh and aims their views again among the scene's triangles.
 
 Everything is NumPy arrays and dataclasses; `to_dict` gives JSON-safe lists.
@@ -42,8 +43,10 @@ from meshgen.topology import components
 MAX_DRAWN = 20_000
 #: at most this many elements are tested for being in sight when a view is aimed
 SIGHT_SAMPLES = 16
-#: beyond this many triangles, every k-th one stands for the rest in sight tests
-OCCLUDER_LIMIT = 200_000
+#: beyond this many triangles, every k-th one stands for the rest in sight tests (of the
+#: whole mesh, and of the corridor between the elements and an eye)
+OCCLUDER_LIMIT = 100_000
+CORRIDOR_LIMIT = 20_000
 #: vertical field of view of a close-up, degrees
 CLOSE_UP_FOV = 40.0
 #: a close-up shows at least this fraction of the mesh's diagonal around the elements
@@ -433,7 +436,12 @@ def flipped_triangles(analysis: MeshAnalysis) -> np.ndarray:
 
 # -- aiming -----------------------------------------------------------------------------------
 class Occluders:
-    """Triangles that can hide elements from a camera, as (M, 3) float64 corner rows."""
+    """Triangles that can hide elements from a camera, as (M, 3) float64 corner rows.
+
+    Each sight test looks only at the triangles near its line (`near`): a triangle whose
+    centre is further from the line than its own size plus the corridor's width cannot
+    cross it.
+    """
 
     def __init__(self, positions: np.ndarray, triangles: np.ndarray) -> None:
         tri = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
@@ -443,6 +451,9 @@ class Occluders:
         finite = np.isfinite(pos[tri]).all(axis=(1, 2))
         corners = pos[tri[finite]]
         self.a, self.b, self.c = corners[:, 0], corners[:, 1], corners[:, 2]
+        self.centres = corners.mean(axis=1)
+        self.sizes = np.linalg.norm(corners - self.centres[:, None], axis=2).max(axis=1) \
+            if len(corners) else np.zeros(0)
         box = geometry.bounds(corners.reshape(-1, 3)) if len(corners) else None
         self.centre = np.zeros(3) if box is None else box.mean(axis=0)
         self.diagonal = geometry.diagonal(box) or 1.0
@@ -459,10 +470,21 @@ class Occluders:
             return cls(_empty(3), np.zeros((0, 3), dtype=np.int64))
         return cls(np.concatenate(positions), np.concatenate(triangles))
 
+    def near(self, start: np.ndarray, direction: np.ndarray, length: float,
+             width: float) -> np.ndarray:
+        """Triangles that may come within `width` of the segment start + t direction,
+        0 <= t <= length (direction a unit vector; length may be inf)."""
+        rel = self.centres - start
+        along = np.clip(rel @ direction, 0.0, length)
+        off = np.linalg.norm(rel - along[:, None] * direction, axis=1)
+        return np.flatnonzero(off <= width + self.sizes)
+
     def hits(self, origins: np.ndarray, directions: np.ndarray, t_min: np.ndarray | float,
-             t_max: np.ndarray | float = np.inf) -> np.ndarray:
-        """(R,) triangles each ray crosses between t_min and t_max."""
-        return geometry.ray_hits(origins, directions, self.a, self.b, self.c, t_min, t_max)
+             t_max: np.ndarray | float = np.inf, among: np.ndarray | None = None) -> np.ndarray:
+        """(R,) triangles (of `among`, default all) each ray crosses between t_min and t_max."""
+        a, b, c = (self.a, self.b, self.c) if among is None else (
+            self.a[among], self.b[among], self.c[among])
+        return geometry.ray_hits(origins, directions, a, b, c, t_min, t_max)
 
 
 def _candidates(preferred: np.ndarray, radial: np.ndarray) -> list[np.ndarray]:
@@ -487,26 +509,29 @@ def _up(direction: np.ndarray) -> tuple[float, float, float]:
     return (0.0, 0.0, -1.0) if direction[1] > 0 else (0.0, 0.0, 1.0)
 
 
-def _seen(occluders: Occluders, target: np.ndarray, tries: list[tuple[np.ndarray, float]],
-          samples: np.ndarray, slack: float) -> np.ndarray:
-    """Per (direction, distance): the fraction of samples that see the eye; -1 when the eye
-    is inside a closed surface (an odd number of triangles behind it)."""
-    eyes = np.array([target + d * dist for d, dist in tries])
-    outward = np.array([d for d, _ in tries])
-    # one ray back from every eye, then one from every sample to every eye
-    origins = np.concatenate([eyes, np.repeat(samples[None], len(eyes), 0).reshape(-1, 3)])
-    towards = np.repeat(eyes, len(samples), axis=0) - origins[len(eyes):]
+def _seen(occluders: Occluders, target: np.ndarray, direction: np.ndarray, distance: float,
+          samples: np.ndarray, slack: float) -> float:
+    """The fraction of samples that see the eye at target + distance * direction; -1 when
+    the eye is inside a closed surface (an odd number of triangles behind it)."""
+    eye = target + direction * distance
+    behind = occluders.near(eye, direction, np.inf, slack)
+    if len(behind) and occluders.hits(eye, direction, 0.0, among=behind)[0] % 2:
+        return -1.0
+    spread = float(np.linalg.norm(samples - target, axis=1).max()) + slack
+    corridor = occluders.near(target, direction, distance, spread)
+    if len(corridor) > CORRIDOR_LIMIT:
+        corridor = corridor[:: math.ceil(len(corridor) / CORRIDOR_LIMIT)]
+    if len(corridor) == 0:
+        return 1.0
+    towards = eye - samples
     length = np.linalg.norm(towards, axis=1)
-    directions = np.concatenate([outward, towards])
-    t_min = np.concatenate([np.zeros(len(eyes)), slack / np.maximum(length, 1e-30)])
-    t_max = np.concatenate([np.full(len(eyes), np.inf), np.ones(len(towards))])
-    hits = occluders.hits(origins, directions, t_min, t_max)
-    inside = hits[: len(eyes)] % 2 == 1
-    clear = (hits[len(eyes):] == 0).reshape(len(eyes), len(samples)).mean(axis=1)
-    return np.where(inside, -1.0, clear)
+    hits = occluders.hits(samples, towards, slack / np.maximum(length, 1e-30), 1.0,
+                          among=corridor)
+    return float(np.mean(hits == 0))
 
 
-def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -> View | None:
+def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV,
+        sight: bool = True) -> View | None:
     """A view that frames the highlight's elements from outside, where they can be seen.
 
     The view looks at the centre of the elements' box from far enough to see the box
@@ -514,7 +539,8 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -
     normals near the elements, from the middle of the triangles outwards, the eight
     diagonals, the six axes); each is scored by how many element samples can see the
     eye with no triangle in between, an eye inside a closed surface (an odd number of
-    crossings behind it) scoring nothing; the first best one wins.
+    crossings behind it) scoring nothing; the first best one wins. Without `sight` the
+    first direction is taken untested (for notes, which get no close-up).
     """
     box = highlight.bounds
     samples = highlight.sight_points()
@@ -528,15 +554,13 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -
     slack = 1e-4 * diagonal
     candidates = _candidates(highlight.directions, target - occluders.centre)
     best: tuple[float, np.ndarray, float] = (-1.0, candidates[0], distance)
-    first = len(highlight.directions)
-    for batch in (candidates[:first], candidates[first:]):
-        tries = [(d, distance * scale) for d in batch for scale in (1.0, 2.5)]
-        if not tries:
-            continue
-        seen = _seen(occluders, target, tries, samples, slack)
-        pick = int(np.argmax(seen))  # the first best one
-        if seen[pick] > best[0]:
-            best = (float(seen[pick]), *tries[pick])
+    for direction in candidates if sight else ():
+        for scale in (1.0, 2.5):
+            seen = _seen(occluders, target, direction, distance * scale, samples, slack)
+            if seen > best[0]:
+                best = (seen, direction, distance * scale)
+            if seen == 1.0:
+                break
         if best[0] == 1.0:
             break
     _, direction, distance = best
@@ -569,7 +593,7 @@ def mesh_highlights(analysis: MeshAnalysis, findings: Sequence[Finding],
         highlight = Highlight(code=finding.code, severity=finding.severity,
                               count=finding.count, color=COLORS[finding.code], **parts)
         highlight.bounds = geometry.bounds(highlight.positions())
-        highlight.view = aim(highlight, occluders)
+        highlight.view = aim(highlight, occluders, sight=finding.severity <= Severity.WARNING)
         found.append(highlight)
     return found
 
@@ -606,7 +630,7 @@ def placed(items: Sequence[tuple[list[Highlight], np.ndarray]],
             drawn=sum(p.drawn for p in parts),
         )
         merged.bounds = geometry.bounds(merged.positions())
-        merged.view = aim(merged, occluders)
+        merged.view = aim(merged, occluders, sight=merged.severity <= Severity.WARNING)
         joined.append(merged)
     return joined
 
