@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from meshgen.scenes.model import Camera
-from meshgen.validation.analysis import MeshAnalysis
+from meshgen.validation.analysis import MeshAnalysis, finite_rows
 from meshgen.validation.checks import Options, normal_classes, seam_edges, uv_classes
 from meshgen.validation.findings import Finding, Severity
 
@@ -56,17 +56,9 @@ NORMAL_LENGTH = 0.06
 #: line width in pixels: boundary loops thick, the other lines thinner
 THICK, THIN = 4.0, 2.0
 
-# Colours: hues evenly round the HSV circle (one per drawable code, in table order; full
-# value, 90 % saturation), so every pair differs in hue by at least 360 / 14 degrees and
-# none is grey like a shaded surface or a wireframe.
-_DRAWN_CODES = (
-    "BOUNDARY_EDGES", "INCONSISTENT_WINDING", "NORMALS_DISAGREE", "NON_MANIFOLD_EDGES",
-    "DUPLICATE_TRIANGLES", "NON_MANIFOLD_VERTICES", "INWARD_FACING", "UV_WINDING_FLIPPED",
-    "DEGENERATE_TRIANGLES", "NORMALS_DEVIATE", "DOUBLE_SIDED_TRIANGLES", "NORMALS_NOT_UNIT",
-    "UNREFERENCED_VERTICES", "SEAMS", "UVS_OUT_OF_RANGE", "NON_FINITE_NORMALS",
-    "NON_FINITE_UVS",
-)
-#: hue (0..1) of each code's colour: the most common ones first, far apart
+# Colours: one hue per drawable code (full value, 90 % saturation), the codes that often
+# come together far apart on the hue circle; none is grey like a shaded surface or a
+# wireframe.
 _HUES = {
     "BOUNDARY_EDGES": 0.86, "INCONSISTENT_WINDING": 0.50, "NORMALS_DISAGREE": 0.28,
     "NON_MANIFOLD_EDGES": 0.15, "DUPLICATE_TRIANGLES": 0.62, "NON_MANIFOLD_VERTICES": 0.07,
@@ -83,7 +75,7 @@ def _hex(rgb: Sequence[float]) -> str:
 
 #: code -> "#rrggbb" (sRGB) of its highlight
 COLORS: dict[str, str] = {
-    code: _hex(colorsys.hsv_to_rgb(_HUES[code], 0.9, 1.0)) for code in _DRAWN_CODES
+    code: _hex(colorsys.hsv_to_rgb(hue, 0.9, 1.0)) for code, hue in _HUES.items()
 }
 
 
@@ -301,7 +293,9 @@ class _Elements:
         inward = np.flatnonzero(table["oriented"] & (table["volume"] < 0))
         labels = self.a.topology.component_of_triangle
         triangles = self.a.topology_triangles[np.isin(labels, inward)]
-        return self._tinted(triangles, flipped=True)
+        found = self._tinted(triangles, flipped=True)
+        found["drawn"] = len(inward)  # the finding counts shells
+        return found
 
     def degenerate(self) -> dict:
         triangles = _capped(np.flatnonzero(self.a.degenerate))
@@ -325,35 +319,28 @@ class _Elements:
         if code == "NORMALS_NOT_UNIT":
             return self._points(normal_classes(self.a, self.options)["not_unit"])
         array = self.a.mesh.normals if code == "NON_FINITE_NORMALS" else self.a.mesh.uvs
-        bad = ~np.isfinite(array).all(axis=1) & self.a.finite_positions
+        bad = ~finite_rows(array) & self.a.finite_positions
         return self._points(np.flatnonzero(bad))
 
     def of(self, code: str) -> dict | None:
         """The drawable elements of `code`, or None for a finding about the whole mesh."""
-        if code == "BOUNDARY_EDGES":
-            return self.boundary()
-        if code == "NON_MANIFOLD_EDGES":
-            return self.non_manifold_edges()
-        if code == "NON_MANIFOLD_VERTICES":
-            return self.non_manifold_vertices()
-        if code == "INCONSISTENT_WINDING":
-            return self.inconsistent()
-        if code == "INWARD_FACING":
-            return self.inward()
-        if code == "DEGENERATE_TRIANGLES":
-            return self.degenerate()
-        if code == "DUPLICATE_TRIANGLES":
-            return self._tinted(self.a.duplicate_triangles)
-        if code == "DOUBLE_SIDED_TRIANGLES":
-            return self._tinted(self.a.double_sided_triangles)
-        if code == "UV_WINDING_FLIPPED":
-            return self._tinted(uv_classes(self.a)["minority"])
-        if code == "NORMALS_DISAGREE":
-            return self.normals("disagree")
-        if code == "NORMALS_DEVIATE":
-            return self.normals("deviate")
-        if code == "SEAMS":
-            return self.seams()
+        a = self.a
+        makers = {
+            "BOUNDARY_EDGES": self.boundary,
+            "NON_MANIFOLD_EDGES": self.non_manifold_edges,
+            "NON_MANIFOLD_VERTICES": self.non_manifold_vertices,
+            "INCONSISTENT_WINDING": self.inconsistent,
+            "INWARD_FACING": self.inward,
+            "DEGENERATE_TRIANGLES": self.degenerate,
+            "DUPLICATE_TRIANGLES": lambda: self._tinted(a.duplicate_triangles),
+            "DOUBLE_SIDED_TRIANGLES": lambda: self._tinted(a.double_sided_triangles),
+            "UV_WINDING_FLIPPED": lambda: self._tinted(uv_classes(a)["minority"]),
+            "NORMALS_DISAGREE": lambda: self.normals("disagree"),
+            "NORMALS_DEVIATE": lambda: self.normals("deviate"),
+            "SEAMS": self.seams,
+        }
+        if code in makers:
+            return makers[code]()
         if code in ("UNREFERENCED_VERTICES", "UVS_OUT_OF_RANGE", "NORMALS_NOT_UNIT",
                     "NON_FINITE_NORMALS", "NON_FINITE_UVS"):
             return self.vertices_of(code)

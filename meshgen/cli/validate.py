@@ -36,7 +36,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "expected open unless this is given")
     add_scene_options(p)
     p.add_argument("--no-pictures", dest="pictures", action="store_false",
-                   help="html: leave out the preview picture of each mesh (rendered headless)")
+                   help="html: leave out the pictures of each mesh (rendered headless, with the "
+                   "findings drawn where they are)")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
                    help="weld distance (default: 1e-6 of each mesh's bounding-box diagonal)")
     p.set_defaults(func=run)

@@ -148,3 +148,17 @@ def test_placed_highlights_move_with_their_model_and_are_aimed_again(issue):
     centre = np.array([5.0, 0, 0])
     for p in expected:
         assert np.dot(np.array(view.eye) - p, p - centre) > 0
+
+
+@pytest.mark.parametrize("case", corpus.all_cases(), ids=lambda c: c.name)
+def test_every_planted_defect_is_drawn_with_all_its_elements(case):
+    found, section = by_code(case.mesh, expect=case.expect)
+    for finding in section.findings:
+        if finding.code not in case.codes:
+            continue
+        highlight = found[finding.code]
+        assert highlight.drawn == finding.count, finding.code
+        assert len(highlight.positions()) > 0 and highlight.view is not None, finding.code
+        low, high = highlight.bounds
+        eye = np.array(highlight.view.eye)
+        assert not ((low <= eye) & (eye <= high)).all(), finding.code  # not inside its box
