@@ -518,7 +518,7 @@ def _seen(occluders: Occluders, target: np.ndarray, direction: np.ndarray, dista
 
 
 def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV,
-        sight: bool = True) -> View | None:
+        sight: bool = True, size: float | None = None) -> View | None:
     """A view that frames the highlight's elements from outside, where they can be seen.
 
     The view looks at the centre of the elements' box from far enough to see the box
@@ -527,7 +527,8 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV,
     diagonals, the six axes); each is scored by how many element samples can see the
     eye with no triangle in between, an eye inside a closed surface (an odd number of
     crossings behind it) scoring nothing; the first best one wins. Without `sight` the
-    first direction is taken untested (for notes, which get no close-up).
+    first direction is taken untested (for notes, which get no close-up). `size`: the
+    diagonal of the model the elements belong to (default: that of the occluders).
     """
     box = highlight.bounds
     samples = highlight.sight_points()
@@ -535,7 +536,7 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV,
         return None
     target = box.mean(axis=0)
     diagonal = occluders.diagonal
-    radius = max(geometry.diagonal(box) / 2.0, CONTEXT * diagonal, 1e-9)
+    radius = max(geometry.diagonal(box) / 2.0, CONTEXT * (size or diagonal), 1e-9)
     half = math.radians(fov) / 2.0
     distance = radius / math.sin(half) * 1.1
     slack = 1e-4 * diagonal
@@ -592,12 +593,13 @@ def highlights(mesh: object, findings: Sequence[Finding], *, options: Options | 
 
 
 def placed(items: Sequence[tuple[list[Highlight], np.ndarray]],
-           occluders: Occluders) -> list[Highlight]:
+           occluders: Occluders, size: float | None = None) -> list[Highlight]:
     """Highlights moved by the world matrix each is placed with, joined per code, re-aimed.
 
     items: (a mesh's highlights, a 4x4) per placement of that mesh in a scene; the
-    occluders are the scene's placed triangles. One highlight per code comes back, its
-    elements those of every placement.
+    occluders are the scene's placed triangles; size: the placed model's diagonal (how
+    much of it a close-up shows around the elements). One highlight per code comes
+    back, its elements those of every placement.
     """
     by_code: dict[str, list[Highlight]] = {}
     for found, matrix in items:
@@ -617,7 +619,8 @@ def placed(items: Sequence[tuple[list[Highlight], np.ndarray]],
             drawn=sum(p.drawn for p in parts),
         )
         merged.bounds = geometry.bounds(merged.positions())
-        merged.view = aim(merged, occluders, sight=merged.severity <= Severity.WARNING)
+        merged.view = aim(merged, occluders, sight=merged.severity <= Severity.WARNING,
+                          size=size)
         joined.append(merged)
     return joined
 

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from meshgen import geometry
 from meshgen.exporters._compositing import draw_marks, png_bytes, with_legend
 from meshgen.exporters._framing import framing_camera
 from meshgen.exporters.preview import Previewer
@@ -131,7 +132,11 @@ def section_pictures(section: MeshReport, subject: Subject, *,
                 scene, size=size, wireframe=True, background=BACKGROUND,
                 camera=framing_camera(scene, size[0] / size[1])))
         occluders, previewer = cache[id(scene)]
-        marks = placed([(marks, m) for m in _placements(scene, mesh)], occluders)
+        matrices = _placements(scene, mesh)
+        size = max((geometry.diagonal(geometry.bounds(
+            mesh.positions.astype(np.float64) @ m[:3, :3].T + m[:3, 3])) for m in matrices),
+            default=None)
+        marks = placed([(marks, m) for m in matrices], occluders, size=size)
         caption = "the scene at t = 0"
     else:
         previewer = Previewer(subject, size=size, wireframe=True, background=BACKGROUND)
