@@ -2,13 +2,15 @@
 
 For a section whose mesh has errors or warnings with drawable elements
 (`validation.highlights`): an overview from the usual framing camera, then one close-up
-per code, aimed at that code's elements; each with the elements drawn over the render
-and a legend (colour, code, count) below it. A mesh without such findings gets the one
-wireframe picture it always had. Notes (information findings, such as a sphere's UV
-seam) are not drawn: they are not defects, and they would bury the ones that are.
+per code (codes aimed at the same place share one), aimed at their elements; each with
+the elements drawn over the render and a legend (colour, code, count) below it. A mesh
+without such findings gets the one wireframe picture it always had. Notes (information
+findings, such as a sphere's UV seam) are not drawn: they are not defects, and they
+would bury the ones that are.
 
-A model of a scene is drawn where the scene places it at t = 0, among the scene's other
-models, with its findings on every placement.
+A model of a scene with such findings is drawn where the scene places it at t = 0, among
+the scene's other models, with its findings on every placement; a clean model is drawn
+alone, as a mesh file is.
 """
 
 from __future__ import annotations
@@ -88,7 +90,7 @@ def _same_view(a: Highlight, b: Highlight) -> bool:
 def pictures(previewer: Previewer, marks: Sequence[Highlight]) -> list[Picture]:
     """The overview (the previewer's camera), then a close-up per code (or group of codes
     seen from the same place) with a view."""
-    shots = [_picture(previewer, marks, "overview: the findings drawn on the whole mesh", None)]
+    shots = [_picture(previewer, marks, "overview: the findings drawn", None)]
     overview = previewer.camera
     for group in close_ups(marks):
         previewer.look_through(group[0].view.camera())
@@ -122,30 +124,34 @@ def _occluders(scene: Scene) -> Occluders:
 def section_pictures(section: MeshReport, subject: Subject, *,
                      size: tuple[int, int] = PICTURE_SIZE,
                      scene_cache: dict[int, Any] | None = None) -> list[Picture]:
-    """The pictures of one report section (see the module docstring)."""
+    """The pictures of one report section (see the module docstring).
+
+    A section without findings to draw gets one picture of its mesh alone (a model of a
+    scene too: in the whole scene it would be a speck).
+    """
     marks = drawn(section.highlights)
-    if isinstance(subject, tuple):
-        scene, mesh = subject
-        cache = scene_cache if scene_cache is not None else {}
-        if id(scene) not in cache:
-            cache[id(scene)] = (_occluders(scene), Previewer(
-                scene, size=size, wireframe=True, background=BACKGROUND,
-                camera=framing_camera(scene, size[0] / size[1])))
-        occluders, previewer = cache[id(scene)]
-        matrices = _placements(scene, mesh)
-        size = max((geometry.diagonal(geometry.bounds(
-            mesh.positions.astype(np.float64) @ m[:3, :3].T + m[:3, 3])) for m in matrices),
-            default=None)
-        marks = placed([(marks, m) for m in matrices], occluders, size=size)
-        caption = "the scene at t = 0"
-    else:
-        previewer = Previewer(subject, size=size, wireframe=True, background=BACKGROUND)
-        caption = "the mesh"
+    mesh = subject[1] if isinstance(subject, tuple) else subject
     if not marks:
+        previewer = Previewer(mesh, size=size, wireframe=True, background=BACKGROUND)
         frame = previewer.render(0.0)
-        return [Picture(png=frame.png_bytes(), caption=f"{caption}: no findings to draw",
+        return [Picture(png=frame.png_bytes(), caption="the mesh: no findings to draw",
                         view=View.of(previewer.camera))]
-    return pictures(previewer, marks)
+    if not isinstance(subject, tuple):
+        return pictures(Previewer(mesh, size=size, wireframe=True, background=BACKGROUND),
+                        marks)
+    scene = subject[0]
+    cache = scene_cache if scene_cache is not None else {}
+    if id(scene) not in cache:
+        cache[id(scene)] = (_occluders(scene), Previewer(
+            scene, size=size, wireframe=True, background=BACKGROUND,
+            camera=framing_camera(scene, size[0] / size[1])))
+    occluders, previewer = cache[id(scene)]
+    matrices = _placements(scene, mesh)
+    model_size = max((geometry.diagonal(geometry.bounds(
+        mesh.positions.astype(np.float64) @ m[:3, :3].T + m[:3, 3])) for m in matrices),
+        default=None)
+    return pictures(previewer, placed([(marks, m) for m in matrices], occluders,
+                                      size=model_size))
 
 
 def add_pictures(report: Report, subjects: Sequence[Subject], *,
