@@ -22,9 +22,6 @@ from meshgen.pipeline.inputs import is_scene_file, read_mesh_file, read_scene_fi
 from meshgen.validation import MeshReport, Report, validate_meshes
 from meshgen.validation.findings import make
 
-#: pixel size of the pictures in an HTML report
-PICTURE_SIZE = (360, 270)
-
 EXPECTATIONS = ("closed", "open")
 
 #: progress(i, n, path) before each input file
@@ -37,14 +34,16 @@ class ValidateOptions:
 
     expect: "closed" or "open" for every mesh; None is "closed" for mesh files and each
     model's own expectation in a scene. tolerance: the weld distance (None: 1e-6 of each
-    mesh's bounding-box diagonal). pictures: render a preview of each mesh for the HTML
-    page. allow_outside, generate_missing: as for every command reading a scene.
+    mesh's bounding-box diagonal). pictures: render each mesh for the HTML page, with its
+    findings drawn where they are (meshgen.pipeline.report_pictures); picture_size: their
+    pixel size (None: that module's). allow_outside, generate_missing: as for every
+    command reading a scene.
     """
 
     expect: str | None = None
     tolerance: float | None = None
     pictures: bool = False
-    picture_size: tuple[int, int] = PICTURE_SIZE
+    picture_size: tuple[int, int] | None = None
     allow_outside: bool = False
     generate_missing: bool = False
 
@@ -67,6 +66,8 @@ class _Item:
     expect: str
     source: str
     known: tuple[str, ...] = ()
+    #: what its pictures are drawn from: the mesh, or (its scene, the mesh) for a model
+    subject: object = None
 
 
 def labels(paths: Sequence[Path]) -> list[str]:
@@ -80,7 +81,7 @@ def _items(path: Path, label: str, options: ValidateOptions, warnings: list[str]
     require_file(path)
     if not is_scene_file(path):
         mesh = read_mesh_file(path, allow_outside=options.allow_outside)
-        return [_Item(label, mesh, options.expect or "closed", str(path))]
+        return [_Item(label, mesh, options.expect or "closed", str(path), subject=mesh)]
     from meshgen.validation.scene import checked_known, recorded_expectation, scene_models
 
     scene = read_scene_file(path, allow_outside=options.allow_outside,
@@ -89,7 +90,8 @@ def _items(path: Path, label: str, options: ValidateOptions, warnings: list[str]
     return [
         _Item(f"{label}: {model.file}", model.mesh,
               options.expect or recorded_expectation(model),
-              str(model.path) if model.path else model.file, checked_known(scene, model))
+              str(model.path) if model.path else model.file, checked_known(scene, model),
+              subject=(scene, model.mesh))
         for model in scene_models(scene)
     ]
 
@@ -101,12 +103,11 @@ def unreadable(name: str, path: Path, error: BaseException, expect: str) -> Mesh
                       expect=expect, source=str(path))
 
 
-def _picture(mesh: Mesh, options: ValidateOptions) -> bytes:
-    from meshgen.exporters.preview import render_png_bytes
+def _add_pictures(report: Report, items: Sequence[_Item], options: ValidateOptions) -> None:
+    from meshgen.pipeline.report_pictures import add_pictures
 
-    # a wireframe over the lit surface shows the tessellation the findings talk about
-    return render_png_bytes(mesh, size=options.picture_size, wireframe=True,
-                            background="#20252d")
+    size = {"size": options.picture_size} if options.picture_size else {}
+    add_pictures(report, [item.subject for item in items], **size)
 
 
 def validate_files(paths: Sequence[str | Path], options: ValidateOptions | None = None, *,
@@ -126,11 +127,12 @@ def validate_files(paths: Sequence[str | Path], options: ValidateOptions | None 
             sections.append(unreadable(label, path, exc, expect))
             continue
         # one file at a time: its meshes are freed before the next file is read
-        sections += validate_meshes(
+        checked = validate_meshes(
             [(item.name, item.mesh) for item in items], [item.expect for item in items],
             sources=[item.source for item in items], tolerance=options.tolerance,
-            images=[_picture(item.mesh, options) if options.pictures else None
-                    for item in items],
-            known=[item.known for item in items],
-        ).meshes
+            known=[item.known for item in items], highlight=options.pictures,
+        )
+        if options.pictures:
+            _add_pictures(checked, items, options)
+        sections += checked.meshes
     return Report(sections, reader_warnings=warnings)
