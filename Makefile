@@ -10,7 +10,7 @@ UV_HOME := .tools/uv
 UV := $(UV_HOME)/bin/uv
 # never let uv download a Python of its own: the machine's python3 is the one to use
 export UV_PYTHON_DOWNLOADS := never
-APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglx-mesa0 xdotool
+APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglx-mesa0 xdotool chromium
 # the other PyOpenGL release the platform detection is tested against (tests/exporters)
 ALT := .tools/pyopengl-other
 
@@ -19,7 +19,8 @@ ALT := .tools/pyopengl-other
 setup: system venv
 
 # Debian packages the preview renderer needs (headless EGL/OSMesa) and the viewer's tests
-# (Xvfb with GLX, xdotool to send keys); installed only when missing.
+# (Xvfb with GLX, xdotool to send keys), and headless Chromium for the HTML report's
+# interactive view (tests/validation/test_report_browser.py); installed only when missing.
 system:
 	@missing=""; for p in $(APT_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
