@@ -7,6 +7,7 @@ import html
 from collections.abc import Sequence
 from typing import Protocol
 
+from meshgen.validation import interactive
 from meshgen.validation.findings import Finding, Severity
 
 
@@ -19,6 +20,7 @@ class MeshReport(Protocol):
     statistics: dict
     findings: list[Finding]
     image: bytes | None
+    view: dict | None
 
     @property
     def errors(self) -> int: ...
@@ -220,6 +222,12 @@ def _facts(mesh: MeshReport) -> str:
     return " · ".join(parts)
 
 
+def _view(index: int, mesh: MeshReport) -> str:
+    """The interactive 3D view of one mesh (validation/interactive.py), or the note why not."""
+    omitted = mesh.view.get("omitted")
+    return interactive.view_block(index, None if omitted else mesh.view, omitted or 0)
+
+
 def _mesh_section(index: int, mesh: MeshReport) -> str:
     status = _status(mesh)
     stats = "".join(
@@ -234,7 +242,8 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
     ]
     if mesh.findings:
         rows = "".join(
-            f'<tr><td class="sev {f.severity.label}">{_ICON[f.severity]} {f.severity.label}</td>'
+            f'<tr data-code="{_e(f.code)}">'
+            f'<td class="sev {f.severity.label}">{_ICON[f.severity]} {f.severity.label}</td>'
             f"<td><code>{_e(f.code)}</code></td><td class=num>{f.count:,}</td>"
             f'<td>{_e(f.message)}<div class="sample">{_e(_sample(f))}</div></td></tr>'
             for f in mesh.findings
@@ -245,6 +254,8 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
         )
     else:
         parts.append('<p class="clean">No findings: the mesh is clean.</p>')
+    if mesh.view is not None:
+        parts.append(_view(index, mesh))
     parts += [
         '<div class="body">',
         f'<div class="numbers"><table class="stats"><tbody>{stats}</tbody></table></div>',
@@ -276,13 +287,16 @@ def html_page(report: Report) -> str:
         for i, m in enumerate(report.meshes)
     )
     sections = "\n".join(_mesh_section(i, m) for i, m in enumerate(report.meshes))
+    views = any(m.view is not None and "omitted" not in m.view for m in report.meshes)
+    css = _CSS + interactive.CSS if any(m.view is not None for m in report.meshes) else _CSS
+    tail = interactive.footer() + "\n" + interactive.page_scripts() if views else ""
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>Mesh validation report</title>
-<style>{_CSS}</style>
+<style>{css}</style>
 </head>
 <body>
 <header><h1>Mesh validation report</h1>
@@ -294,6 +308,7 @@ def html_page(report: Report) -> str:
 <th class=num>errors</th><th class=num>warnings</th><th class=num>notes</th></tr></thead>
 <tbody>{overview}</tbody></table>
 {sections}
+{tail}
 </main>
 </body>
 </html>

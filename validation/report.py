@@ -14,6 +14,7 @@ from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
+from meshgen.validation.interactive import TRIANGLE_LIMIT, view_data
 from meshgen.validation.render import html_page, markdown
 
 from meshgen import __version__
@@ -39,6 +40,9 @@ class MeshReport:
     expect: str = "closed"
     source: str | None = None
     image: bytes | None = None
+    #: the interactive 3D view's data (validation/interactive.py), {"omitted": triangles}
+    #: for a mesh over its size limit, None when not asked for
+    view: dict | None = None
 
     def count(self, severity: Severity) -> int:
         """Number of findings of one severity."""
@@ -257,6 +261,7 @@ def validate_mesh(
     tolerance: float | None = None,
     image: bytes | None = None,
     known: Collection[str] = (),
+    interactive: bool = False,
     **thresholds: float,
 ) -> MeshReport:
     """The section of a report for one mesh.
@@ -264,12 +269,14 @@ def validate_mesh(
     Findings whose code is in `known` (what the mesh's scene records it to have, such as
     the course teapot's single-point contacts) are kept, as notes saying so, rather than
     errors or warnings: the report still shows them, but they do not fail it.
+    interactive: also keep the data of the HTML page's 3D view (`MeshReport.view`).
     """
     options = _options(expect, thresholds)
     with reuse_freed_memory():
         analysis = MeshAnalysis(mesh, tolerance)
         findings = [_as_known(f) if f.code in known else f for f in run_checks(analysis, options)]
         stats = statistics(analysis)
+        view = mesh_view(analysis, findings) if interactive else None
     return MeshReport(
         name=name or mesh.name or "mesh",
         findings=findings,
@@ -277,7 +284,16 @@ def validate_mesh(
         expect=expect,
         source=source,
         image=image,
+        view=view,
     )
+
+
+def mesh_view(analysis: MeshAnalysis, findings: Sequence[Finding]) -> dict:
+    """The 3D view's data of one mesh: the surface and its findings' highlights."""
+    mesh = analysis.mesh
+    if mesh.triangle_count > TRIANGLE_LIMIT:
+        return {"omitted": mesh.triangle_count}
+    return view_data(mesh.positions, mesh.triangles, [])
 
 
 def _as_known(finding: Finding) -> Finding:
@@ -298,6 +314,7 @@ def validate_meshes(
     tolerance: float | None = None,
     progress: Progress | None = None,
     known: Sequence[Collection[str]] | None = None,
+    interactive: bool = False,
     **thresholds: float,
 ) -> Report:
     """Check several named meshes into one report (a scene's meshes, a list of files).
@@ -320,6 +337,6 @@ def validate_meshes(
                 progress(i, len(items), name)
             sections.append(validate_mesh(
                 mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
-                image=images[i], known=knowns[i], **thresholds,
+                image=images[i], known=knowns[i], interactive=interactive, **thresholds,
             ))
     return Report(sections)

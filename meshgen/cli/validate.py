@@ -37,6 +37,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_scene_options(p)
     p.add_argument("--no-pictures", dest="pictures", action="store_false",
                    help="html: leave out the preview picture of each mesh (rendered headless)")
+    p.add_argument("--interactive", action="store_true",
+                   help="html: add a 3D view of each mesh with its findings highlighted "
+                   "(orbit, a toggle per finding code, click a finding to frame it); the "
+                   "page grows by about 2.2 MB of three.js")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
                    help="weld distance (default: 1e-6 of each mesh's bounding-box diagonal)")
     p.set_defaults(func=run)
@@ -89,6 +93,9 @@ def run(args: argparse.Namespace) -> int:
             sources.append(str(path))
             known.append(())
     fmt = _format(args)
+    if args.interactive and fmt != "html":
+        raise ParameterError(f"--interactive needs an HTML report, not {fmt} "
+                             "(use -o REPORT.html or --format html)")
     images = None
     if fmt == "html" and args.pictures:
         from meshgen.exporters.preview import render_png_bytes
@@ -98,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
                   for mesh in meshes]
     report = validate_meshes(
         list(zip(names, meshes)), expects, sources=sources, tolerance=args.tolerance,
-        images=images, known=known,
+        images=images, known=known, interactive=args.interactive,
     )
     text = {"json": report.to_json, "md": report.to_markdown, "html": report.to_html}[fmt]()
     if args.output:

@@ -316,4 +316,23 @@ def all_cases() -> list[Case]:
         cones_touching(),
         inside_out(), nan_normal(), degenerate_needle(), collapsed_triangle(),
         seed_cone_normals(), seed_cone_base_uvs(), unreferenced_vertex(), mirrored_uv_face(),
+        defects(),
     ]
+
+
+def defects() -> Case:
+    """The sphere of issue 16: a 24x12 sphere with four triangles deleted and one flipped.
+
+    The four are two neighbouring quads of one band (one hole whose loop has 6 edges);
+    the flipped triangle is on the far side, its normals and UVs kept (so 3 normals
+    disagree with it and its texture-space winding is reversed).
+    """
+    mesh = sphere(1.0, 24, 12)
+    pos, tri, nrm, uvs = _arrays(mesh)
+    t = _band_triangle(24, 12, 6, 17, 1)
+    tri[t] = tri[t, ::-1]
+    drop = [_band_triangle(24, 12, 5, c, w) for c in (4, 5) for w in (0, 1)]
+    tri = np.delete(tri, drop, axis=0)
+    return Case("defects", Mesh(pos, tri, nrm, uvs, name="defects"), "closed",
+                {"BOUNDARY_EDGES": 6, "INCONSISTENT_WINDING": 3, "NORMALS_DISAGREE": 3,
+                 "UV_WINDING_FLIPPED": 1}, facts={"holes": 1, "boundary_edges": 6})
