@@ -16,11 +16,15 @@ from __future__ import annotations
 import base64
 import html
 import json
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
 
 import numpy as np
+from meshgen.validation.findings import Severity
+from meshgen.validation.highlights import Highlight
+
+from meshgen import geometry
 
 #: meshes with more triangles than this get the pictures only, with a note saying why
 TRIANGLE_LIMIT = 200_000
@@ -46,56 +50,58 @@ def _b64(array: np.ndarray, dtype: str) -> str:
     return base64.b64encode(np.ascontiguousarray(array, dtype=dtype).tobytes()).decode("ascii")
 
 
-def _floats(array: np.ndarray | Sequence | None) -> str:
-    if array is None:
-        return ""
-    return _b64(np.asarray(array, dtype=np.float64).reshape(-1), "<f4")
+def _floats(array: np.ndarray) -> str:
+    """float32 data of an array, or "" when it is empty (the page then draws nothing)."""
+    flat = np.asarray(array, dtype=np.float64).reshape(-1)
+    return _b64(flat, "<f4") if len(flat) else ""
 
 
-def _camera(camera: Mapping | None) -> dict | None:
-    if camera is None:
-        return None
-    return {key: [float(v) for v in camera[key]] if key != "fov" else float(camera[key])
-            for key in ("position", "target", "up", "fov") if key in camera}
+def _segments(highlight: Highlight) -> np.ndarray:
+    """The highlight's lines as (K, 2, 3) segments: its loops closed, then its segments."""
+    parts = [np.stack([loop, np.roll(loop, -1, axis=0)], axis=1)
+             for loop in highlight.loops if len(loop) > 1]
+    return np.concatenate([*parts, highlight.segments.reshape(-1, 2, 3)])
 
 
-def view_data(positions: np.ndarray, triangles: np.ndarray, groups: Sequence[Mapping],
-              overview: Mapping | None = None) -> dict:
-    """The JSON-safe data of one view.
+def _group(highlight: Highlight) -> dict:
+    view = highlight.view
+    return {
+        "code": highlight.code,
+        "colour": highlight.color,
+        "label": highlight.label,
+        # notes (seams, several components) start hidden: errors and warnings come first
+        "shown": highlight.severity <= Severity.WARNING,
+        "width": highlight.width,
+        "lines": _floats(_segments(highlight)),
+        "normals": _floats(highlight.normals),
+        "points": _floats(highlight.points),
+        "triangles": _floats(highlight.triangles),
+        "camera": None if view is None else {
+            "position": list(view.eye), "target": list(view.target), "up": list(view.up),
+            "fov": view.fov},
+    }
 
-    positions (N, 3) and triangles (M, 3): the surface as drawn (a scene's models placed).
-    groups: one per finding code, each a mapping with "code", "colour" ("#rrggbb"),
-    "label" and any of "lines" and "normals" (segment end points, (K, 2, 3)), "points"
-    ((P, 3)), "triangles" (indices into `triangles`) and "camera" (position, target, up,
-    fov in degrees) framing its elements. overview: the camera that shows the whole mesh.
+
+def view_data(positions: np.ndarray, triangles: np.ndarray,
+              highlights: Sequence[Highlight]) -> dict:
+    """The JSON-safe data of one view: the surface and one group per highlight.
+
+    positions (N, 3) and triangles (M, 3): the surface as drawn (a scene's models placed);
+    highlights (`meshgen.validation.highlights`) in the same coordinates, each with the
+    camera that frames its elements.
     """
     positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
-    triangles = np.asarray(triangles).reshape(-1, 3)
+    triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
     finite = np.isfinite(positions).all(axis=1)
-    low = positions[finite].min(axis=0) if finite.any() else np.zeros(3)
-    high = positions[finite].max(axis=0) if finite.any() else np.zeros(3)
+    box = geometry.bounds(positions)
     # a NaN corner would poison three's bounding spheres: those triangles are left out
-    drawn = triangles[finite[triangles].all(axis=1)] if len(triangles) else triangles
-    out = []
-    for group in groups:
-        picked = np.asarray(group.get("triangles", ()), dtype=np.int64).reshape(-1)
-        out.append({
-            "code": str(group["code"]),
-            "colour": str(group["colour"]),
-            "label": str(group.get("label", group["code"])),
-            "lines": _floats(group.get("lines")),
-            "normals": _floats(group.get("normals")),
-            "points": _floats(group.get("points")),
-            "triangles": _floats(positions[triangles[picked]] if len(picked) else None),
-            "camera": _camera(group.get("camera")),
-        })
+    drawn = triangles[finite[triangles].all(axis=1)]
     return {
         "positions": _floats(np.where(finite[:, None], positions, 0.0)),
         "triangles": _b64(drawn.reshape(-1), "<u4"),
-        "bounds": [low.tolist(), high.tolist()],
-        "overview": _camera(overview),
+        "bounds": np.zeros((2, 3)).tolist() if box is None else box.tolist(),
         "background": BACKGROUND,
-        "groups": out,
+        "groups": [_group(h) for h in highlights],
     }
 
 
@@ -117,9 +123,10 @@ def view_block(index: int, data: dict | None, triangles: int) -> str:
         note = html.escape(too_large(triangles))
         return f'<div class="view none"><p class="note">{note}</p></div>'
     toggles = "".join(
-        f'<label><input type="checkbox" checked data-code="{html.escape(g["code"])}">'
+        f'<label><input type="checkbox"{" checked" if g["shown"] else ""} '
+        f'data-code="{html.escape(g["code"])}">'
         f'<span class="swatch" style="background:{html.escape(g["colour"])}"></span>'
-        f'<code>{html.escape(g["code"])}</code></label>'
+        f'{html.escape(g["label"])}</label>'
         for g in data["groups"]
     )
     hint = ("Drag to turn, right-drag to pan, scroll to zoom; click a finding's row to frame "

@@ -14,6 +14,7 @@ from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
+from meshgen.validation.highlights import mesh_highlights
 from meshgen.validation.interactive import TRIANGLE_LIMIT, view_data
 from meshgen.validation.render import html_page, markdown
 
@@ -276,7 +277,7 @@ def validate_mesh(
         analysis = MeshAnalysis(mesh, tolerance)
         findings = [_as_known(f) if f.code in known else f for f in run_checks(analysis, options)]
         stats = statistics(analysis)
-        view = mesh_view(analysis, findings) if interactive else None
+        view = mesh_view(analysis, findings, options) if interactive else None
     return MeshReport(
         name=name or mesh.name or "mesh",
         findings=findings,
@@ -288,12 +289,13 @@ def validate_mesh(
     )
 
 
-def mesh_view(analysis: MeshAnalysis, findings: Sequence[Finding]) -> dict:
+def mesh_view(analysis: MeshAnalysis, findings: Sequence[Finding],
+              options: Options | None = None) -> dict:
     """The 3D view's data of one mesh: the surface and its findings' highlights."""
     mesh = analysis.mesh
     if mesh.triangle_count > TRIANGLE_LIMIT:
         return {"omitted": mesh.triangle_count}
-    return view_data(mesh.positions, mesh.triangles, [])
+    return view_data(mesh.positions, mesh.triangles, mesh_highlights(analysis, findings, options))
 
 
 def _as_known(finding: Finding) -> Finding:

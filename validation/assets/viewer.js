@@ -69,7 +69,7 @@ function makeView(element, index) {
       group.add(new THREE.Mesh(tinted, new THREE.MeshBasicMaterial({color: colour, side: THREE.DoubleSide,
         polygonOffset: true, polygonOffsetFactor: -1, polygonOffsetUnits: -2})));
     }
-    for (const [key, width] of [['lines', 5], ['normals', 2.5]]) {
+    for (const [key, width] of [['lines', g.width], ['normals', 2]]) {
       if (!g[key]) continue;
       const lines = new LineSegmentsGeometry();
       lines.setPositions(decode(g[key], Float32Array));
@@ -80,6 +80,7 @@ function makeView(element, index) {
       points.setAttribute('position', new THREE.BufferAttribute(decode(g.points, Float32Array), 3));
       group.add(new THREE.Points(points, new THREE.PointsMaterial({color: colour, size: 10, sizeAttenuation: false})));
     }
+    group.visible = g.shown;
     groups[g.code] = {group, camera: g.camera};
     scene.add(group);
   }
@@ -88,7 +89,7 @@ function makeView(element, index) {
   const radius = Math.max(vec(data.bounds[1]).distanceTo(vec(data.bounds[0])) / 2, 1e-6);
   const render = () => renderer.render(scene, camera);
   controls.addEventListener('change', render);
-  const overview = data.overview || overviewCamera(data.bounds);
+  const overview = overviewCamera(data.bounds);
 
   function look(view) {
     camera.position.fromArray(view.position);
