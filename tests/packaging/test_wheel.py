@@ -102,3 +102,14 @@ def test_demo_scenes_build_from_the_installed_package(installed, tmp_path):
     assert (built / "solar_system.xml").stat().st_size > 0
     assert len(list(built.glob("*.3d"))) >= 5
     assert list((built / "textures").glob("*.png"))
+
+
+def test_installed_meshgen_writes_the_interactive_report(installed, tmp_path):
+    # three.js comes from the package's data, not from a tools/ folder the user lacks
+    run(installed / "meshgen", "sphere", "1", "12", "6", "ball.3d", cwd=tmp_path)
+    run(installed / "meshgen", "validate", "ball.3d", "-o", "ball.html", "--interactive",
+        "--no-pictures", cwd=tmp_path)
+    page = (tmp_path / "ball.html").read_text(encoding="utf-8")
+    assert 'id="meshgen-js-three.core.js"' in page and "window.meshgenView" in page
+    core = (ROOT / "validation" / "assets" / "three.core.js").read_text(encoding="utf-8")
+    assert core in page
