@@ -16,7 +16,7 @@ from __future__ import annotations
 import base64
 import html
 import json
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from functools import cache
 from pathlib import Path
 
@@ -63,12 +63,13 @@ def _segments(highlight: Highlight) -> np.ndarray:
     return np.concatenate([*parts, highlight.segments.reshape(-1, 2, 3)])
 
 
-def _group(highlight: Highlight) -> dict:
+def _group(section: int, highlight: Highlight) -> dict:
     view = highlight.view
     return {
+        "section": section,
         "code": highlight.code,
         "colour": highlight.color,
-        "label": highlight.label,
+        "count": highlight.count,
         # notes (seams, several components) start hidden: errors and warnings come first
         "shown": highlight.severity <= Severity.WARNING,
         "width": highlight.width,
@@ -83,12 +84,13 @@ def _group(highlight: Highlight) -> dict:
 
 
 def view_data(positions: np.ndarray, triangles: np.ndarray,
-              highlights: Sequence[Highlight]) -> dict:
+              highlights: Mapping[int, Sequence[Highlight]], caption: str = "") -> dict:
     """The JSON-safe data of one view: the surface and one group per highlight.
 
     positions (N, 3) and triangles (M, 3): the surface as drawn (a scene's models placed);
-    highlights (`meshgen.validation.highlights`) in the same coordinates, each with the
-    camera that frames its elements.
+    highlights: {report section index: its highlights (`meshgen.validation.highlights`)}
+    in the same coordinates, each with the camera that frames its elements; a click on a
+    row of those sections' findings tables frames the row's code. caption: a line above.
     """
     positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
@@ -101,14 +103,23 @@ def view_data(positions: np.ndarray, triangles: np.ndarray,
         "triangles": _b64(drawn.reshape(-1), "<u4"),
         "bounds": np.zeros((2, 3)).tolist() if box is None else box.tolist(),
         "background": BACKGROUND,
-        "groups": [_group(h) for h in highlights],
+        "caption": caption,
+        "sections": sorted(highlights),
+        "groups": [_group(i, h) for i, found in highlights.items() for h in found],
     }
 
 
 def too_large(triangles: int) -> str:
-    """The note shown instead of the view of a mesh over the limit."""
-    return (f"No interactive view: this mesh has {triangles:,} triangles, over the limit of "
-            f"{TRIANGLE_LIMIT:,} for the view; the pictures show it.")
+    """The note shown instead of a view over the limit."""
+    return (f"No interactive view: {triangles:,} triangles to draw, over the limit of "
+            f"{TRIANGLE_LIMIT:,} for the view; the pictures show them.")
+
+
+def shown_in(index: int) -> str:
+    """The markup of a scene's section whose model is drawn in another section's view."""
+    return (f'<div class="view none"><p class="note">This model is drawn in the 3D view of '
+            f'its scene, in <a href="#mesh-{index}">the first of its sections</a>; its '
+            "rows frame it there.</p></div>")
 
 
 def _json_script(data: dict) -> str:
@@ -122,17 +133,24 @@ def view_block(index: int, data: dict | None, triangles: int) -> str:
     if data is None:
         note = html.escape(too_large(triangles))
         return f'<div class="view none"><p class="note">{note}</p></div>'
+    codes: dict[str, dict] = {}
+    for g in data["groups"]:
+        entry = codes.setdefault(g["code"], {"colour": g["colour"], "count": 0, "shown": False})
+        entry["count"] += g["count"]
+        entry["shown"] |= g["shown"]
     toggles = "".join(
-        f'<label><input type="checkbox"{" checked" if g["shown"] else ""} '
-        f'data-code="{html.escape(g["code"])}">'
-        f'<span class="swatch" style="background:{html.escape(g["colour"])}"></span>'
-        f'{html.escape(g["label"])}</label>'
-        for g in data["groups"]
+        f'<label><input type="checkbox"{" checked" if c["shown"] else ""} '
+        f'data-code="{html.escape(code)}">'
+        f'<span class="swatch" style="background:{html.escape(c["colour"])}"></span>'
+        f'{html.escape(code)} {c["count"]:,}</label>'
+        for code, c in codes.items()
     )
+    caption = (f'<p class="caption">{html.escape(data["caption"])}</p>'
+               if data.get("caption") else "")
     hint = ("Drag to turn, right-drag to pan, scroll to zoom; click a finding's row to frame "
             "its elements, double-click the view to see all.")
     return (
-        f'<div class="view" data-view="{index}">'
+        f'<div class="view" data-view="{index}">{caption}'
         f'<div class="toggles">{toggles}<button type="button" class="overview">whole mesh</button>'
         f'</div><div class="canvas"></div><p class="hint">{hint}</p>'
         f"{_json_script(data)}</div>"
@@ -150,7 +168,8 @@ CSS = """
 .view .swatch { display: inline-block; width: 12px; height: 12px; border-radius: 3px;
                 margin: 0 4px 0 2px; vertical-align: -1px; }
 .view .toggles button { margin-left: auto; font: inherit; font-size: 13px; cursor: pointer; }
-.view .hint, .view .note { color: var(--muted); font-size: 13px; margin: 6px 0 8px; }
+.view .hint, .view .note, .view .caption { color: var(--muted); font-size: 13px;
+                                          margin: 6px 0 8px; }
 tr[data-code] { cursor: pointer; }
 tr[data-code]:hover { background: #f0f4f8; }
 tr.framed { background: #e6eef7; }

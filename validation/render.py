@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import html
+import json
 from collections.abc import Sequence
 from typing import Protocol
 
@@ -20,12 +21,22 @@ class MeshReport(Protocol):
     statistics: dict
     findings: list[Finding]
     image: bytes | None
+    pictures: Sequence[Picture]
     view: dict | None
 
     @property
     def errors(self) -> int: ...
     @property
     def warnings(self) -> int: ...
+
+
+class Picture(Protocol):
+    """What the page reads of one picture (validation.report.Picture)."""
+
+    png: bytes
+    caption: str
+    code: str | None
+    view: object | None  # validation.highlights.View: to_dict()
 
 
 class Report(Protocol):
@@ -185,6 +196,10 @@ section.mesh > p.facts { margin: 0; padding: 8px 20px; color: var(--muted);
 .stats td:first-child { color: var(--muted); }
 .pictures img { max-width: 100%; border-radius: 8px; border: 1px solid var(--line); }
 .pictures .none { color: var(--muted); font-style: italic; }
+.figures { display: flex; flex-wrap: wrap; gap: 12px; }
+.figures figure { margin: 0; flex: 0 1 360px; }
+.figures figcaption { color: var(--muted); font-size: 12px; margin-top: 2px; }
+.figures figure.close-up img { border-color: #9aa5b1; }
 .sev { font-weight: 600; white-space: nowrap; }
 .sev.error { color: var(--err); } .sev.warning { color: var(--warn); }
 .sev.info, .sev.hint { color: var(--info); }
@@ -199,11 +214,26 @@ def _e(text: object) -> str:
     return html.escape(str(text), quote=True)
 
 
+def _png(data: bytes, alt: str) -> str:
+    encoded = base64.b64encode(data).decode("ascii")
+    return f'<img alt="{_e(alt)}" src="data:image/png;base64,{encoded}">'
+
+
 def _image(mesh: MeshReport) -> str:
+    pictures = list(getattr(mesh, "pictures", None) or [])
+    if pictures:
+        figures = "".join(
+            f'<figure class="{"overview" if p.code is None else "close-up"}"'
+            + (f' data-code="{_e(p.code)}"' if p.code else "")
+            + (f" data-view='{_e(json.dumps(p.view.to_dict()))}'" if p.view else "") + ">"
+            + _png(p.png, f"{p.caption} ({mesh.name})")
+            + f"<figcaption>{_e(p.caption)}</figcaption></figure>"
+            for p in pictures
+        )
+        return f'<div class="figures">{figures}</div>'
     if not mesh.image:
         return '<p class="none">No picture (the preview renderer was not run).</p>'
-    data = base64.b64encode(mesh.image).decode("ascii")
-    return f'<img alt="preview of {_e(mesh.name)}" src="data:image/png;base64,{data}">'
+    return _png(mesh.image, f"preview of {mesh.name}")
 
 
 def _facts(mesh: MeshReport) -> str:
@@ -224,6 +254,8 @@ def _facts(mesh: MeshReport) -> str:
 
 def _view(index: int, mesh: MeshReport) -> str:
     """The interactive 3D view of one mesh (validation/interactive.py), or the note why not."""
+    if "in" in mesh.view:
+        return interactive.shown_in(mesh.view["in"])
     omitted = mesh.view.get("omitted")
     return interactive.view_block(index, None if omitted else mesh.view, omitted or 0)
 
@@ -287,7 +319,7 @@ def html_page(report: Report) -> str:
         for i, m in enumerate(report.meshes)
     )
     sections = "\n".join(_mesh_section(i, m) for i, m in enumerate(report.meshes))
-    views = any(m.view is not None and "omitted" not in m.view for m in report.meshes)
+    views = any(m.view is not None and "positions" in m.view for m in report.meshes)
     css = _CSS + interactive.CSS if any(m.view is not None for m in report.meshes) else _CSS
     tail = interactive.footer() + "\n" + interactive.page_scripts() if views else ""
     return f"""<!DOCTYPE html>

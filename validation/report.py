@@ -14,8 +14,7 @@ from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
-from meshgen.validation.highlights import mesh_highlights
-from meshgen.validation.interactive import TRIANGLE_LIMIT, view_data
+from meshgen.validation.highlights import Highlight, View, mesh_highlights
 from meshgen.validation.render import html_page, markdown
 
 from meshgen import __version__
@@ -31,9 +30,25 @@ COMPONENT_LIMIT = 100
 Progress = Callable[[int, int, str], None]
 
 
+@dataclass(frozen=True)
+class Picture:
+    """A PNG for the HTML page: the overview (code None) or a close-up of its codes
+    (space-separated), and the view it was rendered from (the page records it)."""
+
+    png: bytes
+    caption: str
+    code: str | None = None
+    view: View | None = None
+
+
 @dataclass
 class MeshReport:
-    """The findings and statistics of one mesh, with an optional PNG picture for the HTML page."""
+    """The findings and statistics of one mesh, with optional pictures for the HTML page.
+
+    image: one PNG shown as it is; pictures: the overview and close-ups with the findings
+    drawn (shown instead when there are any); highlights: the findings' elements as
+    drawable primitives (validation.highlights), when asked for.
+    """
 
     name: str
     findings: list[Finding]
@@ -41,8 +56,11 @@ class MeshReport:
     expect: str = "closed"
     source: str | None = None
     image: bytes | None = None
-    #: the interactive 3D view's data (validation/interactive.py), {"omitted": triangles}
-    #: for a mesh over its size limit, None when not asked for
+    highlights: list[Highlight] | None = None
+    pictures: list[Picture] = field(default_factory=list)
+    #: the HTML page's 3D view (meshgen.pipeline.report_view.add_views): its data
+    #: (validation/interactive.py), {"omitted": triangles} over the size limit, {"in": i}
+    #: when section i's view shows it (a scene's models share one), None when not asked for
     view: dict | None = None
 
     def count(self, severity: Severity) -> int:
@@ -262,22 +280,24 @@ def validate_mesh(
     tolerance: float | None = None,
     image: bytes | None = None,
     known: Collection[str] = (),
-    interactive: bool = False,
+    highlight: bool = False,
     **thresholds: float,
 ) -> MeshReport:
     """The section of a report for one mesh.
 
+    highlight: also turn every finding's elements into drawable primitives
+    (`MeshReport.highlights`, for pictures that point at the defects).
+
     Findings whose code is in `known` (what the mesh's scene records it to have, such as
     the course teapot's single-point contacts) are kept, as notes saying so, rather than
     errors or warnings: the report still shows them, but they do not fail it.
-    interactive: also keep the data of the HTML page's 3D view (`MeshReport.view`).
     """
     options = _options(expect, thresholds)
     with reuse_freed_memory():
         analysis = MeshAnalysis(mesh, tolerance)
         findings = [_as_known(f) if f.code in known else f for f in run_checks(analysis, options)]
         stats = statistics(analysis)
-        view = mesh_view(analysis, findings, options) if interactive else None
+        drawn = mesh_highlights(analysis, findings, options) if highlight else None
     return MeshReport(
         name=name or mesh.name or "mesh",
         findings=findings,
@@ -285,17 +305,8 @@ def validate_mesh(
         expect=expect,
         source=source,
         image=image,
-        view=view,
+        highlights=drawn,
     )
-
-
-def mesh_view(analysis: MeshAnalysis, findings: Sequence[Finding],
-              options: Options | None = None) -> dict:
-    """The 3D view's data of one mesh: the surface and its findings' highlights."""
-    mesh = analysis.mesh
-    if mesh.triangle_count > TRIANGLE_LIMIT:
-        return {"omitted": mesh.triangle_count}
-    return view_data(mesh.positions, mesh.triangles, mesh_highlights(analysis, findings, options))
 
 
 def _as_known(finding: Finding) -> Finding:
@@ -316,7 +327,7 @@ def validate_meshes(
     tolerance: float | None = None,
     progress: Progress | None = None,
     known: Sequence[Collection[str]] | None = None,
-    interactive: bool = False,
+    highlight: bool = False,
     **thresholds: float,
 ) -> Report:
     """Check several named meshes into one report (a scene's meshes, a list of files).
@@ -324,6 +335,7 @@ def validate_meshes(
     expect: one expectation for all, or one per mesh. progress(i, n, name) is called
     before each mesh. known: per mesh, the codes it is known to have (a scene's
     `known=`); those findings become notes that say so (see `validate_mesh`).
+    highlight: keep each mesh's findings as drawable primitives (see `validate_mesh`).
     """
     items = list(items)
     expects = [expect] * len(items) if isinstance(expect, str) else list(expect)
@@ -339,6 +351,6 @@ def validate_meshes(
                 progress(i, len(items), name)
             sections.append(validate_mesh(
                 mesh, expects[i], name=name, source=sources[i], tolerance=tolerance,
-                image=images[i], known=knowns[i], interactive=interactive, **thresholds,
+                image=images[i], known=knowns[i], highlight=highlight, **thresholds,
             ))
     return Report(sections)

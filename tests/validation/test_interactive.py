@@ -15,10 +15,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import validation_corpus as corpus
-from meshgen.validation import interactive, validate
+from meshgen.validation import Report, interactive, validate
 
 from meshgen import exporters
 from meshgen.cli import main
+from meshgen.pipeline.report_view import add_views
 
 ROOT = Path(__file__).resolve().parents[2]
 THREE = ROOT / "tools" / "node_modules" / "three"
@@ -51,9 +52,13 @@ def test_pyproject_ships_the_assets_as_package_data():
     assert re.search(r'"meshgen\.validation" = \["assets/\*"\]', text)
 
 
+def with_view(mesh) -> Report:
+    return add_views(validate(mesh, highlight=True), [mesh])
+
+
 @pytest.fixture(scope="module")
 def defects_page() -> str:
-    return validate(corpus.defects().mesh, interactive=True).to_html()
+    return with_view(corpus.issue_sphere().mesh).to_html()
 
 
 def test_the_page_with_a_view_loads_nothing_from_elsewhere(defects_page):
@@ -67,7 +72,7 @@ def test_the_view_data_holds_the_surface_and_a_group_per_drawn_code(defects_page
     found = re.search(r'<script type="application/json" class="view-data">(.*?)</script>',
                       defects_page, re.S)
     data = json.loads(found.group(1))
-    mesh = corpus.defects().mesh
+    mesh = corpus.issue_sphere().mesh
     positions = np.frombuffer(base64.b64decode(data["positions"]), "<f4")
     assert np.array_equal(positions.reshape(-1, 3), mesh.positions)
     groups = {g["code"]: g for g in data["groups"]}
@@ -82,21 +87,20 @@ def test_the_view_data_holds_the_surface_and_a_group_per_drawn_code(defects_page
 
 def test_a_mesh_over_the_limit_gets_a_note_and_no_three(monkeypatch):
     monkeypatch.setattr(interactive, "TRIANGLE_LIMIT", 100)
-    monkeypatch.setattr("meshgen.validation.report.TRIANGLE_LIMIT", 100)
-    mesh = corpus.defects().mesh
-    page = validate(mesh, interactive=True).to_html()
-    assert f"this mesh has {mesh.triangle_count:,} triangles, over the limit of 100" in page
+    mesh = corpus.issue_sphere().mesh
+    page = with_view(mesh).to_html()
+    assert f"{mesh.triangle_count:,} triangles to draw, over the limit of 100" in page
     assert "meshgen-js-three.core.js" not in page and "view-data" not in page
 
 
 def test_without_interactive_the_page_has_no_view():
-    page = validate(corpus.defects().mesh).to_html()
+    page = validate(corpus.issue_sphere().mesh).to_html()
     assert "three.js" not in page.lower() and 'class="view' not in page
 
 
 def test_interactive_needs_an_html_report(tmp_path, capsys):
     path = tmp_path / "defects.3d"
-    exporters.write_mesh(corpus.defects().mesh, path)
+    exporters.write_mesh(corpus.issue_sphere().mesh, path)
     assert main(["validate", str(path), "--interactive", "-o", str(tmp_path / "r.md")]) == 2
     assert "--interactive needs an HTML report" in capsys.readouterr().err
     assert not (tmp_path / "r.md").exists()
@@ -104,7 +108,7 @@ def test_interactive_needs_an_html_report(tmp_path, capsys):
 
 def test_the_cli_writes_the_view(tmp_path):
     path = tmp_path / "defects.3d"
-    exporters.write_mesh(corpus.defects().mesh, path)
+    exporters.write_mesh(corpus.issue_sphere().mesh, path)
     out = tmp_path / "r.html"
     done = subprocess.run([sys.executable, "-m", "meshgen", "validate", str(path), "-o", str(out),
                            "--interactive", "--no-pictures"], capture_output=True, text=True)

@@ -1,10 +1,10 @@
 """The HTML report's 3D view in a real browser: Debian's Chromium, headless, from file://.
 
 The report is made by the command line from issue 16's defect sphere (24x12, four
-triangles deleted, one flipped). The tests find the defect's elements in the mesh with
-their own NumPy (an edge used once; the triangle they flipped), read the camera from
-the page (window.meshgenView) and project the elements with their own look-at and
-perspective matrices, then look at the screenshot's pixels there.
+triangles deleted, one flipped). The defect's elements are those the corpus planted
+(the hole's edges, the flipped triangle's corners, known from the edit itself); the
+tests read the camera from the page (window.meshgenView), project the elements with
+their own look-at and perspective matrices, and look at the screenshot's pixels there.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import validation_corpus as corpus
-from meshgen.validation.highlights import COLORS, rgb
-from PIL import Image
+from meshgen.validation.highlights import COLORS
+from PIL import Image, ImageColor
 
 from meshgen import exporters
 from meshgen.cli import main
@@ -49,7 +49,7 @@ def browser(tmp_path_factory):
 def report(tmp_path_factory) -> Path:
     """The defect sphere's HTML report with the 3D view, written by `meshgen validate`."""
     folder = tmp_path_factory.mktemp("report")
-    exporters.write_mesh(corpus.defects().mesh, folder / "defects.3d")
+    exporters.write_mesh(corpus.issue_sphere().mesh, folder / "defects.3d")
     out = folder / "defects.html"
     assert main(["validate", str(folder / "defects.3d"), "-o", str(out), "--interactive",
                  "--no-pictures"]) == 1
@@ -70,26 +70,6 @@ def page(browser, report):
 
 
 # -- the test's own geometry -------------------------------------------------------------------
-def boundary_vertices(mesh) -> np.ndarray:
-    """Positions of the vertices on edges used by one triangle only (welded by position)."""
-    _, ids = np.unique(mesh.positions.round(6), axis=0, return_inverse=True)
-    tri = ids.reshape(-1)[mesh.triangles.astype(np.int64)]
-    edges = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
-    unique, counts = np.unique(edges, axis=0, return_counts=True)
-    once = np.unique(unique[counts == 1])
-    first = {int(i): k for k, i in reversed(list(enumerate(ids.reshape(-1))))}
-    return mesh.positions[[first[int(i)] for i in once]].astype(np.float64)
-
-
-def flipped_triangle(mesh) -> np.ndarray:
-    """The one triangle whose normal points into the sphere (centred at the origin)."""
-    corners = mesh.positions[mesh.triangles.astype(np.int64)].astype(np.float64)
-    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    inward = np.flatnonzero(np.einsum("ij,ij->i", normal, corners.mean(axis=1)) < 0)
-    assert len(inward) == 1
-    return corners[inward[0]]
-
-
 def project(state: dict, points: np.ndarray) -> np.ndarray:
     """Pixel (x, y) in the canvas of world points, by the page's camera state."""
     eye, target, up = (np.array(state[k], dtype=np.float64) for k in ("position", "target", "up"))
@@ -121,7 +101,7 @@ def centre_of(state: dict) -> np.ndarray:
 
 def near_colour(picture: np.ndarray, colour: str, state: dict, tolerance: int = 60) -> np.ndarray:
     """Pixels of the canvas (not the legend's swatches) within `tolerance` of a colour."""
-    found = np.abs(picture - np.array(rgb(colour))).sum(axis=2) < tolerance
+    found = np.abs(picture - np.array(ImageColor.getrgb(colour))).sum(axis=2) < tolerance
     rect = state["rect"]
     inside = np.zeros_like(found)
     top, left = math.ceil(rect["top"]), math.ceil(rect["left"])
@@ -161,7 +141,7 @@ def test_the_report_opens_from_disk_with_no_console_errors(page, tmp_path):
 
 def test_clicking_a_finding_row_frames_the_hole_and_its_loop_is_drawn_there(page):
     before = state(page)
-    loop = boundary_vertices(corpus.defects().mesh)
+    loop = np.unique(corpus.issue_sphere().facts["hole"].reshape(-1, 3), axis=0)
     assert len(loop) == 6
     page.locator('tr[data-code="BOUNDARY_EDGES"]').click()
     after = state(page)
@@ -189,7 +169,7 @@ def test_clicking_a_finding_row_frames_the_hole_and_its_loop_is_drawn_there(page
 
 
 def test_the_flipped_triangle_is_tinted_where_it_projects_and_toggles_off(page):
-    triangle = flipped_triangle(corpus.defects().mesh)
+    triangle = corpus.issue_sphere().facts["flipped"]
     page.locator('tr[data-code="INCONSISTENT_WINDING"]').click()
     # the texture-flip tint covers the same triangle: hide it and the normals
     for code in ("UV_WINDING_FLIPPED", "NORMALS_DISAGREE"):

@@ -81,7 +81,7 @@ function makeView(element, index) {
       group.add(new THREE.Points(points, new THREE.PointsMaterial({color: colour, size: 10, sizeAttenuation: false})));
     }
     group.visible = g.shown;
-    groups[g.code] = {group, camera: g.camera};
+    groups[`${g.section}:${g.code}`] = {group, code: g.code, camera: g.camera};
     scene.add(group);
   }
 
@@ -103,27 +103,38 @@ function makeView(element, index) {
     controls.update();
     render();
   }
-  const rows = element.closest('section').querySelectorAll('tr[data-code]');
-  function frame(code) {
-    const found = groups[code];
+  // the findings rows of every section this view draws (a scene's models share one view)
+  const rows = [];
+  for (const section of data.sections) {
+    for (const row of document.querySelectorAll(`#mesh-${section} tr[data-code]`)) {
+      rows.push({row, key: `${section}:${row.dataset.code}`});
+    }
+  }
+  const toggle = code => element.querySelector(`input[data-code="${code}"]`);
+  function frame(code, section = data.sections[0]) {
+    const key = `${section}:${code}`;
+    const found = groups[key];
     if (!found || !found.camera) return false;
     found.group.visible = true;
-    element.querySelector(`input[data-code="${code}"]`).checked = true;
-    rows.forEach(row => row.classList.toggle('framed', row.dataset.code === code));
+    toggle(code).checked = true;
+    rows.forEach(r => r.row.classList.toggle('framed', r.key === key));
     look(found.camera);
     return true;
   }
-  for (const row of rows) {
-    if (!groups[row.dataset.code] || !groups[row.dataset.code].camera) continue;
+  for (const {row, key} of rows) {
+    if (!groups[key] || !groups[key].camera) continue;
     row.title = 'frame these elements in the 3D view';
     row.addEventListener('click', () => {
-      if (frame(row.dataset.code)) element.scrollIntoView({block: 'nearest'});
+      if (frame(groups[key].code, Number(key.split(':')[0]))) element.scrollIntoView({block: 'nearest'});
     });
   }
   for (const box of element.querySelectorAll('input[data-code]')) {
-    box.addEventListener('change', () => { groups[box.dataset.code].group.visible = box.checked; render(); });
+    box.addEventListener('change', () => {
+      for (const g of Object.values(groups)) if (g.code === box.dataset.code) g.group.visible = box.checked;
+      render();
+    });
   }
-  const whole = () => { rows.forEach(row => row.classList.remove('framed')); look(overview); };
+  const whole = () => { rows.forEach(r => r.row.classList.remove('framed')); look(overview); };
   element.querySelector('button.overview').addEventListener('click', whole);
   renderer.domElement.addEventListener('dblclick', whole);
   new ResizeObserver(() => {
@@ -136,14 +147,15 @@ function makeView(element, index) {
   look(overview);
 
   return {
-    index, codes: Object.keys(groups), frame, overview: whole, render,
+    index, sections: data.sections, frame, overview: whole, render,
     // what a test needs to project points itself: the camera and where the canvas is
     state() {
       const rect = renderer.domElement.getBoundingClientRect();
       return {position: camera.position.toArray(), target: controls.target.toArray(),
         up: camera.up.toArray(), fov: camera.fov, aspect: camera.aspect,
         rect: {left: rect.left, top: rect.top, width: rect.width, height: rect.height},
-        visible: Object.fromEntries(Object.entries(groups).map(([c, g]) => [c, g.group.visible]))};
+        visible: Object.values(groups).reduce(
+          (seen, g) => ({...seen, [g.code]: Boolean(seen[g.code]) || g.group.visible}), {})};
     },
   };
 }
