@@ -115,3 +115,4 @@ def test_the_cli_writes_the_view(tmp_path):
     assert done.returncode == 1, done.stderr
     page = out.read_text()
     assert 'class="view" data-view="0"' in page and "window.meshgenView" in page
+

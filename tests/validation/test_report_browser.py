@@ -9,8 +9,11 @@ their own look-at and perspective matrices, and look at the screenshot's pixels 
 
 from __future__ import annotations
 
+import base64
 import io
+import json
 import math
+import re
 import shutil
 from pathlib import Path
 
@@ -190,3 +193,87 @@ def test_the_flipped_triangle_is_tinted_where_it_projects_and_toggles_off(page):
     assert state(page)["visible"]["INCONSISTENT_WINDING"] is False
     assert page.problems == []
 
+
+SCENE = """<scene>
+  <group name="left"><translate X="-2" Y="0" Z="0"/>
+    <models><model file="defects.3d"/></models></group>
+  <group name="right"><translate X="2" Y="0" Z="0"/>
+    <rotate angle="90" axisX="0" axisY="1" axisZ="0"/>
+    <models><model file="defects.3d"/><model file="ball.3d"/></models></group>
+</scene>
+"""
+
+
+def ball():
+    from meshgen.shapes import sphere
+
+    return sphere(0.5, 12, 8)
+
+
+def write_scene(folder: Path) -> Path:
+    """Issue 16's sphere placed twice (one placement turned), and a clean ball."""
+    exporters.write_mesh(corpus.issue_sphere().mesh, folder / "defects.3d")
+    exporters.write_mesh(ball(), folder / "ball.3d")
+    (folder / "scene.xml").write_text(SCENE)
+    return folder / "scene.xml"
+
+
+@pytest.fixture(scope="module")
+def scene_report(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("scene")
+    out = folder / "scene.html"
+    assert main(["validate", str(write_scene(folder)), "-o", str(out), "--interactive",
+                 "--no-pictures"]) == 1
+    return out
+
+
+def test_a_scene_gets_one_view_of_the_whole_scene_with_each_placement_drawn(scene_report):
+    page = scene_report.read_text()
+    (found,) = re.findall(r'<script type="application/json" class="view-data">(.*?)</script>',
+                          page, re.S)
+    data = json.loads(found)
+    # both placements of the sphere and the ball, all in one surface
+    sphere = corpus.issue_sphere().mesh
+    positions = np.frombuffer(base64.b64decode(data["positions"]), "<f4").reshape(-1, 3)
+    assert len(positions) == 2 * sphere.vertex_count + ball().vertex_count
+    assert positions[:, 0].min() < -2.9 and positions[:, 0].max() > 2.9
+    # the hole drawn on each placement: the planted edges moved by each world matrix
+    hole = corpus.issue_sphere().facts["hole"].reshape(-1, 3)
+    turn = np.array([[0, 0, 1], [0, 1, 0], [-1, 0, 0]], dtype=float)  # 90 degrees about +Y
+    expected = np.concatenate([hole + [-2, 0, 0], hole @ turn.T + [2, 0, 0]])
+    (boundary,) = [g for g in data["groups"] if g["code"] == "BOUNDARY_EDGES"]
+    drawn = np.frombuffer(base64.b64decode(boundary["lines"]), "<f4").reshape(-1, 3)
+    assert len(drawn) == len(expected) == 24
+    assert np.allclose(np.unique(drawn.round(4), axis=0), np.unique(expected.round(4), axis=0),
+                       atol=1e-4)
+    # the sphere's section holds the view, the ball's points to it
+    assert data["sections"] == [0, 1]
+    assert page.count('class="view" data-view=') == 1
+    assert 'href="#mesh-0">the first of its sections</a>' in page
+
+
+
+def test_in_the_scene_view_a_row_frames_the_placed_holes(browser, scene_report):
+    page = browser.new_page()
+    problems = []
+    page.on("console", lambda m: m.type == "error" and problems.append(m.text))
+    page.on("pageerror", lambda e: problems.append(str(e)))
+    page.goto(scene_report.as_uri())
+    page.wait_for_function("window.meshgenView && window.meshgenView.ready", timeout=60_000)
+    assert page.evaluate("meshgenView.views.map(v => v.sections)") == [[0, 1]]
+    before = state(page)
+    page.locator('#mesh-0 tr[data-code="BOUNDARY_EDGES"]').click()
+    after = state(page)
+    assert np.linalg.norm(np.subtract(after["position"], before["position"])) > 0.1
+    hole = corpus.issue_sphere().facts["hole"].reshape(-1, 3)
+    turn = np.array([[0, 0, 1], [0, 1, 0], [-1, 0, 0]], dtype=float)
+    corners = project(after, np.concatenate([hole + [-2, 0, 0], hole @ turn.T + [2, 0, 0]]))
+    middle = (corners.min(axis=0) + corners.max(axis=0)) / 2
+    assert np.abs(middle - centre_of(after)).max() < 0.1 * after["rect"]["height"]
+    # magenta only where the placed holes project (a hole drawn unmoved would be elsewhere)
+    ys, xs = np.nonzero(near_colour(shot(page), COLORS["BOUNDARY_EDGES"], after))
+    low, high = corners.min(axis=0) - 12, corners.max(axis=0) + 12
+    assert len(xs) > 50
+    assert ((xs >= low[0]) & (xs <= high[0]) & (ys >= low[1]) & (ys <= high[1])).all()
+    assert problems == []
+    page.close()
