@@ -277,3 +277,32 @@ def test_in_the_scene_view_a_row_frames_the_placed_holes(browser, scene_report):
     assert ((xs >= low[0]) & (xs <= high[0]) & (ys >= low[1]) & (ys <= high[1])).all()
     assert problems == []
     page.close()
+
+
+def test_a_report_of_many_meshes_draws_every_view(browser, tmp_path):
+    # more views than the about 16 WebGL contexts a browser keeps: one renderer draws all
+    from meshgen.validation import validate_meshes
+
+    from meshgen.pipeline.report_view import add_views
+    from meshgen.shapes import sphere
+
+    meshes = [sphere(1.0, 8, 6) for _ in range(20)]
+    report = add_views(validate_meshes([(f"ball {i}", m) for i, m in enumerate(meshes)],
+                                       highlight=True), meshes)
+    out = tmp_path / "many.html"
+    out.write_text(report.to_html(), encoding="utf-8")
+    page = browser.new_page()
+    problems = []
+    page.on("console", lambda m: m.type in ("error", "warning") and problems.append(m.text))
+    page.goto(out.as_uri())
+    page.wait_for_function("window.meshgenView && window.meshgenView.ready", timeout=60_000)
+    assert page.evaluate("meshgenView.views.length") == 20
+    for index in (0, 19):
+        page.evaluate(f"document.querySelectorAll('.view')[{index}].scrollIntoView()")
+        view = page.evaluate(f"meshgenView.views[{index}].state()")
+        picture = shot(page)
+        centre = project(view, np.zeros((1, 3)))[0].astype(int)
+        corner = np.array([view["rect"]["left"], view["rect"]["top"]]).astype(int) + 3
+        assert np.abs(picture[centre[1], centre[0]] - picture[corner[1], corner[0]]).sum() > 60
+    assert [p for p in problems if "GPU stall" not in p] == []
+    page.close()

@@ -33,13 +33,27 @@ function overviewCamera(bounds) {
   return {position: centre.clone().add(towards).toArray(), target: centre.toArray(), up: [0, 1, 0], fov: 40};
 }
 
+// One WebGL renderer draws every view and each view copies the picture into a 2D canvas of
+// its own: a browser keeps only about 16 WebGL contexts alive, and a report of many files
+// has a view for each.
+let shared = null;
+function sharedRenderer() {
+  if (!shared) {
+    shared = new THREE.WebGLRenderer({antialias: true});
+    shared.setPixelRatio(window.devicePixelRatio);
+  }
+  return shared;
+}
+
 function makeView(element, index) {
   const data = JSON.parse(element.querySelector('script.view-data').textContent);
   const box = element.querySelector('.canvas');
-  const renderer = new THREE.WebGLRenderer({antialias: true});
-  renderer.setPixelRatio(window.devicePixelRatio);
-  renderer.setSize(box.clientWidth, box.clientHeight);
-  box.appendChild(renderer.domElement);
+  const renderer = sharedRenderer();
+  const canvas = document.createElement('canvas');
+  canvas.style.width = '100%';
+  canvas.style.height = '100%';
+  box.appendChild(canvas);
+  const context = canvas.getContext('2d');
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(data.background);
   const positions = decode(data.positions, Float32Array);
@@ -85,9 +99,17 @@ function makeView(element, index) {
     scene.add(group);
   }
 
-  const controls = new OrbitControls(camera, renderer.domElement);
+  const controls = new OrbitControls(camera, canvas);
   const radius = Math.max(vec(data.bounds[1]).distanceTo(vec(data.bounds[0])) / 2, 1e-6);
-  const render = () => renderer.render(scene, camera);
+  function render() {
+    const width = box.clientWidth, height = box.clientHeight;
+    if (!width || !height) return;
+    renderer.setSize(width, height, false);
+    if (canvas.width !== renderer.domElement.width) canvas.width = renderer.domElement.width;
+    if (canvas.height !== renderer.domElement.height) canvas.height = renderer.domElement.height;
+    renderer.render(scene, camera);
+    context.drawImage(renderer.domElement, 0, 0);
+  }
   controls.addEventListener('change', render);
   const overview = overviewCamera(data.bounds);
 
@@ -136,10 +158,9 @@ function makeView(element, index) {
   }
   const whole = () => { rows.forEach(r => r.row.classList.remove('framed')); look(overview); };
   element.querySelector('button.overview').addEventListener('click', whole);
-  renderer.domElement.addEventListener('dblclick', whole);
+  canvas.addEventListener('dblclick', whole);
   new ResizeObserver(() => {
     if (!box.clientWidth || !box.clientHeight) return;
-    renderer.setSize(box.clientWidth, box.clientHeight);
     camera.aspect = box.clientWidth / box.clientHeight;
     camera.updateProjectionMatrix();
     render();
@@ -150,7 +171,7 @@ function makeView(element, index) {
     index, sections: data.sections, frame, overview: whole, render,
     // what a test needs to project points itself: the camera and where the canvas is
     state() {
-      const rect = renderer.domElement.getBoundingClientRect();
+      const rect = canvas.getBoundingClientRect();
       return {position: camera.position.toArray(), target: controls.target.toArray(),
         up: camera.up.toArray(), fov: camera.fov, aspect: camera.aspect,
         rect: {left: rect.left, top: rect.top, width: rect.width, height: rect.height},
