@@ -15,7 +15,8 @@ The elements are all those the analysis has, not only the first ones a finding l
 up to `MAX_DRAWN` per finding. Each highlight has a colour of its own (`COLORS`), the
 bounding box of its elements and a `View` aimed at them: from outside the mesh, on a
 side from which straight lines to the elements cross no other triangle (the Moller-
-Trumbore test of `meshgen.geometry.ray_hits`). `placed` moves highlights to where a scene
+Trumbore test of `meshgen.geometry.ray_hits`); notes (information findings) get an
+untested view. `placed` moves highlights to where a scene
 puts the mesh and aims their views again among the scene's triangles.
 
 Everything is NumPy arrays and dataclasses; `to_dict` gives JSON-safe lists.
@@ -31,7 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from meshgen.scenes.model import Camera
-from meshgen.validation.analysis import MeshAnalysis
+from meshgen.validation.analysis import MeshAnalysis, finite_rows
 from meshgen.validation.checks import Options, normal_classes, seam_edges, uv_classes
 from meshgen.validation.findings import Finding, Severity
 
@@ -42,8 +43,10 @@ from meshgen.topology import components
 MAX_DRAWN = 20_000
 #: at most this many elements are tested for being in sight when a view is aimed
 SIGHT_SAMPLES = 16
-#: beyond this many triangles, every k-th one stands for the rest in sight tests
-OCCLUDER_LIMIT = 200_000
+#: beyond this many triangles, every k-th one stands for the rest in sight tests (of the
+#: whole mesh, and of the corridor between the elements and an eye)
+OCCLUDER_LIMIT = 100_000
+CORRIDOR_LIMIT = 20_000
 #: vertical field of view of a close-up, degrees
 CLOSE_UP_FOV = 40.0
 #: a close-up shows at least this fraction of the mesh's diagonal around the elements
@@ -53,17 +56,9 @@ NORMAL_LENGTH = 0.06
 #: line width in pixels: boundary loops thick, the other lines thinner
 THICK, THIN = 4.0, 2.0
 
-# Colours: hues evenly round the HSV circle (one per drawable code, in table order; full
-# value, 90 % saturation), so every pair differs in hue by at least 360 / 14 degrees and
-# none is grey like a shaded surface or a wireframe.
-_DRAWN_CODES = (
-    "BOUNDARY_EDGES", "INCONSISTENT_WINDING", "NORMALS_DISAGREE", "NON_MANIFOLD_EDGES",
-    "DUPLICATE_TRIANGLES", "NON_MANIFOLD_VERTICES", "INWARD_FACING", "UV_WINDING_FLIPPED",
-    "DEGENERATE_TRIANGLES", "NORMALS_DEVIATE", "DOUBLE_SIDED_TRIANGLES", "NORMALS_NOT_UNIT",
-    "UNREFERENCED_VERTICES", "SEAMS", "UVS_OUT_OF_RANGE", "NON_FINITE_NORMALS",
-    "NON_FINITE_UVS",
-)
-#: hue (0..1) of each code's colour: the most common ones first, far apart
+# Colours: one hue per drawable code (full value, 90 % saturation), the codes that often
+# come together far apart on the hue circle; none is grey like a shaded surface or a
+# wireframe.
 _HUES = {
     "BOUNDARY_EDGES": 0.86, "INCONSISTENT_WINDING": 0.50, "NORMALS_DISAGREE": 0.28,
     "NON_MANIFOLD_EDGES": 0.15, "DUPLICATE_TRIANGLES": 0.62, "NON_MANIFOLD_VERTICES": 0.07,
@@ -80,7 +75,7 @@ def _hex(rgb: Sequence[float]) -> str:
 
 #: code -> "#rrggbb" (sRGB) of its highlight
 COLORS: dict[str, str] = {
-    code: _hex(colorsys.hsv_to_rgb(_HUES[code], 0.9, 1.0)) for code in _DRAWN_CODES
+    code: _hex(colorsys.hsv_to_rgb(hue, 0.9, 1.0)) for code, hue in _HUES.items()
 }
 
 
@@ -298,7 +293,9 @@ class _Elements:
         inward = np.flatnonzero(table["oriented"] & (table["volume"] < 0))
         labels = self.a.topology.component_of_triangle
         triangles = self.a.topology_triangles[np.isin(labels, inward)]
-        return self._tinted(triangles, flipped=True)
+        found = self._tinted(triangles, flipped=True)
+        found["drawn"] = len(inward)  # the finding counts shells
+        return found
 
     def degenerate(self) -> dict:
         triangles = _capped(np.flatnonzero(self.a.degenerate))
@@ -322,35 +319,28 @@ class _Elements:
         if code == "NORMALS_NOT_UNIT":
             return self._points(normal_classes(self.a, self.options)["not_unit"])
         array = self.a.mesh.normals if code == "NON_FINITE_NORMALS" else self.a.mesh.uvs
-        bad = ~np.isfinite(array).all(axis=1) & self.a.finite_positions
+        bad = ~finite_rows(array) & self.a.finite_positions
         return self._points(np.flatnonzero(bad))
 
     def of(self, code: str) -> dict | None:
         """The drawable elements of `code`, or None for a finding about the whole mesh."""
-        if code == "BOUNDARY_EDGES":
-            return self.boundary()
-        if code == "NON_MANIFOLD_EDGES":
-            return self.non_manifold_edges()
-        if code == "NON_MANIFOLD_VERTICES":
-            return self.non_manifold_vertices()
-        if code == "INCONSISTENT_WINDING":
-            return self.inconsistent()
-        if code == "INWARD_FACING":
-            return self.inward()
-        if code == "DEGENERATE_TRIANGLES":
-            return self.degenerate()
-        if code == "DUPLICATE_TRIANGLES":
-            return self._tinted(self.a.duplicate_triangles)
-        if code == "DOUBLE_SIDED_TRIANGLES":
-            return self._tinted(self.a.double_sided_triangles)
-        if code == "UV_WINDING_FLIPPED":
-            return self._tinted(uv_classes(self.a)["minority"])
-        if code == "NORMALS_DISAGREE":
-            return self.normals("disagree")
-        if code == "NORMALS_DEVIATE":
-            return self.normals("deviate")
-        if code == "SEAMS":
-            return self.seams()
+        a = self.a
+        makers = {
+            "BOUNDARY_EDGES": self.boundary,
+            "NON_MANIFOLD_EDGES": self.non_manifold_edges,
+            "NON_MANIFOLD_VERTICES": self.non_manifold_vertices,
+            "INCONSISTENT_WINDING": self.inconsistent,
+            "INWARD_FACING": self.inward,
+            "DEGENERATE_TRIANGLES": self.degenerate,
+            "DUPLICATE_TRIANGLES": lambda: self._tinted(a.duplicate_triangles),
+            "DOUBLE_SIDED_TRIANGLES": lambda: self._tinted(a.double_sided_triangles),
+            "UV_WINDING_FLIPPED": lambda: self._tinted(uv_classes(a)["minority"]),
+            "NORMALS_DISAGREE": lambda: self.normals("disagree"),
+            "NORMALS_DEVIATE": lambda: self.normals("deviate"),
+            "SEAMS": self.seams,
+        }
+        if code in makers:
+            return makers[code]()
         if code in ("UNREFERENCED_VERTICES", "UVS_OUT_OF_RANGE", "NORMALS_NOT_UNIT",
                     "NON_FINITE_NORMALS", "NON_FINITE_UVS"):
             return self.vertices_of(code)
@@ -433,7 +423,12 @@ def flipped_triangles(analysis: MeshAnalysis) -> np.ndarray:
 
 # -- aiming -----------------------------------------------------------------------------------
 class Occluders:
-    """Triangles that can hide elements from a camera, as (M, 3) float64 corner rows."""
+    """Triangles that can hide elements from a camera, as (M, 3) float64 corner rows.
+
+    Each sight test looks only at the triangles near its line (`near`): a triangle whose
+    centre is further from the line than its own size plus the corridor's width cannot
+    cross it.
+    """
 
     def __init__(self, positions: np.ndarray, triangles: np.ndarray) -> None:
         tri = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
@@ -443,6 +438,9 @@ class Occluders:
         finite = np.isfinite(pos[tri]).all(axis=(1, 2))
         corners = pos[tri[finite]]
         self.a, self.b, self.c = corners[:, 0], corners[:, 1], corners[:, 2]
+        self.centres = corners.mean(axis=1)
+        self.sizes = np.linalg.norm(corners - self.centres[:, None], axis=2).max(axis=1) \
+            if len(corners) else np.zeros(0)
         box = geometry.bounds(corners.reshape(-1, 3)) if len(corners) else None
         self.centre = np.zeros(3) if box is None else box.mean(axis=0)
         self.diagonal = geometry.diagonal(box) or 1.0
@@ -459,10 +457,21 @@ class Occluders:
             return cls(_empty(3), np.zeros((0, 3), dtype=np.int64))
         return cls(np.concatenate(positions), np.concatenate(triangles))
 
+    def near(self, start: np.ndarray, direction: np.ndarray, length: float,
+             width: float) -> np.ndarray:
+        """Triangles that may come within `width` of the segment start + t direction,
+        0 <= t <= length (direction a unit vector; length may be inf)."""
+        rel = self.centres - start
+        along = np.clip(rel @ direction, 0.0, length)
+        off = np.linalg.norm(rel - along[:, None] * direction, axis=1)
+        return np.flatnonzero(off <= width + self.sizes)
+
     def hits(self, origins: np.ndarray, directions: np.ndarray, t_min: np.ndarray | float,
-             t_max: np.ndarray | float = np.inf) -> np.ndarray:
-        """(R,) triangles each ray crosses between t_min and t_max."""
-        return geometry.ray_hits(origins, directions, self.a, self.b, self.c, t_min, t_max)
+             t_max: np.ndarray | float = np.inf, among: np.ndarray | None = None) -> np.ndarray:
+        """(R,) triangles (of `among`, default all) each ray crosses between t_min and t_max."""
+        a, b, c = (self.a, self.b, self.c) if among is None else (
+            self.a[among], self.b[among], self.c[among])
+        return geometry.ray_hits(origins, directions, a, b, c, t_min, t_max)
 
 
 def _candidates(preferred: np.ndarray, radial: np.ndarray) -> list[np.ndarray]:
@@ -487,26 +496,29 @@ def _up(direction: np.ndarray) -> tuple[float, float, float]:
     return (0.0, 0.0, -1.0) if direction[1] > 0 else (0.0, 0.0, 1.0)
 
 
-def _seen(occluders: Occluders, target: np.ndarray, tries: list[tuple[np.ndarray, float]],
-          samples: np.ndarray, slack: float) -> np.ndarray:
-    """Per (direction, distance): the fraction of samples that see the eye; -1 when the eye
-    is inside a closed surface (an odd number of triangles behind it)."""
-    eyes = np.array([target + d * dist for d, dist in tries])
-    outward = np.array([d for d, _ in tries])
-    # one ray back from every eye, then one from every sample to every eye
-    origins = np.concatenate([eyes, np.repeat(samples[None], len(eyes), 0).reshape(-1, 3)])
-    towards = np.repeat(eyes, len(samples), axis=0) - origins[len(eyes):]
+def _seen(occluders: Occluders, target: np.ndarray, direction: np.ndarray, distance: float,
+          samples: np.ndarray, slack: float) -> float:
+    """The fraction of samples that see the eye at target + distance * direction; -1 when
+    the eye is inside a closed surface (an odd number of triangles behind it)."""
+    eye = target + direction * distance
+    behind = occluders.near(eye, direction, np.inf, slack)
+    if len(behind) and occluders.hits(eye, direction, 0.0, among=behind)[0] % 2:
+        return -1.0
+    spread = float(np.linalg.norm(samples - target, axis=1).max()) + slack
+    corridor = occluders.near(target, direction, distance, spread)
+    if len(corridor) > CORRIDOR_LIMIT:
+        corridor = corridor[:: math.ceil(len(corridor) / CORRIDOR_LIMIT)]
+    if len(corridor) == 0:
+        return 1.0
+    towards = eye - samples
     length = np.linalg.norm(towards, axis=1)
-    directions = np.concatenate([outward, towards])
-    t_min = np.concatenate([np.zeros(len(eyes)), slack / np.maximum(length, 1e-30)])
-    t_max = np.concatenate([np.full(len(eyes), np.inf), np.ones(len(towards))])
-    hits = occluders.hits(origins, directions, t_min, t_max)
-    inside = hits[: len(eyes)] % 2 == 1
-    clear = (hits[len(eyes):] == 0).reshape(len(eyes), len(samples)).mean(axis=1)
-    return np.where(inside, -1.0, clear)
+    hits = occluders.hits(samples, towards, slack / np.maximum(length, 1e-30), 1.0,
+                          among=corridor)
+    return float(np.mean(hits == 0))
 
 
-def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -> View | None:
+def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV,
+        sight: bool = True) -> View | None:
     """A view that frames the highlight's elements from outside, where they can be seen.
 
     The view looks at the centre of the elements' box from far enough to see the box
@@ -514,7 +526,8 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -
     normals near the elements, from the middle of the triangles outwards, the eight
     diagonals, the six axes); each is scored by how many element samples can see the
     eye with no triangle in between, an eye inside a closed surface (an odd number of
-    crossings behind it) scoring nothing; the first best one wins.
+    crossings behind it) scoring nothing; the first best one wins. Without `sight` the
+    first direction is taken untested (for notes, which get no close-up).
     """
     box = highlight.bounds
     samples = highlight.sight_points()
@@ -528,15 +541,13 @@ def aim(highlight: Highlight, occluders: Occluders, fov: float = CLOSE_UP_FOV) -
     slack = 1e-4 * diagonal
     candidates = _candidates(highlight.directions, target - occluders.centre)
     best: tuple[float, np.ndarray, float] = (-1.0, candidates[0], distance)
-    first = len(highlight.directions)
-    for batch in (candidates[:first], candidates[first:]):
-        tries = [(d, distance * scale) for d in batch for scale in (1.0, 2.5)]
-        if not tries:
-            continue
-        seen = _seen(occluders, target, tries, samples, slack)
-        pick = int(np.argmax(seen))  # the first best one
-        if seen[pick] > best[0]:
-            best = (float(seen[pick]), *tries[pick])
+    for direction in candidates if sight else ():
+        for scale in (1.0, 2.5):
+            seen = _seen(occluders, target, direction, distance * scale, samples, slack)
+            if seen > best[0]:
+                best = (seen, direction, distance * scale)
+            if seen == 1.0:
+                break
         if best[0] == 1.0:
             break
     _, direction, distance = best
@@ -569,7 +580,7 @@ def mesh_highlights(analysis: MeshAnalysis, findings: Sequence[Finding],
         highlight = Highlight(code=finding.code, severity=finding.severity,
                               count=finding.count, color=COLORS[finding.code], **parts)
         highlight.bounds = geometry.bounds(highlight.positions())
-        highlight.view = aim(highlight, occluders)
+        highlight.view = aim(highlight, occluders, sight=finding.severity <= Severity.WARNING)
         found.append(highlight)
     return found
 
@@ -606,7 +617,7 @@ def placed(items: Sequence[tuple[list[Highlight], np.ndarray]],
             drawn=sum(p.drawn for p in parts),
         )
         merged.bounds = geometry.bounds(merged.positions())
-        merged.view = aim(merged, occluders)
+        merged.view = aim(merged, occluders, sight=merged.severity <= Severity.WARNING)
         joined.append(merged)
     return joined
 

@@ -36,7 +36,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "expected open unless this is given")
     add_scene_options(p)
     p.add_argument("--no-pictures", dest="pictures", action="store_false",
-                   help="html: leave out the preview picture of each mesh (rendered headless)")
+                   help="html: leave out the pictures of each mesh (rendered headless, with the "
+                   "findings drawn where they are)")
     p.add_argument("--interactive", action="store_true",
                    help="html: add a 3D view of each mesh with its findings highlighted "
                    "(orbit, a toggle per finding code, click a finding to frame it); the "
