@@ -13,6 +13,8 @@ import numpy as np
 from meshgen.exporters._preview_options import RGBA
 from meshgen.scenes.model import Camera
 
+from meshgen import geometry
+
 
 @dataclass(frozen=True)
 class Frame:
@@ -168,12 +170,6 @@ def _split(segments: np.ndarray, xy: np.ndarray) -> np.ndarray:
     return np.stack([a + (b - a) * t0, a + (b - a) * t1], axis=1)
 
 
-def _loop_segments(loops: Sequence[np.ndarray]) -> np.ndarray:
-    parts = [np.stack([loop, np.roll(loop, -1, axis=0)], axis=1) for loop in loops
-             if len(loop) >= 2]
-    return np.concatenate(parts) if parts else np.zeros((0, 2, 3))
-
-
 def draw_marks(
     color: np.ndarray, depth: np.ndarray, camera: Camera, marks: Sequence[Marks]
 ) -> np.ndarray:
@@ -214,7 +210,7 @@ def draw_marks(
                     pen.polygon(corners, fill=pen_color(mark, seen[i], TINT_OPACITY),
                                 outline=pen_color(mark, seen[i]))
     for mark in marks:
-        lines = [_loop_segments(mark.loops), np.asarray(mark.segments).reshape(-1, 2, 3),
+        lines = [geometry.loop_segments(mark.loops), np.asarray(mark.segments).reshape(-1, 2, 3),
                  np.asarray(mark.normals).reshape(-1, 2, 3)]
         segments = np.concatenate([np.asarray(x, dtype=np.float64) for x in lines])
         if len(segments):

@@ -170,3 +170,11 @@ def ray_hits(origins: Any, directions: Any, a: np.ndarray, b: np.ndarray, c: np.
         hit = usable & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > low) & (t < high)
         counts += np.count_nonzero(hit, axis=1)
     return counts
+
+
+def loop_segments(loops: Any) -> np.ndarray:
+    """(K, 2, 3) segments of closed polylines: each (k, 3) loop's points in turn, the last
+    joined to the first (loops of fewer than two points are left out)."""
+    parts = [np.stack([loop, np.roll(loop, -1, axis=0)], axis=1) for loop in loops
+             if len(loop) >= 2]
+    return np.concatenate(parts) if parts else np.zeros((0, 2, 3))

@@ -58,9 +58,8 @@ def _floats(array: np.ndarray) -> str:
 
 def _segments(highlight: Highlight) -> np.ndarray:
     """The highlight's lines as (K, 2, 3) segments: its loops closed, then its segments."""
-    parts = [np.stack([loop, np.roll(loop, -1, axis=0)], axis=1)
-             for loop in highlight.loops if len(loop) > 1]
-    return np.concatenate([*parts, highlight.segments.reshape(-1, 2, 3)])
+    return np.concatenate([geometry.loop_segments(highlight.loops),
+                           highlight.segments.reshape(-1, 2, 3)])
 
 
 def _group(section: int, highlight: Highlight) -> dict:
