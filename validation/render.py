@@ -8,6 +8,7 @@ import json
 from collections.abc import Sequence
 from typing import Protocol
 
+from meshgen.validation import interactive
 from meshgen.validation.findings import Finding, Severity
 
 
@@ -21,6 +22,7 @@ class MeshReport(Protocol):
     findings: list[Finding]
     image: bytes | None
     pictures: Sequence[Picture]
+    view: dict | None
 
     @property
     def errors(self) -> int: ...
@@ -269,6 +271,14 @@ def _facts(mesh: MeshReport) -> str:
     return " · ".join(parts)
 
 
+def _view(index: int, mesh: MeshReport) -> str:
+    """The interactive 3D view of one mesh (validation/interactive.py), or the note why not."""
+    if "in" in mesh.view:
+        return interactive.shown_in(mesh.view["in"])
+    omitted = mesh.view.get("omitted")
+    return interactive.view_block(index, None if omitted else mesh.view, omitted or 0)
+
+
 def _mesh_section(index: int, mesh: MeshReport) -> str:
     status = _status(mesh)
     if not mesh.readable:
@@ -285,7 +295,8 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
     ]
     if mesh.findings:
         rows = "".join(
-            f'<tr><td class="sev {f.severity.label}">{_ICON[f.severity]} {f.severity.label}</td>'
+            f'<tr data-code="{_e(f.code)}">'
+            f'<td class="sev {f.severity.label}">{_ICON[f.severity]} {f.severity.label}</td>'
             f"<td><code>{_e(f.code)}</code></td><td class=num>{f.count:,}</td>"
             f'<td>{_e(f.message)}<div class="sample">{_e(_sample(f))}</div></td></tr>'
             for f in mesh.findings
@@ -296,6 +307,8 @@ def _mesh_section(index: int, mesh: MeshReport) -> str:
         )
     else:
         parts.append('<p class="clean">No findings: the mesh is clean.</p>')
+    if mesh.view is not None:
+        parts.append(_view(index, mesh))
     if mesh.readable:
         parts += [
             '<div class="body">',
@@ -325,13 +338,18 @@ def html_page(report: Report) -> str:
         for i, m in enumerate(report.meshes)
     )
     sections = "\n".join(_mesh_section(i, m) for i, m in enumerate(report.meshes))
+    views = any(m.view is not None and "positions" in m.view for m in report.meshes)
+    css = interactive.CSS if any(m.view is not None for m in report.meshes) else ""
+    tail = interactive.footer() + "\n" + interactive.page_scripts() if views else ""
     body = f"""<div class="cards">{card_html}</div>
 <table><thead><tr><th>mesh</th><th>expected</th><th class=num>triangles</th>
 <th class=num>errors</th><th class=num>warnings</th><th class=num>notes</th></tr></thead>
 <tbody>{overview}</tbody></table>
-{sections}"""
+{sections}
+{tail}"""
     return page("Mesh validation report",
-                f"{_e(_checked(report))} · validated\n{_e(report.validated_at)} · meshgen", body)
+                f"{_e(_checked(report))} · validated\n{_e(report.validated_at)} · meshgen", body,
+                css=css)
 
 
 def card_row(cards: list[tuple[str, object, str]]) -> str:
@@ -340,16 +358,16 @@ def card_row(cards: list[tuple[str, object, str]]) -> str:
                    for cls, value, label in cards)
 
 
-def page(title: str, subtitle: str, body: str) -> str:
+def page(title: str, subtitle: str, body: str, *, css: str = "") -> str:
     """A self-contained HTML page in the reports' style: a header (`subtitle` is HTML),
-    then `body` (HTML)."""
+    then `body` (HTML); `css` is added to the reports' style sheet."""
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>{_e(title)}</title>
-<style>{_CSS}</style>
+<style>{_CSS}{css}</style>
 </head>
 <body>
 <header><h1>{_e(title)}</h1>

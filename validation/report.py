@@ -61,6 +61,10 @@ class MeshReport:
     image: bytes | None = None
     highlights: list[Highlight] | None = None
     pictures: list[Picture] = field(default_factory=list)
+    #: the HTML page's 3D view (meshgen.pipeline.report_view.add_views): its data
+    #: (validation/interactive.py), {"omitted": triangles} over the size limit, {"in": i}
+    #: when section i's view shows it (a scene's models share one), None when not asked for
+    view: dict | None = None
 
     @property
     def readable(self) -> bool:

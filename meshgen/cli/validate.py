@@ -84,6 +84,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-pictures", dest="pictures", action="store_false",
                    help="html: leave out the pictures of each mesh (rendered headless, with the "
                    "findings drawn where they are)")
+    p.add_argument("--interactive", action="store_true",
+                   help="html: add a 3D view of each mesh with its findings highlighted "
+                   "(orbit, a toggle per finding code, click a finding to frame it); the "
+                   "page grows by about 2.2 MB of three.js")
     p.add_argument("--tolerance", type=float, default=None, metavar="DISTANCE",
                    help="weld distance (default: 1e-6 of each mesh's bounding-box diagonal)")
     p.set_defaults(func=run)
@@ -99,9 +103,16 @@ def run(args: argparse.Namespace) -> int:
         generate_missing=args.generate_missing,
     ).check()
     if args.output is not None and is_folder(args.output):
+        if args.interactive:
+            raise ParameterError("--interactive adds a 3D view to one HTML report, not to a "
+                                 "folder of JSON reports")
         return run_batch(args, options)
     fmt = report_format(args.output, args.format)
-    options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures)
+    if args.interactive and fmt != "html":
+        raise ParameterError(f"--interactive needs an HTML report, not {fmt} "
+                             "(use -o REPORT.html or --format html)")
+    options = dataclasses.replace(options, pictures=fmt == "html" and args.pictures,
+                                  interactive=args.interactive)
     report = validate_files(args.files, options)
     print_warnings(report.reader_warnings)
     text = report.to_text(fmt)

@@ -36,14 +36,16 @@ class ValidateOptions:
     model's own expectation in a scene. tolerance: the weld distance (None: 1e-6 of each
     mesh's bounding-box diagonal). pictures: render each mesh for the HTML page, with its
     findings drawn where they are (meshgen.pipeline.report_pictures); picture_size: their
-    pixel size (None: that module's). allow_outside, generate_missing: as for every
-    command reading a scene.
+    pixel size (None: that module's). interactive: give each mesh (each scene, once) a 3D
+    view for the HTML page (meshgen.pipeline.report_view). allow_outside,
+    generate_missing: as for every command reading a scene.
     """
 
     expect: str | None = None
     tolerance: float | None = None
     pictures: bool = False
     picture_size: tuple[int, int] | None = None
+    interactive: bool = False
     allow_outside: bool = False
     generate_missing: bool = False
 
@@ -103,11 +105,18 @@ def unreadable(name: str, path: Path, error: BaseException, expect: str) -> Mesh
                       expect=expect, source=str(path))
 
 
-def _add_pictures(report: Report, items: Sequence[_Item], options: ValidateOptions) -> None:
-    from meshgen.pipeline.report_pictures import add_pictures
+def _draw(report: Report, items: Sequence[_Item], options: ValidateOptions) -> None:
+    """The pictures and the 3D views the options ask for, added to the report's sections."""
+    subjects = [item.subject for item in items]
+    if options.pictures:
+        from meshgen.pipeline.report_pictures import add_pictures
 
-    size = {"size": options.picture_size} if options.picture_size else {}
-    add_pictures(report, [item.subject for item in items], **size)
+        size = {"size": options.picture_size} if options.picture_size else {}
+        add_pictures(report, subjects, **size)
+    if options.interactive:
+        from meshgen.pipeline.report_view import add_views
+
+        add_views(report, subjects)
 
 
 def validate_files(paths: Sequence[str | Path], options: ValidateOptions | None = None, *,
@@ -130,9 +139,14 @@ def validate_files(paths: Sequence[str | Path], options: ValidateOptions | None 
         checked = validate_meshes(
             [(item.name, item.mesh) for item in items], [item.expect for item in items],
             sources=[item.source for item in items], tolerance=options.tolerance,
-            known=[item.known for item in items], highlight=options.pictures,
+            known=[item.known for item in items],
+            highlight=options.pictures or options.interactive,
         )
-        if options.pictures:
-            _add_pictures(checked, items, options)
+        _draw(checked, items, options)
+        for section in checked.meshes:
+            # a scene model's view points at the section holding its scene's view, by its
+            # place in this file's report: make that its place in the whole report
+            if section.view is not None and "in" in section.view:
+                section.view["in"] += len(sections)
         sections += checked.meshes
     return Report(sections, reader_warnings=warnings)
