@@ -47,16 +47,29 @@ class Command:
 
 
 def commands(readme: str) -> list[Command]:
-    """The non-empty lines of every ```sh block, in order."""
+    """The commands of every ```sh block, in order: each non-empty line, with the lines
+    after a line ending in a backslash joined to it (numbered by its first line)."""
     found: list[Command] = []
     inside = False
+    start, text = 0, None
     for number, line in enumerate(readme.splitlines(), start=1):
         if re.fullmatch(r"```sh\s*", line):
             inside = True
-        elif inside and line.startswith("```"):
+            continue
+        if inside and line.startswith("```"):
             inside = False
+            continue
+        if text is not None:
+            text += " " + line.strip()
         elif inside and line.strip() and not line.lstrip().startswith("#"):
-            found.append(Command(number, line.strip()))
+            start, text = number, line.strip()
+        else:
+            continue
+        if text.endswith("\\"):
+            text = text[:-1].rstrip()
+        else:
+            found.append(Command(start, text))
+            text = None
     return found
 
 

@@ -32,6 +32,9 @@ def test_the_blocks_are_found():
     assert not any(t.startswith("#") or "+------" in t for t in texts)  # not the atlas block
     sample = "text\n```sh\nmeshgen a  # note\n\n# only a comment\n```\n```\nnot sh\n```\n"
     assert [(c.line, c.text) for c in script.commands(sample)] == [(3, "meshgen a  # note")]
+    continued = "```sh\nmeshgen b \\\n  --x 1 \\\n  --y 2\nmeshgen c\n```\n"
+    assert [(c.line, c.text) for c in script.commands(continued)] == [
+        (2, "meshgen b --x 1 --y 2"), (5, "meshgen c")]
 
 
 def test_every_readme_command_runs_as_documented(tmp_path):
