@@ -391,10 +391,14 @@ def _worker_start() -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
-def _context() -> multiprocessing.context.BaseContext:
-    # fork starts workers in milliseconds and shares what the parent imported
+def _context(task: Task) -> multiprocessing.context.BaseContext:
+    """How worker processes start: fork starts them in milliseconds and shares what the
+    parent imported, but a task that draws with OpenGL gets fresh interpreters (spawn):
+    a GPU driver's state does not survive a fork, and a forked worker of a process that
+    has rendered before hangs in its first read of the picture."""
     methods = multiprocessing.get_all_start_methods()
-    return multiprocessing.get_context("fork" if "fork" in methods else None)
+    fork = "fork" in methods and not getattr(task, "uses_gl", False)
+    return multiprocessing.get_context("fork" if fork else "spawn")
 
 
 def _stop(executor: ProcessPoolExecutor, grace: float = 5.0) -> None:
@@ -425,7 +429,7 @@ def preload(task: Task | Options) -> None:
 
 def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
                   workers: int, finish: Progress) -> None:
-    if _context().get_start_method() == "fork":
+    if _context(task).get_start_method() == "fork":
         preload(task)
     attempts: dict[Job, int] = {}
     pending = list(todo)
@@ -450,7 +454,7 @@ def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest
 def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
               workers: int, finish: Progress) -> list[Job]:
     """Run `batch` in one pool; return the jobs left unfinished because the pool broke."""
-    executor = ProcessPoolExecutor(max_workers=min(workers, len(batch)), mp_context=_context(),
+    executor = ProcessPoolExecutor(max_workers=min(workers, len(batch)), mp_context=_context(task),
                                    initializer=_worker_start)
     futures = {}
     broken: list[Job] = []

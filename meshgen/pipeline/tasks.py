@@ -14,7 +14,7 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import atomic_output, require_file
@@ -106,6 +106,8 @@ class RenderTask:
     """`meshgen render -o OUTDIR`: one PNG thumbnail per input, seen by the framing camera
     (exporters/_framing.py) unless a scene has a camera of its own."""
 
+    #: its workers draw with OpenGL (meshgen.pipeline.batch starts them fresh, not forked)
+    uses_gl: ClassVar[bool] = True
     size: tuple[int, int] = (256, 256)
     background: tuple[float, ...] | str = "black"
     wireframe: bool = False
