@@ -105,7 +105,7 @@ test: setup lint node_tools $(ALT)/.installed $(BLENDER)/.installed
 # ignored), the whole suite run there, and the packages that differ from the lock.
 # Not part of CI: someone else's release must not fail our CI, but it tells us first.
 LATEST := .venv-latest
-test-latest: system node_tools $(ALT)/.installed
+test-latest: system node_tools $(ALT)/.installed $(BLENDER)/.installed
 	rm -rf $(LATEST)
 	$(UV) venv --quiet --python $(PYTHON) $(LATEST)
 	$(UV) pip install --quiet --python $(LATEST)/bin/python --upgrade --resolution highest -e '.[test]'
