@@ -19,11 +19,13 @@ from meshgen.validation.highlights import placed
 from meshgen.validation.report import Report
 
 
-def add_views(report: Report, subjects: Sequence[Subject]) -> Report:
+def add_views(report: Report, subjects: Sequence[Subject], *, start: int = 0) -> Report:
     """Give every section of `report` its 3D view (subjects: one per section, in order).
 
     The sections must have been validated with highlight=True for their findings to be
-    drawn in the view; without highlights the view shows the surface alone.
+    drawn in the view; without highlights the view shows the surface alone. `start`: the
+    place of the report's first section in the page it will join (a scene model's section
+    names the section holding its scene's view by that place).
     """
     scenes: dict[int, list[int]] = {}
     for i, (section, subject) in enumerate(zip(report.meshes, subjects, strict=True)):
@@ -39,7 +41,7 @@ def add_views(report: Report, subjects: Sequence[Subject]) -> Report:
         scene = subjects[members[0]][0]
         first = report.meshes[members[0]]
         for i in members[1:]:
-            report.meshes[i].view = {"in": members[0]}
+            report.meshes[i].view = {"in": start + members[0]}
         surface = flatten_scene(scene)
         if surface.triangle_count > interactive.TRIANGLE_LIMIT:
             first.view = {"omitted": surface.triangle_count}

@@ -105,8 +105,10 @@ def unreadable(name: str, path: Path, error: BaseException, expect: str) -> Mesh
                       expect=expect, source=str(path))
 
 
-def _draw(report: Report, items: Sequence[_Item], options: ValidateOptions) -> None:
-    """The pictures and the 3D views the options ask for, added to the report's sections."""
+def _draw(report: Report, items: Sequence[_Item], options: ValidateOptions, *,
+          first: int) -> None:
+    """The pictures and the 3D views the options ask for, added to the report's sections
+    (`first`: the place of its first section in the whole report)."""
     subjects = [item.subject for item in items]
     if options.pictures:
         from meshgen.pipeline.report_pictures import add_pictures
@@ -116,7 +118,7 @@ def _draw(report: Report, items: Sequence[_Item], options: ValidateOptions) -> N
     if options.interactive:
         from meshgen.pipeline.report_view import add_views
 
-        add_views(report, subjects)
+        add_views(report, subjects, start=first)
 
 
 def validate_files(paths: Sequence[str | Path], options: ValidateOptions | None = None, *,
@@ -142,11 +144,6 @@ def validate_files(paths: Sequence[str | Path], options: ValidateOptions | None 
             known=[item.known for item in items],
             highlight=options.pictures or options.interactive,
         )
-        _draw(checked, items, options)
-        for section in checked.meshes:
-            # a scene model's view points at the section holding its scene's view, by its
-            # place in this file's report: make that its place in the whole report
-            if section.view is not None and "in" in section.view:
-                section.view["in"] += len(sections)
+        _draw(checked, items, options, first=len(sections))
         sections += checked.meshes
     return Report(sections, reader_warnings=warnings)

@@ -116,3 +116,21 @@ def test_the_cli_writes_the_view(tmp_path):
     page = out.read_text()
     assert 'class="view" data-view="0"' in page and "window.meshgenView" in page
 
+
+
+def test_a_scene_after_other_files_points_its_models_at_its_own_view(tmp_path):
+    import meshgen.scenes
+
+    from meshgen.pipeline.validate import ValidateOptions, validate_files
+    from meshgen.shapes import box
+
+    mesh = tmp_path / "box.3d"
+    exporters.write_mesh(box(1.0, 1.0, 1.0), mesh)
+    solar = Path(meshgen.scenes.__file__).parent / "demos" / "solar_system.xml"
+    report = validate_files([mesh, solar],
+                            ValidateOptions(interactive=True, generate_missing=True))
+    scene = [i for i, m in enumerate(report.meshes) if m.name.startswith("solar_system.xml")]
+    assert scene[0] == 1 and len(scene) >= 2
+    assert "positions" in report.meshes[scene[0]].view  # the scene's one view
+    for i in scene[1:]:
+        assert report.meshes[i].view == {"in": scene[0]}, i
