@@ -7,6 +7,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
@@ -99,7 +100,11 @@ def test_write_together_holds_sigterm_until_all_are_placed(tmp_path, monkeypatch
         def replace_then_signal(src, dst):
             real(src, dst)
             if not got and str(dst).endswith(".bin"):
-                os.kill(os.getpid(), signal.SIGTERM)  # arrives between the two renames
+                # Sent to this thread, not the process: a process-wide signal may be handed
+                # to any other thread alive in the test run (pyarrow's, dask's), which does
+                # not block it, and CPython then runs the handler whenever it next looks.
+                signal.pthread_kill(threading.main_thread().ident, signal.SIGTERM)
+                assert signal.SIGTERM in signal.sigpending()  # blocked: pending, not lost
                 assert got == []  # held off: nothing handled yet
 
         monkeypatch.setattr(os, "replace", replace_then_signal)
