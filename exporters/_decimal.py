@@ -18,13 +18,14 @@ mantissas) goes through a strict decimal regex and float(), token by token.
 
 from __future__ import annotations
 
-import os
 import re
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
+
+from meshgen import threads
 
 # exact float64 powers of ten: 10**k is exactly representable for 0 <= k <= 22
 _POW10 = np.array([10.0**k for k in range(23)])
@@ -37,14 +38,21 @@ _INT_RE = re.compile(rb"\+?[0-9]+")
 #: rows per writing task: big enough that Arrow's per-call cost vanishes, small enough to
 #: keep both cores busy on a mesh of a few hundred thousand vertices
 _ROWS_PER_TASK = 1 << 17
-_THREADS = min(4, os.cpu_count() or 1)
+_THREADS = 4  # at most; and no more than meshgen.threads allows
 
 
 def _arrow() -> tuple[Any, Any]:
+    global _ARROW_SIZED
     import pyarrow
     import pyarrow.csv
 
+    if not _ARROW_SIZED:  # Arrow's thread pool within this process's limit (meshgen.threads)
+        threads.arrow_threads()
+        _ARROW_SIZED = True
     return pyarrow, pyarrow.csv
+
+
+_ARROW_SIZED = False
 
 
 # -- bulk rows (Arrow) --------------------------------------------------------------------
@@ -71,9 +79,10 @@ def format_rows(values: np.ndarray) -> bytes:
         return sink.getvalue().to_pybytes()
 
     starts = range(0, len(values), _ROWS_PER_TASK)
-    if len(starts) == 1:
-        return rows(0)
-    with ThreadPoolExecutor(max_workers=_THREADS) as pool:
+    workers = min(_THREADS, threads.available(), len(starts))
+    if workers == 1:
+        return b"".join(map(rows, starts))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
         return b"".join(pool.map(rows, starts))
 
 
@@ -91,7 +100,8 @@ def read_rows(
     try:
         table = csv.read_csv(
             pa.py_buffer(data),
-            read_options=csv.ReadOptions(column_names=names),
+            read_options=csv.ReadOptions(column_names=names,
+                                         use_threads=threads.available() > 1),
             parse_options=csv.ParseOptions(delimiter=delimiter.decode(), quote_char=False),
             convert_options=csv.ConvertOptions(
                 column_types=dict.fromkeys(names, parse_as), null_values=[],
@@ -159,13 +169,13 @@ def parse_numbers(
                      values[first:last], bad[first:last], whole[first:last])
 
     firsts = range(0, count, _CHUNK)
-    if len(firsts) < 4:
+    if len(firsts) < 4 or threads.available() == 1:
         for first in firsts:
             chunk(first)
     else:
         # chunks write disjoint slices and NumPy releases the GIL inside each step, so
         # threads share the work across cores
-        with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:
+        with ThreadPoolExecutor(max_workers=min(_THREADS, threads.available())) as pool:
             list(pool.map(chunk, firsts))
     return values, bad, whole
 

@@ -29,8 +29,8 @@ from meshgen.mesh import Mesh
 
 __all__ = [
     "ATTRIBUTES", "BUILT_IN", "MESH_ATTRIBUTES", "Format", "MeshReader", "MeshWriter",
-    "SceneWriter", "format_for", "formats", "read_mesh", "register", "write_mesh",
-    "write_scene",
+    "SceneWriter", "WRITE_ONLY", "format_for", "formats", "modules_for", "read_mesh",
+    "readable_extensions", "register", "write_mesh", "write_scene",
 ]
 
 #: every built-in format: name -> (the module whose FORMATS define it, its extensions);
@@ -48,6 +48,8 @@ BUILT_IN: dict[str, tuple[str, tuple[str, ...]]] = {
     "off": ("meshgen.exporters.trimesh_io", (".off",)),
 }
 _BUILT_IN_BY_EXTENSION = {ext: name for name, (_, exts) in BUILT_IN.items() for ext in exts}
+#: the built-in formats meshgen writes but does not read (pictures and films of a mesh)
+WRITE_ONLY = frozenset({"png", "gif", "mp4"})
 
 _BY_NAME: dict[str, Format] = {}
 _BY_EXTENSION: dict[str, Format] = {}
@@ -97,6 +99,31 @@ def formats() -> list[Format]:
 
 def _suffix(path: Path) -> str:
     return path.suffix.lower()
+
+
+def readable_extensions() -> set[str]:
+    """The extensions of every format that reads meshes (what a folder scan picks up), known
+    without importing the format modules that are not loaded yet."""
+    out: set[str] = set()
+    for name in _names():
+        fmt = _BY_NAME.get(name)
+        if fmt is not None:
+            out.update(fmt.extensions if fmt.read_mesh else ())
+        elif name not in WRITE_ONLY:
+            out.update(BUILT_IN[name][1])
+    return out
+
+
+def modules_for(path: str | Path) -> list[str]:
+    """What reading or writing `path` imports on first use: the module of the built-in format
+    that owns its extension, then the libraries that module loads lazily (its LIBRARIES);
+    empty for an extension no built-in format owns. Imports the format module to learn them.
+    """
+    name = _BUILT_IN_BY_EXTENSION.get(_suffix(Path(path)))
+    if name is None:
+        return []
+    module = importlib.import_module(BUILT_IN[name][0])
+    return [module.__name__, *getattr(module, "LIBRARIES", ())]
 
 
 def format_for(path: str | Path, name: str | None = None) -> Format:

@@ -24,9 +24,14 @@ import numpy as np
 from meshgen.exporters._decimal import format_rows, parse_numbers, read_rows
 from meshgen.exporters.format import Format
 
+from meshgen import threads
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
+
+#: what this module's reader and writer import on first use (a batch that forks its
+#: workers imports them once, before it forks: the registry's modules_for lists them)
+LIBRARIES = ("pyarrow", "pyarrow.csv")
 
 _SECTIONS = (("positions", 3, "x y z"), ("normals", 3, "x y z"), ("texture coordinates", 2, "u v"))
 
@@ -118,7 +123,7 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
     end = data.find(b"\n")
     spans, count = _plain_spans(data, end + 1)
     view = memoryview(data)
-    if len(data) < _THREADS_FROM:
+    if len(data) < _THREADS_FROM or threads.available() == 1:
         index = _plain_indices(data[:end])
         blocks = [_plain_rows(view[a:b], width, count) for a, b, width in spans]
     else:

@@ -30,6 +30,10 @@ from meshgen.mesh import Mesh, concatenate
 #: decimal digits after the point in OBJ text (trimesh's default is 8)
 TEXT_DIGITS = 9
 
+#: what this module's readers and writers import on first use (a batch that forks its
+#: workers imports them once, before it forks: the registry's modules_for lists them)
+LIBRARIES = ("trimesh", "trimesh.exchange.load")
+
 #: the formats this module registers, by name (also trimesh's file_type)
 _FILE_TYPES = ("obj", "stl", "ply", "off")
 

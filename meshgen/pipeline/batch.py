@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol
 
+from meshgen import threads
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.pipeline import manifest as _manifest
 from meshgen.pipeline.convert import Options, Outcome
@@ -81,8 +82,8 @@ Progress = Callable[[JobResult], None]
 
 def readable_extensions() -> set[str]:
     """Extensions a folder scan picks up: every format meshgen can read a mesh from."""
-    from meshgen import exporters
-    return {ext for fmt in exporters.formats() if fmt.read_mesh for ext in fmt.extensions}
+    from meshgen.exporters import registry
+    return registry.readable_extensions()
 
 
 def expand_inputs(inputs: Iterable[str], recursive: bool = False) -> list[tuple[Path, Path]]:
@@ -379,8 +380,9 @@ def run_batch(
     return [results[job] for job in jobs]
 
 
-def _worker_start() -> None:
-    """Worker set-up: the parent handles Ctrl-C; SIGTERM ends a worker at once.
+def _worker_start(workers: int = 1) -> None:
+    """Worker set-up: the parent handles Ctrl-C; SIGTERM ends a worker at once; bulk steps
+    use this worker's share of the CPUs (meshgen.threads), the other workers the rest.
 
     Raising KeyboardInterrupt inside a running job is not safe: a library may catch it in
     a broad `except` and carry on with less (trimesh's OBJ export then leaves out the
@@ -389,6 +391,7 @@ def _worker_start() -> None:
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    threads.limit(threads.share(workers))
 
 
 def _context(task: Task) -> multiprocessing.context.BaseContext:
@@ -416,21 +419,35 @@ def _stop(executor: ProcessPoolExecutor, grace: float = 5.0) -> None:
     executor.shutdown(wait=True, cancel_futures=True)
 
 
-def preload(task: Task | Options) -> None:
-    """Import, once in the parent, what every worker needs (forked workers then share it)."""
+def preload(task: Task | Options, jobs: Iterable[Job] = ()) -> list[str]:
+    """Import, once in the parent, what every worker needs (forked workers then share it):
+    the task's modules and those of the formats the jobs read and write, no more (trimesh
+    alone takes longer to import than a hundred small conversions). The names imported."""
     import importlib
 
-    for name in as_task(task).preload():
+    from meshgen.exporters import registry
+
+    names = dict.fromkeys(as_task(task).preload())
+    by_suffix = {p.suffix.lower(): p for job in jobs for p in (job.source, job.target)}
+    for path in by_suffix.values():
+        try:
+            names.update(dict.fromkeys(registry.modules_for(path)))
+        except ImportError:
+            pass
+    imported = []
+    for name in names:
         try:
             importlib.import_module(name)
+            imported.append(name)
         except ImportError:  # the job itself will report it
             pass
+    return imported
 
 
 def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
                   workers: int, finish: Progress) -> None:
     if _context(task).get_start_method() == "fork":
-        preload(task)
+        preload(task, todo)
     attempts: dict[Job, int] = {}
     pending = list(todo)
     while pending:
@@ -454,8 +471,9 @@ def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest
 def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
               workers: int, finish: Progress) -> list[Job]:
     """Run `batch` in one pool; return the jobs left unfinished because the pool broke."""
-    executor = ProcessPoolExecutor(max_workers=min(workers, len(batch)), mp_context=_context(task),
-                                   initializer=_worker_start)
+    size = min(workers, len(batch))
+    executor = ProcessPoolExecutor(max_workers=size, mp_context=_context(task),
+                                   initializer=_worker_start, initargs=(size,))
     futures = {}
     broken: list[Job] = []
     try:

@@ -66,11 +66,13 @@ class ConvertTask:
 
     def preload(self) -> list[str]:
         """Modules every worker needs (imported once in a parent that forks its workers)."""
-        names = ["meshgen.exporters", "meshgen.ops", "trimesh", "trimesh.exchange.load"]
+        names = ["meshgen.exporters", "meshgen.ops"]
         if self.options.repair:
             names += ["pymeshlab", "meshgen.validation"]
         if self.options.unwrap:
             names.append("xatlas")
+        if self.options.draco:
+            names.append("DracoPy")
         return names
 
     def perform(self, source: Path, target: Path) -> Performed:
@@ -133,7 +135,7 @@ class RenderTask:
 
     def preload(self) -> list[str]:
         """Modules every worker needs (no OpenGL: a context must not be made before a fork)."""
-        return ["meshgen.exporters", "trimesh", "trimesh.exchange.load"]
+        return ["meshgen.exporters"]
 
     def perform(self, source: Path, target: Path) -> Performed:
         """Render one input to a PNG."""
@@ -174,7 +176,7 @@ class ValidateTask:
 
     def preload(self) -> list[str]:
         """Modules every worker needs."""
-        return ["meshgen.exporters", "meshgen.validation", "trimesh", "trimesh.exchange.load"]
+        return ["meshgen.exporters", "meshgen.validation"]
 
     def perform(self, source: Path, target: Path) -> Performed:
         """Validate one input and write its report as JSON (none for an unreadable input:

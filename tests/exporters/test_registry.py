@@ -62,3 +62,39 @@ def test_a_format_cannot_take_a_built_in_extension():
     with pytest.raises(ValueError, match="already belongs to gltf"):
         registry.register(registry.Format(name="mine", extensions=(".glb",)))
     assert "mine" not in registry._BY_NAME
+
+
+def test_readable_extensions_are_those_of_the_formats_that_read_meshes():
+    found = {ext for fmt in registry.formats() if fmt.read_mesh for ext in fmt.extensions}
+    assert registry.readable_extensions() == found
+    assert ".png" not in found and ".3d" in found
+
+
+def test_readable_extensions_are_known_without_loading_the_format_modules(tmp_path):
+    # a folder scan (meshgen convert DIR -o OUT) must not pay for usd-core and trimesh
+    probe = (
+        "import json, sys\n"
+        "from meshgen.exporters import registry\n"
+        "exts = registry.readable_extensions()\n"
+        "print(json.dumps([sorted(exts), sorted(m for m in sys.modules "
+        "if m.split('.')[0] in ('pxr', 'trimesh', 'pygltflib', 'pyarrow'))]))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=60)
+    assert done.returncode == 0, done.stderr
+    exts, libraries = json.loads(done.stdout)
+    assert ".usdz" in exts and ".obj" in exts and ".gif" not in exts
+    assert libraries == []
+
+
+@pytest.mark.parametrize(("name", "wanted", "not_wanted"), [
+    ("a.3d", ["meshgen.exporters.threed", "pyarrow.csv"], ["trimesh"]),
+    ("a.OBJ", ["meshgen.exporters.trimesh_io", "trimesh"], ["pyarrow"]),
+    ("a.glb", ["meshgen.exporters.gltf"], ["trimesh", "pyarrow"]),
+])
+def test_modules_for_names_the_format_module_and_the_libraries_it_loads_later(name, wanted,
+                                                                              not_wanted):
+    modules = registry.modules_for(name)
+    assert modules[0] == wanted[0]
+    assert set(wanted) <= set(modules) and not set(not_wanted) & set(modules)
+    assert registry.modules_for("notes.txt") == []

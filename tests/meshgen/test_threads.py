@@ -1,0 +1,90 @@
+"""The thread limit of bulk steps: every CPU by default, a batch worker's share in batches."""
+
+from __future__ import annotations
+
+import os
+import threading
+from pathlib import Path
+
+import pytest
+from meshgen.exporters import threed
+from meshgen.exporters.threed import mesh_to_bytes
+
+from meshgen import sphere, threads
+from meshgen.pipeline import batch
+from meshgen.pipeline.convert import Options
+
+
+@pytest.fixture(autouse=True)
+def no_limit():
+    threads.limit(None)
+    yield
+    threads.limit(None)
+
+
+def test_the_default_is_every_cpu_and_a_limit_holds_until_lifted():
+    assert threads.available() == (os.cpu_count() or 1)
+    threads.limit(1)
+    assert threads.available() == 1
+    threads.limit(0)  # (at least one)
+    assert threads.available() == 1
+    threads.limit(None)
+    assert threads.available() == (os.cpu_count() or 1)
+
+
+@pytest.mark.parametrize(("cpus", "workers", "share"), [(2, 2, 1), (8, 2, 4), (2, 4, 1),
+                                                        (1, 1, 1), (16, 3, 5)])
+def test_a_workers_share_of_the_cpus(monkeypatch, cpus, workers, share):
+    monkeypatch.setattr(os, "cpu_count", lambda: cpus)
+    assert threads.share(workers) == share
+
+
+def test_arrows_thread_pool_follows_the_limit():
+    import pyarrow
+    from meshgen.exporters import _decimal
+
+    _decimal._arrow()
+    threads.limit(1)
+    assert pyarrow.cpu_count() == 1
+    threads.limit(None)
+    assert pyarrow.cpu_count() == (os.cpu_count() or 1)
+
+
+def test_a_big_file_is_parsed_without_threads_under_a_limit_of_one(monkeypatch):
+    text = mesh_to_bytes(sphere(1.0, 120, 100))
+    assert len(text) >= threed._THREADS_FROM  # (without the limit: in threads)
+    started = []
+    real = threading.Thread.start
+    monkeypatch.setattr(threading.Thread, "start",
+                        lambda self: (started.append(self.name), real(self))[1])
+    threads.limit(1)
+    serial = threed.parse_threed(text)
+    assert started == []
+    threads.limit(None)
+    threaded = threed.parse_threed(text)
+    assert started  # the same file, in threads
+    for name in ("positions", "normals", "uvs", "triangles"):
+        assert (getattr(serial, name) == getattr(threaded, name)).all(), name
+
+
+_RUN_JOB = batch.run_job
+
+
+def _limit_in_worker(job, task, previous, digest):
+    result = _RUN_JOB(job, task, previous, digest)
+    result.error = f"threads={threads.available()}"
+    return result
+
+
+def test_local_batch_workers_get_their_share(tmp_path, monkeypatch):
+    from meshgen import exporters
+
+    for i in range(4):
+        exporters.write_mesh(sphere(1.0, 6, 4), tmp_path / f"s{i}.3d")
+    jobs = batch.plan([str(tmp_path)], tmp_path / "out", "glb")
+    monkeypatch.setattr(batch, "run_job", _limit_in_worker)  # (forked workers see it)
+    results = batch.run_batch(jobs, Options(to_format="glb"), workers=2)
+    share = threads.share(2)
+    assert {r.error for r in results} == {f"threads={share}"}
+    assert threads.available() == (os.cpu_count() or 1)  # the parent keeps every CPU
+    assert all(Path(j.target).exists() for j in jobs)
