@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, print_warnings
 from meshgen.errors import ParameterError, group_warnings
+from meshgen.words import plural
 
 if TYPE_CHECKING:  # imported lazily at run time: keeps `meshgen --help` quick
     from rich.table import Table
@@ -210,7 +211,15 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
     if isinstance(results, int):
         return results
     console = _batch.console()
-    console.print(summary_table(results))
+    shown = listed(results)
+    if shown:
+        console.print(summary_table(shown))
+    if len(shown) < len(results):
+        more = len(results) - len(shown)
+        noun = "other file" if shown else "file"
+        console.print(f"{plural(more, noun)} converted or up to date without notes, not "
+                      f"listed (over {TABLE_FILES} files; --manifest FILE records each one)",
+                      highlight=False)
     _print_batch_warnings(results)
     console.print(_batch.counts_line(results, "converted"), highlight=False)
     return 1 if any(r.status == "failed" for r in results) else 0
@@ -233,6 +242,20 @@ def validation_table(reports: list) -> Table:
     table.add_row("[bold]errors[/bold]", "", *[str(r.errors) for r in reports])
     table.add_row("[bold]warnings[/bold]", "", *[str(r.warnings) for r in reports])
     return table
+
+
+#: a batch of more files than this lists only the ones that failed or carry notes
+TABLE_FILES = 50
+
+
+def listed(results: list[JobResult], limit: int = TABLE_FILES) -> list[JobResult]:
+    """The results the summary table shows: all of them when there are at most `limit`;
+    beyond, those that failed or carry notes (a table of a whole library would take longer
+    to print than the conversions, and the manifest records every file)."""
+    if len(results) <= limit:
+        return results
+    return [r for r in results
+            if r.status == "failed" or (r.outcome is not None and _notes(r.outcome))]
 
 
 def summary_table(results: list[JobResult]) -> Table:

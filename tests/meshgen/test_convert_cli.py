@@ -242,6 +242,28 @@ def test_up_to_date_outputs_are_skipped_unless_forced(tmp_path, capsys):
     assert "3 converted, 0 up to date" in capsys.readouterr().out
 
 
+def test_a_big_batch_lists_only_its_failures_and_counts_the_rest(tmp_path, capsys):
+    from meshgen.cli.convert import TABLE_FILES
+
+    src = tmp_path / "in"
+    src.mkdir()
+    for i in range(TABLE_FILES + 2):
+        exporters.write_mesh(box(1.0, 1.0, 1.0, 1), src / f"b{i:02d}.3d")
+    (src / "zz_broken.3d").write_bytes(b"garbage\n")
+    argv = ["convert", str(src), "-o", str(tmp_path / "out"), "--to", "glb", "-j", "1"]
+    assert main(argv) == 1
+    out = capsys.readouterr().out
+    assert "zz_broken.3d" in out and "b00.3d" not in out and "b51.3d" not in out
+    assert f"{TABLE_FILES + 2} other files converted or up to date without notes, not listed" in out
+    assert f"{TABLE_FILES + 2} converted, 0 up to date, 1 failed" in out
+    # at the limit, every file has its row
+    for name in ("zz_broken.3d", "b50.3d", "b51.3d"):
+        (src / name).unlink()
+    assert main([*argv, "--force"]) == 0
+    out = capsys.readouterr().out
+    assert "b00.3d" in out and "b49.3d" in out and "not listed" not in out
+
+
 def test_globs_folders_and_recursion(tmp_path, capsys):
     write(sphere(1, 6, 3), tmp_path / "in" / "a.obj")
     write(sphere(1, 7, 3), tmp_path / "in" / "sub" / "b.obj")
