@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from meshgen import threads
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.pipeline.batch import Job, JobResult, Progress, run_job
 from meshgen.pipeline.tasks import Task
@@ -39,26 +40,56 @@ def _absolute(job: Job) -> Job:
     return Job(Path(os.path.abspath(job.source)), Path(os.path.abspath(job.target)))
 
 
-def _remote(job: Job, task: Task, previous: dict | None, digest: bool) -> JobResult:
-    """What a worker runs for one job (a module-level function: workers import it)."""
-    return run_job(job, task, previous, digest)
+def _remote(jobs: list[Job], previous: list[dict | None], *, task: Task,
+            digest: bool) -> list[JobResult]:
+    """What a worker runs for one chunk of jobs (a module-level function: workers import it).
+
+    A Dask worker runs as many chunks at once as it has threads, and a cluster is sized by
+    its workers and their threads: each job's bulk steps keep to one thread.
+    """
+    threads.limit(1)
+    return [run_job(job, task, last, digest) for job, last in zip(jobs, previous)]
+
+
+#: how often a job run alone may be found among the tasks of workers that died before it is
+#: failed: the scheduler counts a death against every task the worker held, so a healthy
+#: file that shared a worker with one that kills it can be blamed once
+ALONE_TRIES = 2
+
+#: a chunk is at most this many jobs; automatic chunks give each worker thread about
+#: CHUNKS_PER_THREAD of them, so that the last ones finish close together
+MAX_CHUNK = 32
+CHUNKS_PER_THREAD = 8
+
+
+def chunk_size(jobs: int, threads_on_cluster: int) -> int:
+    """Jobs per Dask task for a batch of `jobs` on a cluster of that many worker threads:
+    one task per job would cost the scheduler, the client and the workers several
+    milliseconds each, as much as converting a small mesh."""
+    share = jobs // (max(1, threads_on_cluster) * CHUNKS_PER_THREAD)
+    return max(1, min(MAX_CHUNK, share))
 
 
 @dataclass(frozen=True)
 class DaskEngine:
     """Run a batch's jobs on the Dask scheduler at `address` (tcp://HOST:PORT).
 
-    At most `window` jobs are submitted at a time (more as results come back), so the
-    client's and the scheduler's memory do not grow with the library. `retries` is
-    dask's: how often a job whose function raised is run again (run_job turns every
-    error into a failed result, so this covers failures around it, such as a result
-    that did not arrive); a dead worker is the scheduler's allowed-failures.
+    Jobs go out in chunks of `chunk` (None: chunk_size() for the cluster's threads), one
+    Dask task each. At most `window` jobs are submitted at a time (more as results come
+    back), so the client's and the scheduler's memory do not grow with the library.
+    `retries` is dask's: how often a task whose function raised is run again (run_job
+    turns every error into a failed result, so this covers failures around it, such as
+    a result that did not arrive). A dead worker is the scheduler's allowed-failures;
+    when a chunk of several jobs has used them up, each of its jobs is sent again alone
+    (as the local engine does), and a job alone is failed after ALONE_TRIES such
+    verdicts, so that only the job that kills its workers is failed.
     """
 
     address: str
     window: int = 1000
     retries: int = 1
     timeout: float = 30.0
+    chunk: int | None = None
 
     def connect(self) -> Any:
         """A distributed.Client for the scheduler, or a MeshgenError saying why not."""
@@ -75,7 +106,12 @@ class DaskEngine:
 
     def run(self, todo: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
             finish: Progress) -> None:
-        """Submit every job, collect each result as it ends and pass it to `finish`."""
+        """Submit every job, collect each result as it ends and pass it to `finish`.
+
+        Chunks go to the scheduler a window at a time (one message per window, not per
+        job), then another half window whenever half of it has come back; results come
+        back with their futures (no round trip per result).
+        """
         if not todo:
             return
         from distributed import as_completed
@@ -83,43 +119,73 @@ class DaskEngine:
 
         client = self.connect()
         token = uuid.uuid4().hex[:12]
-        owners: dict[str, Job] = {}
+        size = self.chunk or chunk_size(len(todo), sum(client.nthreads().values()))
+        owners: dict[str, list[Job]] = {}
         live: dict[str, Any] = {}  # submitted, not yet back
-        queue = iter(enumerate(todo))
-        running = as_completed(loop=client.loop)
+        in_flight = 0  # jobs in the live chunks
+        running = as_completed(loop=client.loop, with_results=True, raise_errors=False)
+        waiting = [todo[i : i + size] for i in range(0, len(todo), size)]
+        waiting.reverse()  # (popped from the end: in the order of todo)
+        count = 0
+        strikes: dict[Job, int] = {}  # a job's verdicts of KilledWorker, run alone
 
-        def submit_next() -> None:
-            index, job = next(queue, (None, None))
-            if job is None:
+        def submit(room: int) -> None:
+            nonlocal in_flight, count
+            chunks: list[list[Job]] = []
+            while waiting and room > 0:
+                chunks.append(waiting.pop())
+                room -= len(chunks[-1])
+            if not chunks:
                 return
-            future = client.submit(_remote, _absolute(job), task, previous.get(job), digest,
-                                   key=f"meshgen-{task.kind}-{token}-{index}", pure=False,
-                                   retries=self.retries)
-            owners[future.key] = job
-            live[future.key] = future
-            running.add(future)
+            keys = [f"meshgen-{task.kind}-{token}-{count + i}" for i in range(len(chunks))]
+            count += len(chunks)
+            futures = client.map(
+                _remote, [[_absolute(job) for job in c] for c in chunks],
+                [[previous.get(job) for job in c] for c in chunks], key=keys, pure=False,
+                retries=self.retries, task=task, digest=digest)
+            for jobs, future in zip(chunks, futures):
+                owners[future.key] = jobs
+                live[future.key] = future
+                in_flight += len(jobs)
+            running.update(futures)
 
         try:
-            for _ in range(self.window):
-                submit_next()
-            for future in running:
-                job = owners.pop(future.key)
+            window = max(1, self.window)
+            submit(window)
+            for future, value in running:
+                jobs = owners.pop(future.key)
                 live.pop(future.key, None)
-                try:
-                    result = future.result()
-                    result.job = job
-                except KilledWorker as exc:
-                    result = JobResult(job, "failed", error="the Dask workers running it "
-                                       f"died, too often to try again ({type(exc).__name__})")
-                except Exception as exc:  # raised on the worker: meshgen missing there, ...
-                    result = JobResult(job, "failed", error=" ".join(
-                        f"on the cluster: {type(exc).__name__}: {exc}".split()))
+                in_flight -= len(jobs)
+                done = future.status == "finished"
                 future.release()
-                finish(result)
-                submit_next()
+                if done:
+                    for job, result in zip(jobs, value):
+                        result.job = job
+                        finish(result)
+                else:  # (value is the exception's type, value and traceback)
+                    exc = value[1] if isinstance(value, tuple) else value
+                    if isinstance(exc, KilledWorker) and len(jobs) == 1:
+                        strikes[jobs[0]] = strikes.get(jobs[0], 0) + 1
+                    if isinstance(exc, KilledWorker) and strikes.get(jobs[0], 0) < ALONE_TRIES:
+                        waiting.extend([job] for job in reversed(jobs))  # next, one by one
+                    else:
+                        for job in jobs:
+                            finish(JobResult(job, "failed", error=_failure(exc)))
+                if in_flight <= window // 2:
+                    submit(window - in_flight)
         finally:
             try:
                 if live:  # interrupted: what has not started does not start
                     client.cancel(list(live.values()))
             finally:
                 client.close()
+
+
+def _failure(exc: BaseException) -> str:
+    """The manifest's error for a job whose Dask task failed."""
+    from distributed.scheduler import KilledWorker
+
+    if isinstance(exc, KilledWorker):
+        return ("the Dask workers running it died, too often to try again "
+                f"({type(exc).__name__})")
+    return " ".join(f"on the cluster: {type(exc).__name__}: {exc}".split())

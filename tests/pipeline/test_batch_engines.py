@@ -10,6 +10,7 @@ test fails. Thumbnails are 32x32 pixels here to keep the render batch short.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import os
@@ -144,7 +145,15 @@ def engine(request):
     address, client = request.getfixturevalue("cluster")
 
     def kill_remote():
-        pids = sorted(client.run(os.getpid).values())
+        # a worker that crash.obj has just killed is still listed while its nanny restarts
+        # it: ask the ones that answer
+        pids = []
+        for _ in range(100):
+            pids = sorted(client.run(os.getpid, on_error="ignore").values())
+            if pids:
+                break
+            time.sleep(0.1)
+        assert pids, "no Dask worker answered"
         os.kill(pids[0], signal.SIGKILL)
 
     return DaskEngine(address), kill_remote
@@ -292,6 +301,8 @@ def test_a_killed_worker_loses_no_input_and_leaves_no_partial_file(engine, libra
     exporters.write_mesh(sphere(1.0, 6, 4), inputs / "crash.obj")
     out, manifest_path = tmp_path / "out", tmp_path / "m.jsonl"
     jobs = plan([str(inputs)], out, ".glb")
+    if isinstance(eng, DaskEngine):  # chunks of several jobs: crash.obj's neighbours too
+        eng = dataclasses.replace(eng, chunk=8)
     killed = []
 
     def progress(result):
@@ -316,7 +327,11 @@ def test_a_killed_worker_loses_no_input_and_leaves_no_partial_file(engine, libra
             back = exporters.read_mesh(out / (Path(name).stem + ".glb"))
             assert back.triangle_count == triangles[name]
     ok = [n for n, e in by_name.items() if e["status"] == "ok"]
-    assert len(ok) >= 55, [e["error"] for e in entries if e["status"] == "failed"]
+    # only what cannot be read and what kills every worker that tries it fail: the jobs
+    # of a killed worker, and those that shared a chunk with crash.obj, are run again
+    failed = {n: e["error"] for n, e in by_name.items() if e["status"] == "failed"}
+    expected = {"crash.obj", *CORRUPT}
+    assert set(failed) == expected, {n: e for n, e in failed.items() if n not in expected}
     assert sorted(p.name for p in out.iterdir()) == sorted(Path(n).stem + ".glb" for n in ok)
     no_partials(out)
     assert sum(r.status == "failed" for r in results) == len(entries) - len(ok)
