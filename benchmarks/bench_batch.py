@@ -6,12 +6,17 @@ loop of single `meshgen convert` calls, in one run.
 Every number is the wall time per file of the whole command, start-up included (the
 cluster's command pays for importing distributed and connecting). The cluster is
 distributed's LocalCluster (two worker processes of one thread, as the tests' `dask
-worker --nthreads 1`), started once and warmed by a first batch like the local engine.
+worker --nthreads 1`). It runs only while its own command is timed: even idle, a
+scheduler and its workers take a share of the two cores (heartbeats, monitors), which
+would slow the local engine's runs and flatter the cluster. Each time it is started it
+is warmed by a small batch first (the workers' imports), as the local engine is warmed
+by a first run; the command timed is the one that finds it running, as a user's does.
 The shell loop runs over the first LOOP_FILES meshes only, as in bench_convert.
 """
 
 from __future__ import annotations
 
+import os
 import tempfile
 from pathlib import Path
 
@@ -26,32 +31,45 @@ def _command(meshgen: str, src: Path, out: Path, *engine: str) -> list[str]:
     return [meshgen, "convert", str(src), "-o", str(out), "--to", "glb", "--force", *engine]
 
 
-def run() -> list[Result]:
+def _cluster_run(command: list[str], root: Path, src: Path) -> float:
+    """Time `command` (a --scheduler batch) against a freshly started and warmed cluster."""
     from distributed import LocalCluster
 
+    with tempfile.TemporaryDirectory(dir=root) as scratch, LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+        local_directory=scratch,
+    ) as cluster:
+        address = cluster.scheduler_address
+        warm = Path(scratch) / "warm"
+        warm.mkdir()
+        for source in sorted(src.iterdir())[:8]:
+            os.link(source, warm / source.name)
+        _timed(_command(command[0], warm, Path(scratch) / "warm-out", "--scheduler", address))
+        return _timed([*command, "--scheduler", address])
+
+
+def run() -> list[Result]:
     meshgen = meshgen_command()
     count = max(1, min(LOOP_FILES, FILES))
-    with tempfile.TemporaryDirectory() as tmp, LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-        local_directory=tmp,
-    ) as cluster:
+    with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         src = root / "in"
         _generate(src, FILES)
-        engines = {"j1": ("-j", "1"), "j2": ("-j", "2"),
-                   "dask": ("--scheduler", cluster.scheduler_address)}
-        commands = {k: _command(meshgen, src, root / k, *v) for k, v in engines.items()}
-        if not SMOKE:  # page cache, bytecode and the workers' imports warm for everyone
+        commands = {"j1": _command(meshgen, src, root / "j1", "-j", "1"),
+                    "j2": _command(meshgen, src, root / "j2", "-j", "2")}
+        dask = _command(meshgen, src, root / "dask")
+        if not SMOKE:  # page cache and bytecode warm for everyone
             for command in commands.values():
                 _timed(command)
         # interleaved, best of two each: the machine's other load shifts between runs
-        times: dict[str, list[float]] = {k: [] for k in commands}
+        times: dict[str, list[float]] = {k: [] for k in [*commands, "dask"]}
         for _ in range(1 if SMOKE else 2):
             for key, command in commands.items():
                 times[key].append(_timed(command))
+            times["dask"].append(_cluster_run(dask, root, src))
         per_file = {k: min(v) / FILES for k, v in times.items()}
         loop = _loop(meshgen, src, root / "loop", count) / count
-        for key in commands:
+        for key in times:
             written = len(list((root / key).glob("*.glb")))
             if written != FILES:
                 raise AssertionError(f"the {key} batch wrote {written} of {FILES} files")

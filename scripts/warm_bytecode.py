@@ -24,6 +24,9 @@ LAZY = [
     "pyrender", "pyrender.platforms.egl", "pyrender.platforms.osmesa", "OpenGL.GL", "OpenGL.EGL",
     "PIL.Image", "PIL.ImageDraw", "PIL.ImageFont", "imageio.v3", "pyarrow", "pyarrow.csv",
     "rich.console", "rich.progress", "rich.table",
+    # --scheduler's client, and the `dask scheduler` / `dask worker` commands (the cluster
+    # extra: left uncached where it is not installed)
+    "distributed", "distributed.cli.dask_scheduler", "distributed.cli.dask_worker",
 ]
 
 
