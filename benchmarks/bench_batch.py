@@ -22,7 +22,7 @@ from pathlib import Path
 
 from benchmarks.bench_convert import LOOP_FILES, _generate, _loop, _timed
 from benchmarks.bench_startup import meshgen_command
-from benchmarks.harness import SMOKE, Result, scaled
+from benchmarks.harness import SMOKE, Result, Timing, scaled
 
 FILES = scaled(400, 4)
 
@@ -61,13 +61,13 @@ def run() -> list[Result]:
         if not SMOKE:  # page cache and bytecode warm for everyone
             for command in commands.values():
                 _timed(command)
-        # interleaved, best of two each: the machine's other load shifts between runs
+        # interleaved, three runs each: the machine's other load shifts between runs
         times: dict[str, list[float]] = {k: [] for k in [*commands, "dask"]}
-        for _ in range(1 if SMOKE else 2):
+        for _ in range(1 if SMOKE else 3):
             for key, command in commands.items():
                 times[key].append(_timed(command))
             times["dask"].append(_cluster_run(dask, root, src))
-        per_file = {k: min(v) / FILES for k, v in times.items()}
+        per_file = {k: Timing(tuple(t / FILES for t in v)) for k, v in times.items()}
         loop = _loop(meshgen, src, root / "loop", count) / count
         for key in times:
             written = len(list((root / key).glob("*.glb")))
