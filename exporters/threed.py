@@ -29,10 +29,6 @@ from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
 
-#: what this module's reader and writer import on first use (a batch that forks its
-#: workers imports them once, before it forks: the registry's modules_for lists them)
-LIBRARIES = ("pyarrow", "pyarrow.csv")
-
 _SECTIONS = (("positions", 3, "x y z"), ("normals", 3, "x y z"), ("texture coordinates", 2, "u v"))
 
 
@@ -129,7 +125,7 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
     else:
         # Arrow parses the three blocks in threads (it releases the GIL while NumPy parses
         # the indices holding it), so both cores stay busy
-        with ThreadPoolExecutor(max_workers=len(spans)) as pool:
+        with ThreadPoolExecutor(max_workers=min(len(spans), threads.available())) as pool:
             jobs = [pool.submit(_plain_rows, view[a:b], width, count) for a, b, width in spans]
             index = _plain_indices(data[:end])
             blocks = [job.result() for job in jobs]

@@ -31,7 +31,9 @@ from meshgen.mesh import Mesh, concatenate
 TEXT_DIGITS = 9
 
 #: what this module's readers and writers import on first use (a batch that forks its
-#: workers imports them once, before it forks: the registry's modules_for lists them)
+#: workers imports them once, before it forks: the registry's modules_for lists them;
+#: the .3d module lists none: pyarrow starts its allocator's threads when imported, and
+#: each worker imports it for itself)
 LIBRARIES = ("trimesh", "trimesh.exchange.load")
 
 #: the formats this module registers, by name (also trimesh's file_type)

@@ -1,10 +1,11 @@
 """How many threads one process may spend on a bulk step (parsing or writing the numbers of
-a big `.3d`): every CPU of the machine, unless a batch has given this process its share.
+a big `.3d`): every CPU this process may run on, unless a batch has given it its share.
 
 A batch runs one job per worker process, and its workers already keep the CPUs busy;
 threads on top of that only contend (two 2-thread parsers on 2 CPUs run each job a third
 slower than two 1-thread ones). So a batch worker is limited to CPUs // workers (at
-least one) before its first job, and Apache Arrow's own thread pool with it.
+least one) before its first job, and Apache Arrow's own thread pool with it; without a
+limit Arrow keeps its own default.
 """
 
 from __future__ import annotations
@@ -13,11 +14,25 @@ import os
 import sys
 
 _limit: int | None = None
+_arrow_default: int | None = None  # Arrow's pool size before meshgen limited it
+
+
+def cpus() -> int:
+    """The CPUs this process may run on (its affinity mask where the system has one)."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
 
 
 def available() -> int:
     """The threads a bulk step of this process may use (1 or more)."""
-    return _limit or os.cpu_count() or 1
+    return _limit or cpus()
+
+
+def current_limit() -> int | None:
+    """The limit set by `limit` (None: none)."""
+    return _limit
 
 
 def limit(threads: int | None) -> None:
@@ -29,12 +44,20 @@ def limit(threads: int | None) -> None:
 
 
 def share(workers: int) -> int:
-    """One worker's share of this machine's CPUs when `workers` run at once (1 or more)."""
-    return max(1, (os.cpu_count() or 1) // max(1, workers))
+    """One worker's share of this process's CPUs when `workers` run at once (1 or more)."""
+    return max(1, cpus() // max(1, workers))
 
 
 def arrow_threads() -> None:
-    """Size Arrow's CPU thread pool to the limit (called when meshgen first uses pyarrow)."""
+    """Size Arrow's CPU thread pool to the limit, or give it back its own default when
+    there is none (called when meshgen first uses pyarrow, and on every change)."""
+    global _arrow_default
     import pyarrow
 
-    pyarrow.set_cpu_count(available())
+    if _limit is not None:
+        if _arrow_default is None:
+            _arrow_default = pyarrow.cpu_count()
+        pyarrow.set_cpu_count(_limit)
+    elif _arrow_default is not None:
+        pyarrow.set_cpu_count(_arrow_default)
+        _arrow_default = None

@@ -428,8 +428,8 @@ def preload(task: Task | Options, jobs: Iterable[Job] = ()) -> list[str]:
     from meshgen.exporters import registry
 
     names = dict.fromkeys(as_task(task).preload())
-    by_suffix = {p.suffix.lower(): p for job in jobs for p in (job.source, job.target)}
-    for path in by_suffix.values():
+    by_format = {p.suffix.lower(): p for job in jobs for p in (job.source, job.target)}
+    for path in by_format.values():
         try:
             names.update(dict.fromkeys(registry.modules_for(path)))
         except ImportError:

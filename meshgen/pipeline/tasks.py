@@ -68,7 +68,7 @@ class ConvertTask:
         """Modules every worker needs (imported once in a parent that forks its workers)."""
         names = ["meshgen.exporters", "meshgen.ops"]
         if self.options.repair:
-            names += ["pymeshlab", "meshgen.validation"]
+            names += ["pymeshlab", "trimesh", "meshgen.validation"]
         if self.options.unwrap:
             names.append("xatlas")
         if self.options.draco:

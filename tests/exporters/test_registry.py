@@ -64,31 +64,33 @@ def test_a_format_cannot_take_a_built_in_extension():
     assert "mine" not in registry._BY_NAME
 
 
-def test_readable_extensions_are_those_of_the_formats_that_read_meshes():
-    found = {ext for fmt in registry.formats() if fmt.read_mesh for ext in fmt.extensions}
-    assert registry.readable_extensions() == found
-    assert ".png" not in found and ".3d" in found
-
-
 def test_readable_extensions_are_known_without_loading_the_format_modules(tmp_path):
-    # a folder scan (meshgen convert DIR -o OUT) must not pay for usd-core and trimesh
+    # a folder scan (meshgen convert DIR -o OUT) must not pay for usd-core and trimesh; and
+    # what the registry knows before loading a module is what the module then registers
     probe = (
         "import json, sys\n"
         "from meshgen.exporters import registry\n"
-        "exts = registry.readable_extensions()\n"
-        "print(json.dumps([sorted(exts), sorted(m for m in sys.modules "
-        "if m.split('.')[0] in ('pxr', 'trimesh', 'pygltflib', 'pyarrow'))]))\n"
+        "before = sorted(registry.readable_extensions())\n"
+        "loaded = sorted(m for m in sys.modules "
+        "if m.split('.')[0] in ('pxr', 'trimesh', 'pygltflib', 'pyarrow') "
+        "or m.startswith('meshgen.exporters.') and m.rsplit('.', 1)[1] in "
+        "('threed', 'gltf', 'usd', 'preview', 'trimesh_io'))\n"
+        "found = sorted({e for f in registry.formats() if f.read_mesh for e in f.extensions})\n"
+        "after = sorted(registry.readable_extensions())\n"
+        "print(json.dumps([before, loaded, found, after]))\n"
     )
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                           cwd=tmp_path, timeout=60)
     assert done.returncode == 0, done.stderr
-    exts, libraries = json.loads(done.stdout)
-    assert ".usdz" in exts and ".obj" in exts and ".gif" not in exts
-    assert libraries == []
+    before, loaded, found, after = json.loads(done.stdout)
+    assert loaded == []
+    assert before == found == after
+    assert ".usdz" in before and ".obj" in before and ".3d" in before
+    assert not {".png", ".gif", ".mp4"} & set(before)
 
 
 @pytest.mark.parametrize(("name", "wanted", "not_wanted"), [
-    ("a.3d", ["meshgen.exporters.threed", "pyarrow.csv"], ["trimesh"]),
+    ("a.3d", ["meshgen.exporters.threed"], ["trimesh", "pyarrow"]),
     ("a.OBJ", ["meshgen.exporters.trimesh_io", "trimesh"], ["pyarrow"]),
     ("a.glb", ["meshgen.exporters.gltf"], ["trimesh", "pyarrow"]),
 ])

@@ -23,19 +23,19 @@ def no_limit():
 
 
 def test_the_default_is_every_cpu_and_a_limit_holds_until_lifted():
-    assert threads.available() == (os.cpu_count() or 1)
+    assert threads.available() == threads.cpus()
     threads.limit(1)
     assert threads.available() == 1
     threads.limit(0)  # (at least one)
     assert threads.available() == 1
     threads.limit(None)
-    assert threads.available() == (os.cpu_count() or 1)
+    assert threads.available() == threads.cpus()
 
 
 @pytest.mark.parametrize(("cpus", "workers", "share"), [(2, 2, 1), (8, 2, 4), (2, 4, 1),
                                                         (1, 1, 1), (16, 3, 5)])
 def test_a_workers_share_of_the_cpus(monkeypatch, cpus, workers, share):
-    monkeypatch.setattr(os, "cpu_count", lambda: cpus)
+    monkeypatch.setattr(threads, "cpus", lambda: cpus)
     assert threads.share(workers) == share
 
 
@@ -44,12 +44,14 @@ def test_arrows_thread_pool_follows_the_limit():
     from meshgen.exporters import _decimal
 
     _decimal._arrow()
+    default = pyarrow.cpu_count()
     threads.limit(1)
     assert pyarrow.cpu_count() == 1
     threads.limit(None)
-    assert pyarrow.cpu_count() == (os.cpu_count() or 1)
+    assert pyarrow.cpu_count() == default  # Arrow's own default again
 
 
+@pytest.mark.skipif(threads.cpus() < 2, reason="one CPU: the bulk path has no threads")
 def test_a_big_file_is_parsed_without_threads_under_a_limit_of_one(monkeypatch):
     text = mesh_to_bytes(sphere(1.0, 120, 100))
     assert len(text) >= threed._THREADS_FROM  # (without the limit: in threads)
@@ -76,6 +78,10 @@ def _limit_in_worker(job, task, previous, digest):
     return result
 
 
+def test_the_cpus_are_those_this_process_may_run_on():
+    assert threads.cpus() == len(os.sched_getaffinity(0))
+
+
 def test_local_batch_workers_get_their_share(tmp_path, monkeypatch):
     from meshgen import exporters
 
@@ -86,5 +92,5 @@ def test_local_batch_workers_get_their_share(tmp_path, monkeypatch):
     results = batch.run_batch(jobs, Options(to_format="glb"), workers=2)
     share = threads.share(2)
     assert {r.error for r in results} == {f"threads={share}"}
-    assert threads.available() == (os.cpu_count() or 1)  # the parent keeps every CPU
+    assert threads.available() == threads.cpus()  # the parent keeps every CPU
     assert all(Path(j.target).exists() for j in jobs)
