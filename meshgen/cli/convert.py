@@ -217,9 +217,10 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
     if len(shown) < len(results):
         more = len(results) - len(shown)
         noun = "other file" if shown else "file"
+        where = (f"{args.manifest} records each one" if args.manifest
+                 else "--manifest FILE would record each one")
         console.print(f"{plural(more, noun)} converted or up to date without notes, not "
-                      f"listed (over {TABLE_FILES} files; --manifest FILE records each one)",
-                      highlight=False)
+                      f"listed (over {TABLE_FILES} files; {where})", highlight=False)
     _print_batch_warnings(results)
     console.print(_batch.counts_line(results, "converted"), highlight=False)
     return 1 if any(r.status == "failed" for r in results) else 0

@@ -5,10 +5,12 @@ a job is two absolute paths and the task's settings, so this process (the client
 reads a mesh; each worker reads its input, writes its outputs (atomically) and sends back
 a JobResult. The client writes the manifest and reports progress as results arrive.
 
-A worker that dies mid-task does not lose it: the scheduler runs it again on another
-worker, up to its `distributed.scheduler.allowed-failures` limit (3 by default), after
-which the job is recorded failed (KilledWorker). `distributed` is imported here only,
-when a scheduler address is given.
+Jobs travel in chunks, one Dask task each (DaskEngine). A worker that dies mid-task does
+not lose it: the scheduler runs it again on another worker, up to its
+`distributed.scheduler.allowed-failures` limit (3 by default); a chunk that fails is
+split and its jobs are run one at a time, and a job alone that still kills its workers
+is recorded failed (KilledWorker). `distributed` is imported here only, when a
+scheduler address is given.
 """
 
 from __future__ import annotations
@@ -40,20 +42,44 @@ def _absolute(job: Job) -> Job:
     return Job(Path(os.path.abspath(job.source)), Path(os.path.abspath(job.target)))
 
 
+def _cancelled() -> bool:
+    """True when the client has cancelled the Dask task this thread is running (its state
+    on this worker is then "cancelled"; a running task cannot be stopped from outside)."""
+    try:
+        from distributed import get_worker
+
+        worker = get_worker()
+        task = worker.state.tasks.get(worker.get_current_task())
+    except (ImportError, ValueError, KeyError, AttributeError):
+        return False
+    return task is not None and task.state == "cancelled"
+
+
 def _remote(jobs: list[Job], previous: list[dict | None], *, task: Task,
             digest: bool) -> list[JobResult]:
     """What a worker runs for one chunk of jobs (a module-level function: workers import it).
 
     A Dask worker runs as many chunks at once as it has threads, and a cluster is sized by
-    its workers and their threads: each job's bulk steps keep to one thread.
+    its workers and their threads: each job's bulk steps keep to one thread (and the
+    worker's own limit is given back after the chunk). A chunk that the client cancels
+    (Ctrl-C) stops before its next job.
     """
+    before = threads.current_limit()
     threads.limit(1)
-    return [run_job(job, task, last, digest) for job, last in zip(jobs, previous)]
+    try:
+        results = []
+        for job, last in zip(jobs, previous):
+            if _cancelled():
+                break
+            results.append(run_job(job, task, last, digest))
+        return results
+    finally:
+        threads.limit(before)
 
 
 #: how often a job run alone may be found among the tasks of workers that died before it is
-#: failed: the scheduler counts a death against every task the worker held, so a healthy
-#: file that shared a worker with one that kills it can be blamed once
+#: failed: the scheduler counts a death against every task the worker held (jobs run
+#: alone are run one at a time, but a chunk may share the worker)
 ALONE_TRIES = 2
 
 #: a chunk is at most this many jobs; automatic chunks give each worker thread about
@@ -78,11 +104,12 @@ class DaskEngine:
     Dask task each. At most `window` jobs are submitted at a time (more as results come
     back), so the client's and the scheduler's memory do not grow with the library.
     `retries` is dask's: how often a task whose function raised is run again (run_job
-    turns every error into a failed result, so this covers failures around it, such as
-    a result that did not arrive). A dead worker is the scheduler's allowed-failures;
-    when a chunk of several jobs has used them up, each of its jobs is sent again alone
-    (as the local engine does), and a job alone is failed after ALONE_TRIES such
-    verdicts, so that only the job that kills its workers is failed.
+    turns every error into a failed result, so this covers failures around it). A dead
+    worker is the scheduler's allowed-failures. A chunk of several jobs that fails
+    (KilledWorker once they are used up, or any other error) is split: its jobs become
+    suspects, run alone and one at a time (as the local engine runs a crashing job
+    alone), and a suspect is failed after ALONE_TRIES verdicts of KilledWorker, so that
+    only the job that kills its workers is failed.
     """
 
     address: str
@@ -90,6 +117,12 @@ class DaskEngine:
     retries: int = 1
     timeout: float = 30.0
     chunk: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.chunk is not None and self.chunk < 1:
+            raise ParameterError(f"a chunk is at least one job, got {self.chunk}")
+        if self.window < 1:
+            raise ParameterError(f"the window is at least one job, got {self.window}")
 
     def connect(self) -> Any:
         """A distributed.Client for the scheduler, or a MeshgenError saying why not."""
@@ -109,8 +142,9 @@ class DaskEngine:
         """Submit every job, collect each result as it ends and pass it to `finish`.
 
         Chunks go to the scheduler a window at a time (one message per window, not per
-        job), then another half window whenever half of it has come back; results come
-        back with their futures (no round trip per result).
+        job), then another half window whenever half of it has come back. On an
+        interrupt the chunks not yet back are cancelled: those not started do not start,
+        and a running one stops before its next job.
         """
         if not todo:
             return
@@ -119,63 +153,75 @@ class DaskEngine:
 
         client = self.connect()
         token = uuid.uuid4().hex[:12]
-        size = self.chunk or chunk_size(len(todo), sum(client.nthreads().values()))
         owners: dict[str, list[Job]] = {}
         live: dict[str, Any] = {}  # submitted, not yet back
-        in_flight = 0  # jobs in the live chunks
-        running = as_completed(loop=client.loop, with_results=True, raise_errors=False)
-        waiting = [todo[i : i + size] for i in range(0, len(todo), size)]
-        waiting.reverse()  # (popped from the end: in the order of todo)
-        count = 0
-        strikes: dict[Job, int] = {}  # a job's verdicts of KilledWorker, run alone
-
-        def submit(room: int) -> None:
-            nonlocal in_flight, count
-            chunks: list[list[Job]] = []
-            while waiting and room > 0:
-                chunks.append(waiting.pop())
-                room -= len(chunks[-1])
-            if not chunks:
-                return
-            keys = [f"meshgen-{task.kind}-{token}-{count + i}" for i in range(len(chunks))]
-            count += len(chunks)
-            futures = client.map(
-                _remote, [[_absolute(job) for job in c] for c in chunks],
-                [[previous.get(job) for job in c] for c in chunks], key=keys, pure=False,
-                retries=self.retries, task=task, digest=digest)
-            for jobs, future in zip(chunks, futures):
-                owners[future.key] = jobs
-                live[future.key] = future
-                in_flight += len(jobs)
-            running.update(futures)
-
+        state = {"in_flight": 0, "count": 0, "suspect": None}  # jobs live; tasks; a suspect's key
+        strikes: dict[Job, int] = {}  # a suspect's verdicts of KilledWorker
+        suspects: list[Job] = []  # run alone, one at a time, in this order
+        window = self.window
         try:
-            window = max(1, self.window)
-            submit(window)
+            size = self.chunk or chunk_size(len(todo), sum(client.nthreads().values()))
+            waiting = [todo[i : i + size] for i in range(0, len(todo), size)]
+            waiting.reverse()  # (popped from the end: in the order of todo)
+            running = as_completed(loop=client.loop, with_results=True, raise_errors=False)
+
+            def send(chunks: list[list[Job]]) -> list[str]:
+                first = state["count"]
+                keys = [f"meshgen-{task.kind}-{token}-{first + i}" for i in range(len(chunks))]
+                state["count"] += len(chunks)
+                futures = client.map(
+                    _remote, [[_absolute(job) for job in c] for c in chunks],
+                    [[previous.get(job) for job in c] for c in chunks], key=keys,
+                    pure=False, retries=self.retries, task=task, digest=digest)
+                for jobs, future in zip(chunks, futures):
+                    owners[future.key] = jobs
+                    live[future.key] = future
+                    state["in_flight"] += len(jobs)
+                running.update(futures)
+                return [future.key for future in futures]
+
+            def submit() -> None:
+                if state["suspect"] is None and suspects:
+                    state["suspect"] = send([[suspects.pop(0)]])[0]
+                if state["in_flight"] > window // 2:
+                    return
+                chunks: list[list[Job]] = []
+                room = window - state["in_flight"]
+                while waiting and room > 0:
+                    chunks.append(waiting.pop())
+                    room -= len(chunks[-1])
+                if chunks:
+                    send(chunks)
+
+            submit()
             for future, value in running:
                 jobs = owners.pop(future.key)
                 live.pop(future.key, None)
-                in_flight -= len(jobs)
-                done = future.status == "finished"
+                state["in_flight"] -= len(jobs)
+                if future.key == state["suspect"]:
+                    state["suspect"] = None
                 future.release()
-                if done:
+                if isinstance(value, list):  # the results (whatever the future's state now)
                     for job, result in zip(jobs, value):
                         result.job = job
                         finish(result)
+                    suspects.extend(jobs[len(value):])  # (a chunk stopped as if cancelled)
                 else:  # (value is the exception's type, value and traceback)
                     exc = value[1] if isinstance(value, tuple) else value
-                    if isinstance(exc, KilledWorker) and len(jobs) == 1:
+                    if len(jobs) > 1:
+                        suspects.extend(jobs)
+                    elif isinstance(exc, KilledWorker):
                         strikes[jobs[0]] = strikes.get(jobs[0], 0) + 1
-                    if isinstance(exc, KilledWorker) and strikes.get(jobs[0], 0) < ALONE_TRIES:
-                        waiting.extend([job] for job in reversed(jobs))  # next, one by one
+                        if strikes[jobs[0]] < ALONE_TRIES:
+                            suspects.append(jobs[0])
+                        else:
+                            finish(JobResult(jobs[0], "failed", error=_failure(exc)))
                     else:
-                        for job in jobs:
-                            finish(JobResult(job, "failed", error=_failure(exc)))
-                if in_flight <= window // 2:
-                    submit(window - in_flight)
+                        finish(JobResult(jobs[0], "failed", error=_failure(exc)))
+                submit()
         finally:
             try:
-                if live:  # interrupted: what has not started does not start
+                if live:  # interrupted: not started, not to start; running, to stop
                     client.cancel(list(live.values()))
             finally:
                 client.close()

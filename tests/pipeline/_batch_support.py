@@ -17,3 +17,17 @@ class CrashingConvert(ConvertTask):
         if "crash" in source.name:
             os._exit(7)
         return super().perform(source, target)
+
+
+@dataclasses.dataclass(frozen=True)
+class SlowMarker(ConvertTask):
+    """A quarter-second job that only writes its target: a batch to interrupt."""
+
+    def perform(self, source, target):
+        import time
+
+        from meshgen.pipeline.tasks import Performed
+
+        target.write_bytes(b"done")
+        time.sleep(0.25)
+        return Performed([target])

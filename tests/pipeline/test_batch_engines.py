@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _batch_support import CrashingConvert
+from _batch_support import CrashingConvert, SlowMarker
 from PIL import Image
 
 from meshgen import box, cylinder, exporters, sphere, torus
@@ -147,14 +147,16 @@ def engine(request):
     def kill_remote():
         # a worker that crash.obj has just killed is still listed while its nanny restarts
         # it: ask the ones that answer
-        pids = []
         for _ in range(100):
             pids = sorted(client.run(os.getpid, on_error="ignore").values())
-            if pids:
-                break
+            try:
+                if pids:
+                    os.kill(pids[0], signal.SIGKILL)
+                    return
+            except ProcessLookupError:  # (crash.obj got there first)
+                pass
             time.sleep(0.1)
-        assert pids, "no Dask worker answered"
-        os.kill(pids[0], signal.SIGKILL)
+        raise AssertionError("no Dask worker answered")
 
     return DaskEngine(address), kill_remote
 
@@ -366,3 +368,38 @@ def test_the_commands_on_a_cluster_and_the_status(cluster, library, tmp_path, ca
     assert main(["validate", pattern, "-o", f"{tmp_path / 'reports'}/"]) == 0
     assert (tmp_path / "reports" / "summary.html").is_file()
     assert len(triangles) == FILES
+
+
+# -- chunks on a cluster ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("jobs", "threads", "size"), [(400, 2, 25), (10_000, 2, 32), (5, 2, 1),
+                                                       (400, 64, 1), (100, 0, 12)])
+def test_chunks_give_each_worker_thread_several_and_stay_small(jobs, threads, size):
+    from meshgen.pipeline.cluster import chunk_size
+
+    assert chunk_size(jobs, threads) == size
+
+
+def test_an_interrupted_cluster_batch_stops_its_running_chunks(cluster, tmp_path):
+    address, _ = cluster
+    inputs = tmp_path / "in"
+    inputs.mkdir()
+    for i in range(24):
+        (inputs / f"j{i:02d}.3d").write_bytes(b"")
+    out = tmp_path / "out"
+    jobs = plan([str(inputs)], out, ".glb")
+    seen = []
+
+    def progress(result):
+        seen.append(result)
+        raise KeyboardInterrupt  # Ctrl-C once the first chunk of four is back
+
+    with pytest.raises(KeyboardInterrupt):
+        run_batch(jobs, SlowMarker(Options(to_format="glb")), progress=progress,
+                  engine=DaskEngine(address, chunk=4))
+    time.sleep(2.5)  # what still runs after the command has stopped would write now
+    written = sorted(p.name for p in out.iterdir())
+    # the first chunk, the one that ran beside it, and at most one more job on each
+    # worker: not the four chunks left (16 jobs)
+    assert len(seen) == 1 and 4 <= len(written) <= 10, written
