@@ -32,6 +32,14 @@ def test_every_built_in_format_registers_what_the_registry_lists():
         assert fmt.read_mesh is not None or fmt.write_mesh is not None or fmt.write_scene
 
 
+def _in_fresh_python(probe, folder):
+    """What `probe` prints as JSON, run in a new interpreter in `folder`."""
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          cwd=folder, timeout=60)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
 def test_looking_up_an_extension_imports_only_that_format_module(tmp_path):
     probe = (
         "import json, sys\n"
@@ -40,10 +48,7 @@ def test_looking_up_an_extension_imports_only_that_format_module(tmp_path):
         "print(json.dumps([fmt.name, sorted(m for m in sys.modules "
         "if m.startswith('meshgen.exporters.'))]))\n"
     )
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
-                          cwd=tmp_path, timeout=60)
-    assert done.returncode == 0, done.stderr
-    name, modules = json.loads(done.stdout)
+    name, modules = _in_fresh_python(probe, tmp_path)
     assert name == "3d"
     assert modules == ["meshgen.exporters._decimal", "meshgen.exporters.format",
                        "meshgen.exporters.registry", "meshgen.exporters.threed"]
@@ -79,10 +84,7 @@ def test_readable_extensions_are_known_without_loading_the_format_modules(tmp_pa
         "after = sorted(registry.readable_extensions())\n"
         "print(json.dumps([before, loaded, found, after]))\n"
     )
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
-                          cwd=tmp_path, timeout=60)
-    assert done.returncode == 0, done.stderr
-    before, loaded, found, after = json.loads(done.stdout)
+    before, loaded, found, after = _in_fresh_python(probe, tmp_path)
     assert loaded == []
     assert before == found == after
     assert ".usdz" in before and ".obj" in before and ".3d" in before
