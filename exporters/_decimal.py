@@ -42,17 +42,11 @@ _THREADS = 4  # at most; and no more than meshgen.threads allows
 
 
 def _arrow() -> tuple[Any, Any]:
-    global _ARROW_SIZED
     import pyarrow
     import pyarrow.csv
 
-    if not _ARROW_SIZED:  # Arrow's thread pool within this process's limit (meshgen.threads)
-        threads.arrow_threads()
-        _ARROW_SIZED = True
+    threads.arrow_threads()  # Arrow's thread pool within this process's limit, if any
     return pyarrow, pyarrow.csv
-
-
-_ARROW_SIZED = False
 
 
 # -- bulk rows (Arrow) --------------------------------------------------------------------

@@ -80,12 +80,6 @@ Progress = Callable[[JobResult], None]
 # -- planning -----------------------------------------------------------------------------------
 
 
-def readable_extensions() -> set[str]:
-    """Extensions a folder scan picks up: every format meshgen can read a mesh from."""
-    from meshgen.exporters import registry
-    return registry.readable_extensions()
-
-
 def expand_inputs(inputs: Iterable[str], recursive: bool = False) -> list[tuple[Path, Path]]:
     """Each input file with the folder its output path is relative to.
 
@@ -93,8 +87,10 @@ def expand_inputs(inputs: Iterable[str], recursive: bool = False) -> list[tuple[
     sub-folders, keeping the sub-folder layout) or a glob pattern (`**` needs `recursive`).
     A name that matches nothing is kept, so that it is reported as a failure.
     """
+    from meshgen.exporters import registry
+
     out: list[tuple[Path, Path]] = []
-    extensions = readable_extensions()
+    extensions = registry.readable_extensions()  # (every format that reads meshes)
     for item in inputs:
         path = Path(item)
         if path.is_dir():

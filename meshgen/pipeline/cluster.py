@@ -155,7 +155,9 @@ class DaskEngine:
         token = uuid.uuid4().hex[:12]
         owners: dict[str, list[Job]] = {}
         live: dict[str, Any] = {}  # submitted, not yet back
-        state = {"in_flight": 0, "count": 0, "suspect": None}  # jobs live; tasks; a suspect's key
+        in_flight = 0  # jobs in the live chunks
+        sent = 0  # tasks submitted (their keys count them)
+        suspect: str | None = None  # the key of the suspect out, if one is
         strikes: dict[Job, int] = {}  # a suspect's verdicts of KilledWorker
         suspects: list[Job] = []  # run alone, one at a time, in this order
         window = self.window
@@ -166,9 +168,9 @@ class DaskEngine:
             running = as_completed(loop=client.loop, with_results=True, raise_errors=False)
 
             def send(chunks: list[list[Job]]) -> list[str]:
-                first = state["count"]
-                keys = [f"meshgen-{task.kind}-{token}-{first + i}" for i in range(len(chunks))]
-                state["count"] += len(chunks)
+                nonlocal in_flight, sent
+                keys = [f"meshgen-{task.kind}-{token}-{sent + i}" for i in range(len(chunks))]
+                sent += len(chunks)
                 futures = client.map(
                     _remote, [[_absolute(job) for job in c] for c in chunks],
                     [[previous.get(job) for job in c] for c in chunks], key=keys,
@@ -176,17 +178,18 @@ class DaskEngine:
                 for jobs, future in zip(chunks, futures):
                     owners[future.key] = jobs
                     live[future.key] = future
-                    state["in_flight"] += len(jobs)
+                    in_flight += len(jobs)
                 running.update(futures)
                 return [future.key for future in futures]
 
             def submit() -> None:
-                if state["suspect"] is None and suspects:
-                    state["suspect"] = send([[suspects.pop(0)]])[0]
-                if state["in_flight"] > window // 2:
+                nonlocal suspect
+                if suspect is None and suspects:
+                    suspect = send([[suspects.pop(0)]])[0]
+                if in_flight > window // 2:
                     return
                 chunks: list[list[Job]] = []
-                room = window - state["in_flight"]
+                room = window - in_flight
                 while waiting and room > 0:
                     chunks.append(waiting.pop())
                     room -= len(chunks[-1])
@@ -197,9 +200,9 @@ class DaskEngine:
             for future, value in running:
                 jobs = owners.pop(future.key)
                 live.pop(future.key, None)
-                state["in_flight"] -= len(jobs)
-                if future.key == state["suspect"]:
-                    state["suspect"] = None
+                in_flight -= len(jobs)
+                if future.key == suspect:
+                    suspect = None
                 future.release()
                 if isinstance(value, list):  # the results (whatever the future's state now)
                     for job, result in zip(jobs, value):

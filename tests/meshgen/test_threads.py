@@ -94,3 +94,17 @@ def test_local_batch_workers_get_their_share(tmp_path, monkeypatch):
     assert {r.error for r in results} == {f"threads={share}"}
     assert threads.available() == threads.cpus()  # the parent keeps every CPU
     assert all(Path(j.target).exists() for j in jobs)
+
+
+def test_preload_imports_the_modules_of_the_formats_in_the_jobs_and_no_more():
+    from meshgen.pipeline.tasks import ConvertTask
+
+    jobs = [batch.Job(Path("a.3d"), Path("o/a.glb")), batch.Job(Path("b.OBJ"), Path("o/b.glb")),
+            batch.Job(Path("c.3D"), Path("o/c.glb"))]
+    names = batch.preload(ConvertTask(Options(to_format="glb")), jobs)
+    assert {"meshgen.exporters.threed", "meshgen.exporters.gltf",
+            "meshgen.exporters.trimesh_io", "trimesh"} <= set(names)
+    assert "pyarrow" not in names  # (its threads must not exist when workers fork)
+    assert len(names) == len(set(names))
+    only_3d = batch.preload(ConvertTask(Options(to_format="glb")), jobs[:1])
+    assert "trimesh" not in only_3d and "meshgen.exporters.trimesh_io" not in only_3d
