@@ -30,11 +30,17 @@ def turn_minus_z_toward(direction: object) -> np.ndarray:
     d = unit(direction)
     c = float(MINUS_Z @ d)
     axis = np.cross(MINUS_Z, d)
-    # near +Z, 1 + c cancels; (1 + c)(1 - c) = |a x d|^2 for unit vectors gives it exactly
-    w = 1.0 + c if c >= 0 else float(axis @ axis) / (1.0 - c)
-    if w == 0.0:
-        return np.array([0.0, 1.0, 0.0, 0.0])
-    q = np.array([*axis, w])
+    if c >= 0:
+        q = np.array([*axis, 1.0 + c])
+    else:
+        # near +Z, 1 + c cancels; (1 + c)(1 - c) = |a x d|^2 for unit vectors gives it
+        # exactly. Every part is then tiny: the axis is scaled to 1 first, so that no
+        # square underflows to a subnormal (d = (0, 5e-159, 1) lost 1.5e-6 of the norm)
+        scale = float(np.abs(axis).max())
+        if scale == 0.0:
+            return np.array([0.0, 1.0, 0.0, 0.0])
+        a = axis / scale
+        q = np.array([*a, scale * float(a @ a) / (1.0 - c)])
     return q / np.linalg.norm(q)
 
 

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from meshgen.scenes.orientation import (
     axis_angle_quaternions,
@@ -25,6 +25,8 @@ vector = st.tuples(coordinate, coordinate, coordinate).filter(
 
 @settings(max_examples=200, deadline=None)
 @given(direction=vector)
+@example(direction=(0.0, 5.315853191329308e-159, 7.0))  # squares below the normal range
+@example(direction=(0.0, 5.315853191329308e-159, 1.0))
 def test_turn_minus_z_toward_takes_minus_z_onto_the_direction_the_shortest_way(direction):
     q = turn_minus_z_toward(direction)
     d = np.asarray(direction) / np.linalg.norm(direction)
