@@ -52,50 +52,63 @@ def _arrow() -> tuple[Any, Any]:
 # -- bulk rows (Arrow) --------------------------------------------------------------------
 
 
-def format_rows(values: np.ndarray) -> bytes:
-    """A 2-D float32 or uint32 array as text, one row a line: ' ' between numbers, '\n' after.
+def format_rows(values: np.ndarray, *, delimiter: str = " ", eol: str = "\n") -> bytes:
+    """A 2-D float32 or uint32 array as text, one row a line: `delimiter` between numbers,
+    `eol` after each row.
 
     float32 values get the shortest digits that read back (through float64 or directly)
     to the same float32; NaN and infinity are the caller's to refuse.
     """
+    return b"".join(row_buffers(values, delimiter=delimiter, eol=eol))
+
+
+def row_buffers(values: np.ndarray, *, delimiter: str = " ", eol: str = "\n") -> list[Any]:
+    """`format_rows` as a list of buffers (bytes-like, to write or join), without copying
+    Arrow's output into one bytes object."""
     if values.ndim != 2 or not values.size:
-        return b""
+        return []
     pa, csv = _arrow()
-    options = csv.WriteOptions(include_header=False, delimiter=" ", quoting_style="none")
+    options = csv.WriteOptions(include_header=False, delimiter=delimiter, eol=eol,
+                               quoting_style="none")
     names = [str(j) for j in range(values.shape[1])]
 
-    def rows(start: int) -> bytes:
+    def rows(start: int) -> Any:
         part = values[start : start + _ROWS_PER_TASK]
         table = pa.Table.from_arrays([_to_arrow(pa, part[:, j]) for j in range(part.shape[1])],
                                      names=names)
         sink = pa.BufferOutputStream()
         csv.write_csv(table, sink, options)
-        return sink.getvalue().to_pybytes()
+        return sink.getvalue()
 
     starts = range(0, len(values), _ROWS_PER_TASK)
     workers = min(_THREADS, threads.available(), len(starts))
     if workers == 1:
-        return b"".join(map(rows, starts))
+        return list(map(rows, starts))
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        return b"".join(pool.map(rows, starts))
+        return list(pool.map(rows, starts))
 
 
 def read_rows(
-    data: bytes | bytearray | memoryview, width: int, dtype: type, delimiter: bytes = b" "
+    data: bytes | bytearray | memoryview, width: int, dtype: type, delimiter: bytes = b" ",
+    *, into: np.ndarray | None = None, use_threads: bool | None = None,
 ) -> np.ndarray | None:
     """Lines of `width` numbers separated by one `delimiter` as an (n, width) array of dtype
     (float32 through float64, or uint32); None when a line is not exactly that.
 
-    Empty lines are skipped (the caller checks the row count).
+    Empty lines are skipped (the caller checks the row count). With `into`, an (n, width)
+    array, the rows are written there, and there must be exactly n of them. `use_threads`
+    lets Arrow parse in its own threads (by default when meshgen.threads allows more than
+    one).
     """
     pa, csv = _arrow()
     names = [str(j) for j in range(width)]
     parse_as = pa.float64() if dtype == np.float32 else pa.uint32()
+    if use_threads is None:
+        use_threads = threads.available() > 1
     try:
         table = csv.read_csv(
             pa.py_buffer(data),
-            read_options=csv.ReadOptions(column_names=names,
-                                         use_threads=threads.available() > 1),
+            read_options=csv.ReadOptions(column_names=names, use_threads=use_threads),
             parse_options=csv.ParseOptions(delimiter=delimiter.decode(), quote_char=False),
             convert_options=csv.ConvertOptions(
                 column_types=dict.fromkeys(names, parse_as), null_values=[],
@@ -104,7 +117,12 @@ def read_rows(
         )
     except (pa.ArrowInvalid, pa.ArrowNotImplementedError):
         return None
-    out = np.empty((table.num_rows, width), dtype=dtype)
+    if into is None:
+        out = np.empty((table.num_rows, width), dtype=dtype)
+    elif into.shape == (table.num_rows, width):
+        out = into
+    else:
+        return None
     with np.errstate(over="ignore"):
         for j, column in enumerate(table.columns):
             if column.null_count:

@@ -16,12 +16,18 @@ infinity, an empty or truncated file, binary data.
 
 from __future__ import annotations
 
+import os
 import re
-from concurrent.futures import ThreadPoolExecutor
+import stat
+from collections import deque
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from functools import partial
 from pathlib import Path
+from typing import Any
 
 import numpy as np
-from meshgen.exporters._decimal import format_rows, parse_numbers, read_rows
+from meshgen.exporters._decimal import parse_numbers, read_rows, row_buffers
 from meshgen.exporters.format import Format
 
 from meshgen import threads
@@ -37,6 +43,11 @@ _SECTIONS = (("positions", 3, "x y z"), ("normals", 3, "x y z"), ("texture coord
 
 def mesh_to_bytes(mesh: Mesh) -> bytes:
     """The `.3d` text of a mesh (normals computed and uvs zero-filled when it has none)."""
+    return b"".join(_pieces(mesh))
+
+
+def _pieces(mesh: Mesh) -> list[Any]:
+    """The `.3d` text of a mesh as bytes-like pieces, in order."""
     for label in ("positions", "normals", "uvs"):
         array = getattr(mesh, label)
         finite = np.isfinite(array).all(axis=1) if array is not None else np.ones(1, bool)
@@ -50,30 +61,28 @@ def mesh_to_bytes(mesh: Mesh) -> bytes:
         mesh = mesh.with_vertex_normals()
     uvs = mesh.uvs if mesh.uvs is not None else np.zeros((mesh.vertex_count, 2), np.float32)
     count = b"%d\n" % mesh.vertex_count
-    # one index a line, then each line end made the comma that follows each index
-    indices = format_rows(mesh.triangles.reshape(-1, 1)).replace(b"\n", b",")
-    return b"".join(
-        [
-            indices,
-            b"\n",
-            count,
-            format_rows(mesh.positions),
-            count,
-            format_rows(mesh.normals),
-            count,
-            format_rows(uvs),
-        ]
-    )
+    return [
+        # one index a row, each row ended by a comma (Arrow refuses "," as both the
+        # delimiter and the row end, so the indices cannot go three to a row)
+        *row_buffers(mesh.triangles.reshape(-1, 1), eol=","),
+        b"\n",
+        count,
+        *row_buffers(mesh.positions),
+        count,
+        *row_buffers(mesh.normals),
+        count,
+        *row_buffers(uvs),
+    ]
 
 
 def write_threed(mesh: Mesh, path: str | Path) -> None:
     """Write `mesh` as a `.3d` file, atomically (a failed write leaves any old file as it was)."""
     try:
-        data = mesh_to_bytes(mesh)
+        pieces = _pieces(mesh)
     except MeshgenError as exc:
         raise MeshgenError(exc.message, file=path) from None
     with atomic_output(path, "wb") as handle:
-        handle.write(data)
+        handle.writelines(pieces)
 
 
 # -- reading ------------------------------------------------------------------------------
@@ -86,11 +95,20 @@ def read_threed(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     """
     del allow_outside
     path = Path(path)
+    name = path.stem
     try:
-        data = path.read_bytes()
+        with open(path, "rb") as handle:
+            info = os.fstat(handle.fileno())
+            if stat.S_ISREG(info.st_mode):
+                try:
+                    arrays = _parse_stream(partial(os.pread, handle.fileno()), info.st_size)
+                    return Mesh(*arrays, name=name, _owned=True)
+                except _NotPlainError:
+                    handle.seek(0)
+            data = handle.read()
     except OSError as exc:
         raise MeshgenError(f"cannot read: {exc.strerror}", file=path) from None
-    return parse_threed(data, file=path)
+    return Mesh(*_parse_careful(data, path), name=name, _owned=True)
 
 
 def parse_threed(data: bytes, file: str | Path | None = None) -> Mesh:
@@ -107,91 +125,167 @@ class _NotPlainError(Exception):
     """The fast path met something it does not handle; the careful path decides."""
 
 
-def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
-    """Files laid out as meshgen writes them (single spaces, LF, no blank lines), in bulk.
-
-    Anything unexpected, including every kind of error, raises _NotPlainError, so that the
-    careful path finds and names the line.
-    """
-    if not data.isascii() or not data.endswith(b"\n"):
-        raise _NotPlainError
-    # line 1: indices, each followed by a comma (the last comma may be missing)
-    end = data.find(b"\n")
-    spans, count = _plain_spans(data, end + 1)
-    view = memoryview(data)
-    if len(data) < _THREADS_FROM or threads.available() == 1:
-        index = _plain_indices(data[:end])
-        blocks = [_plain_rows(view[a:b], width, count) for a, b, width in spans]
-    else:
-        # Arrow parses the three blocks in threads (it releases the GIL while NumPy parses
-        # the indices holding it), so both cores stay busy
-        with ThreadPoolExecutor(max_workers=min(len(spans), threads.available())) as pool:
-            jobs = [pool.submit(_plain_rows, view[a:b], width, count) for a, b, width in spans]
-            index = _plain_indices(data[:end])
-            blocks = [job.result() for job in jobs]
-    if index.size and int(index.max()) >= count:
-        raise _NotPlainError
-    positions, normals, uvs = blocks
-    return positions, index, normals, uvs
-
-
+#: bytes read and parsed at a time: small enough to stay in the processor's cache from
+#: the read to the parse, big enough that each parsing call's own cost vanishes
+_CHUNK_BYTES = 1 << 22
 #: files of this many bytes or more are parsed in threads
 _THREADS_FROM = 1 << 20
 
 
-def _plain_spans(data: bytes, start: int) -> tuple[list[tuple[int, int, int]], int]:
-    """Where each block of numbers lies, from `start` (the first count line): (first byte,
-    end, numbers a row) of positions, normals and uvs, and the vertex count."""
-    spans = []
-    count = None
-    for number, (_, width, _) in enumerate(_SECTIONS):
-        stop = data.find(b"\n", start)
-        text = data[start:stop]
-        if stop < 0 or not text.isdigit() or (count is not None and int(text) != count):
-            raise _NotPlainError
-        count = int(text)
-        # a block ends where the next count line (the same number alone) starts, the last
-        # one at the end of the file; Arrow then checks that it holds `count` full rows
-        last = data.find(b"\n%d\n" % count, stop) + 1 if number < 2 else len(data)
-        if last <= 0:
-            raise _NotPlainError
-        spans.append((stop + 1, last, width))
-        start = last
-    return spans, count
+def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
+    """`_parse_stream` over bytes in memory."""
+    return _parse_stream(lambda size, at: data[at : at + size], len(data))
 
 
-def _plain_rows(text: memoryview, width: int, count: int) -> np.ndarray:
-    """`count` rows of `width` finite float32 numbers, or _NotPlainError."""
-    if not count:
-        if len(text):
-            raise _NotPlainError
-        return np.zeros((0, width), np.float32)
-    rows = read_rows(text, width, np.float32)
-    if rows is None or len(rows) != count or not np.isfinite(rows).all():
-        raise _NotPlainError  # a short row, a wrong count, NaN, or beyond float32
-    return rows
+def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndarray, ...]:
+    """Files laid out as meshgen writes them (single spaces, LF, no blank lines), in bulk.
 
-
-def _plain_indices(line: bytes) -> np.ndarray:
-    """The index line when it is digits and commas only, as (M, 3) uint32; else _NotPlainError.
-
-    NumPy's text reader takes the digits in one C pass (as fast as Arrow's reader, which
-    would first need every third comma made a line end); it raises on an empty token
-    ("1,,2"), and the checks below refuse anything else that the careful path would name.
+    `read(n, offset)` gives up to n bytes of the file from offset (as os.pread does), and
+    the file is `size` bytes long. It is read a chunk at a time, and each chunk is parsed
+    (in threads, for big files) while the next one is read. Anything unexpected, including
+    every kind of error, raises _NotPlainError, so that the careful path finds and names
+    the line.
     """
-    if not line:
-        return np.zeros((0, 3), np.uint32)
-    if line.translate(None, b"0123456789,"):
-        raise _NotPlainError  # spaces, signs, CR, letters: the careful path decides
-    tokens = line.count(b",") + (not line.endswith(b","))
+    workers = threads.available() if size >= _THREADS_FROM else 1
+    with _Steps(workers) as steps:
+        at, pieces = _index_line(read, steps)
+        count = None
+        blocks = []
+        for _, width, _ in _SECTIONS:
+            at, count = _count_line(read, at, count, width, size)
+            block = np.empty((count, width), np.float32)
+            at = _block_rows(read, at, block, steps)
+            blocks.append(block)
+        if read(1, at):
+            raise _NotPlainError  # more after the last texture coordinate
+        steps.finish()
+    index = np.concatenate([piece.result() for piece in pieces]) if pieces else None
+    if index is None or index.size % 3:
+        raise _NotPlainError
+    if index.size and int(index.max()) >= count:
+        raise _NotPlainError
+    positions, normals, uvs = blocks
+    return positions, index.reshape(-1, 3), normals, uvs
+
+
+class _Steps:
+    """Parsing steps, run in up to `workers` threads (inline for one), a few at most ahead
+    of the reader so that each chunk is parsed while it is still in the cache."""
+
+    def __init__(self, workers: int) -> None:
+        self._pool = ThreadPoolExecutor(max_workers=workers) if workers > 1 else None
+        self._ahead = 2 * workers
+        self._pending: deque[Future] = deque()
+
+    def __enter__(self) -> _Steps:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def submit(self, step: Callable[..., Any], *args: Any) -> Future:
+        if self._pool is None:
+            done: Future = Future()
+            done.set_result(step(*args))  # a refusal propagates at once
+            return done
+        while len(self._pending) >= self._ahead:
+            self._pending.popleft().result()
+        future = self._pool.submit(step, *args)
+        self._pending.append(future)
+        return future
+
+    def finish(self) -> None:
+        """Wait for every step; the first refusal raises."""
+        while self._pending:
+            self._pending.popleft().result()
+
+
+def _index_line(read: Callable[[int, int], bytes], steps: _Steps) -> tuple[int, list[Future]]:
+    """Line 1 in pieces that end at a comma, each parsed as a step: (where line 2 starts,
+    the steps, each giving its indices as uint32)."""
+    at = 0
+    pieces = []
+    while True:
+        chunk = read(_CHUNK_BYTES, at)
+        if not chunk:
+            raise _NotPlainError  # the file ends within its first line
+        end = chunk.find(b"\n")
+        if end >= 0:
+            pieces.append(steps.submit(_plain_indices, chunk[:end]))
+            return at + end + 1, pieces
+        cut = chunk.rfind(b",") + 1
+        if not cut:
+            raise _NotPlainError  # a chunk without a comma holds no plain index
+        pieces.append(steps.submit(_plain_indices, chunk[:cut]))
+        at += cut
+
+
+def _count_line(
+    read: Callable[[int, int], bytes], at: int, count: int | None, width: int, size: int
+) -> tuple[int, int]:
+    """The count line at `at`, equal to `count` if given: (where its block starts, count)."""
+    head = read(24, at)  # a count too long for that is no plain count
+    stop = head.find(b"\n")
+    text = head[:stop]
+    if stop < 0 or not text.isdigit() or (count is not None and int(text) != count):
+        raise _NotPlainError
+    count = int(text)
+    if count * 2 * width > size - at:  # each row takes 2 bytes a number at least
+        raise _NotPlainError  # (and no hostile count allocates beyond the file)
+    return at + stop + 1, count
+
+
+def _block_rows(
+    read: Callable[[int, int], bytes], at: int, block: np.ndarray, steps: _Steps
+) -> int:
+    """Fill `block` with the rows from `at`, chunk by chunk, as steps; where the block ends."""
+    row = 0
+    while row < len(block):
+        chunk = read(_CHUNK_BYTES, at)
+        line_ends = np.frombuffer(chunk, np.uint8) == ord("\n")
+        lines = int(np.count_nonzero(line_ends))
+        wanted = len(block) - row
+        if lines >= wanted:  # the block ends in this chunk, after its `wanted`-th line end
+            stop, lines = int(np.flatnonzero(line_ends)[wanted - 1]) + 1, wanted
+        elif lines:
+            stop = chunk.rfind(b"\n") + 1
+        else:
+            raise _NotPlainError  # the file ends, or a line longer than a chunk
+        steps.submit(_plain_rows, memoryview(chunk)[:stop], block[row : row + lines])
+        row += lines
+        at += stop
+    return at
+
+
+def _plain_rows(text: memoryview, into: np.ndarray) -> None:
+    """Fill `into` with the rows of finite float32 numbers in `text`, or _NotPlainError."""
+    rows = read_rows(text, into.shape[1], np.float32, into=into, use_threads=False)
+    if rows is None or not np.isfinite(rows).all():
+        raise _NotPlainError  # a short or blank row, NaN, or beyond float32
+
+
+def _plain_indices(text: bytes) -> np.ndarray:
+    """The indices in `text` (digits, each followed by a comma, the last one maybe not) as
+    uint32; else _NotPlainError.
+
+    NumPy's text reader takes the digits in one C pass, without the GIL. It raises on an
+    empty token ("1,,2") or one that is not an integer, and the checks below refuse what
+    it takes but the careful path would name (a sign, a number beyond uint32, a trailing
+    CR or space).
+    """
+    commas = np.count_nonzero(np.frombuffer(text, np.uint8) == ord(","))
+    tokens = int(commas) + (bool(text) and not text.endswith(b","))
+    if not tokens:
+        return np.zeros(0, np.uint32)
     try:
-        values = np.fromstring(line, dtype=np.int64, sep=",")
+        values = np.fromstring(text, dtype=np.int64, sep=",")
     except ValueError:
         raise _NotPlainError from None
     # (a number beyond int64 reads as its largest value, so the range check catches it)
-    if values.size != tokens or tokens % 3 or int(values.max()) >= 2**32:
+    if values.size != tokens or int(values.min()) < 0 or int(values.max()) >= 2**32:
         raise _NotPlainError
-    return values.astype(np.uint32).reshape(-1, 3)
+    return values.astype(np.uint32)
 
 
 _TEXT_BYTES = bytes(range(32, 127)) + b"\t\n\r\x0b\x0c"

@@ -369,6 +369,47 @@ def test_the_bulk_path_declines_what_the_careful_path_must_judge(change):
     error_of(text)  # and the careful path refuses it, naming the file
 
 
+@pytest.mark.parametrize("chunk", [64, 100, 257, 4096])
+def test_the_bulk_path_agrees_whatever_the_chunks_it_reads(monkeypatch, tmp_path, chunk):
+    # pieces of the index line, rows of a block and count lines fall across chunk edges
+    from meshgen.exporters import threed
+
+    mesh = sphere(1.0, 13, 11)
+    text = mesh_to_bytes(mesh)
+    monkeypatch.setattr(threed, "_CHUNK_BYTES", chunk)
+    monkeypatch.setattr(threed, "_THREADS_FROM", 0)  # and in threads, however small
+    assert_identical(Mesh(*threed._parse_fast(text)), mesh)
+    assert_identical(Mesh(*threed._parse_fast(SEED_TEXT)), parse_threed(SEED_TEXT))
+    (tmp_path / "sphere.3d").write_bytes(text)
+    assert_identical(read_threed(tmp_path / "sphere.3d"), mesh)
+
+
+@pytest.mark.parametrize(("change", "line"), [
+    pytest.param(lambda t: t.replace(b"\n8\n1 0 1\n", b"\n8\n1 0 1 \n", 1), None,
+                 id="trailing-space"),
+    pytest.param(lambda t: t.replace(b"\n8\n0 1 0", b"\n8\n\n0 1 0", 1), None,
+                 id="blank-line"),
+    pytest.param(lambda t: t[:-6], 27, id="truncated"),
+    pytest.param(lambda t: t.replace(b"\n8\n", b"\n99999999999999999\n", 1), 11,
+                 id="huge-count"),
+])
+def test_a_file_the_bulk_path_declines_is_read_or_named_by_line(tmp_path, change, line):
+    # read from a file, what the bulk path declines goes to the careful path as well
+    from meshgen.exporters import threed
+
+    text = change(SEED_TEXT)
+    with pytest.raises(threed._NotPlainError):
+        threed._parse_fast(text)
+    path = tmp_path / "bad.3d"
+    path.write_bytes(text)
+    if line is None:  # tolerated: the careful path reads it
+        assert_identical(read_threed(path), parse_threed(SEED_TEXT))
+        return
+    with pytest.raises(MeshgenError) as caught:
+        read_threed(path)
+    assert f"bad.3d:{line}:" in str(caught.value)
+
+
 @pytest.fixture(scope="module")
 def big_text():
     text = mesh_to_bytes(sphere(1.0, 120, 100))
