@@ -101,6 +101,17 @@ def _label_graph(targets: np.ndarray, rows: int) -> tuple[int, np.ndarray]:
     if rows == 0:
         return 0, np.zeros(0, dtype=np.int32)
     per_row = len(targets) // rows
+    if rows + len(targets) > SCIPY_FROM or "scipy.sparse.csgraph" in sys.modules:
+        # the rows are a CSR matrix as they stand: built here in the float64 that SciPy
+        # works in, the graph is not converted from COO, nor its values copied
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import connected_components
+
+        step = np.arange(0, len(targets) + 1, per_row, dtype=np.int64)
+        graph = csr_matrix((np.ones(len(targets)), np.asarray(targets), step),
+                           shape=(rows, rows))
+        n, labels = connected_components(graph, directed=False)
+        return int(n), labels
     return connected(rows, np.repeat(np.arange(rows, dtype=np.int32), per_row), targets)
 
 
@@ -135,9 +146,8 @@ class Topology:
 
         The edge key is lo * D + (hi - lo) with D the largest index gap plus one: it orders
         like (lo, hi) but needs fewer bits than lo * V + hi. When key and half-edge number
-        fit in 63 bits together they are packed into one int64 and sorted as values
-        (timsort profits from the runs a generated mesh's keys have, and no gather by
-        an argsort is needed); otherwise the keys are arg-sorted.
+        fit in 63 bits together they are packed into one int64 and sorted as values (no
+        gather by an argsort is needed); otherwise the keys are arg-sorted.
         """
         # (fresh big arrays cost page faults: the steps below work in place where they can)
         src, dst, count = self.src, self.dst, self.half_edge_count
@@ -158,7 +168,9 @@ class Topology:
         if index_bits + key_bits <= PACKED_BITS:
             key <<= index_bits
             key |= np.arange(count, dtype=np.int64)
-            key.sort(kind="stable")
+            # the half-edge number makes every packed key unique, so any sort gives the
+            # stable order: NumPy's default (SIMD) sort is twice as fast as its timsort here
+            key.sort()
             order = key & ((1 << index_bits) - 1)
             key >>= index_bits
         else:
@@ -230,8 +242,8 @@ class Topology:
 
         Two triangles with the same corners share all three edges. If one of those edges
         has three or more triangles, all of that edge's triangles are candidates;
-        otherwise each of the two only touches the other, and they make a component of
-        their own: the triangles of two-triangle components are candidates too.
+        otherwise each of the two only touches the other through all three of its edges:
+        the triangles whose three partners are one other triangle are candidates too.
         """
         parts = []
         many = np.flatnonzero(self.edge_count >= 3)
@@ -240,11 +252,11 @@ class Topology:
             offsets = np.repeat(self.edge_start[many], lengths)
             within = np.arange(lengths.sum()) - np.repeat(np.cumsum(lengths) - lengths, lengths)
             parts.append(self.order[offsets + within] // 3)
-        labels = self.component_of_triangle
-        sizes = np.bincount(labels, minlength=self.component_count)
-        pairs = np.flatnonzero(sizes == 2)
-        if len(pairs):
-            parts.append(np.flatnonzero(np.isin(labels, pairs)))
+        across = (self.partner // 3).reshape(-1, 3)
+        alike = (across[:, 0] == across[:, 1]) & (across[:, 1] == across[:, 2])
+        alike &= across[:, 0] != np.arange(self.face_count)
+        if alike.any():
+            parts.append(np.flatnonzero(alike))
         if not parts:
             return np.zeros(0, dtype=np.int64)
         return np.unique(np.concatenate(parts))

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from functools import cached_property
 
 import numpy as np
 
-from meshgen import geometry
+from meshgen import geometry, threads
 from meshgen.mesh import Mesh
 from meshgen.topology import Topology, rotate_corners
+
+#: meshes of this many triangles or more are analysed in two threads where two are allowed
+PARALLEL_FROM = 1 << 16
 
 
 class MeshAnalysis:
@@ -21,8 +25,31 @@ class MeshAnalysis:
 
     def __init__(self, mesh: Mesh, tolerance: float | None = None) -> None:
         self.mesh = mesh
-        self.welded = mesh.welded(tolerance)
-        self.tolerance = float(self.welded.tolerance)
+        self.tolerance = mesh.default_weld_tolerance() if tolerance is None else float(tolerance)
+        #: whether the checks may run in two threads (`shared_facts` first)
+        self.parallel = mesh.triangle_count >= PARALLEL_FROM and threads.available() >= 2
+        if not self.parallel:
+            self.welded = mesh.welded(tolerance)
+            return
+        # a big mesh's per-triangle geometry and per-vertex facts (none of them welded)
+        # are computed in a second thread while this one welds: both are NumPy steps that
+        # let the other run
+        def unwelded() -> None:
+            self.__dict__["_geometry"] = self._compute_geometry()
+            self.render_use  # noqa: B018
+            self.finite_triangles  # noqa: B018
+
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            job = pool.submit(unwelded)
+            self.welded = mesh.welded(tolerance)
+            job.result()
+
+    def shared_facts(self) -> None:
+        """Compute what checks of both kinds read (per-vertex and per-triangle facts, and
+        the welded topology's), so that two threads running checks do not race for it."""
+        for name in ("corner_columns", "render_use", "finite_positions", "all_finite",
+                     "finite_triangles", "collapsed", "degenerate"):
+            getattr(self, name)
 
     # -- geometry ------------------------------------------------------------------------
     # Per-triangle geometry is kept as structure-of-arrays, (3, M) with one row per axis:
@@ -69,6 +96,9 @@ class MeshAnalysis:
 
     @cached_property
     def _geometry(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        return self._compute_geometry()
+
+    def _compute_geometry(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Face normals, double areas, volume terms and zero-area flags in one pass.
 
         The corners (float32, around the centre; gathered once) are big and needed by

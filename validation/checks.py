@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -473,9 +474,38 @@ CHECKS: list[Check] = [
 ]
 
 
+#: the checks that read the welded topology (the others read per-vertex and per-triangle
+#: facts only)
+TOPOLOGICAL: frozenset[Check] = frozenset({
+    check_boundary, check_non_manifold, check_winding, check_orientation, check_duplicates,
+    check_seams,
+})
+
+
 def run_checks(analysis: MeshAnalysis, options: Options) -> list[Finding]:
-    """All findings for one mesh, most severe first (report order within a severity)."""
-    findings: list[Finding] = []
-    for check in CHECKS:
-        findings.extend(check(analysis, options))
+    """All findings for one mesh, most severe first (report order within a severity).
+
+    For a big mesh, where two threads are allowed, the checks that need no topology run in
+    a second thread while this one builds the topology and runs the others.
+    """
+    def run(checks: list[Check]) -> dict[Check, list[Finding]]:
+        return {check: check(analysis, options) for check in checks}
+
+    if analysis.parallel:
+        analysis.shared_facts()
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            side = pool.submit(run, [c for c in CHECKS if c not in TOPOLOGICAL])
+            # once the topology is built here, the second thread labels its fans and
+            # components (after its own checks) while this one runs the checks that do not
+            # read them; the two that do run last, here
+            topology = analysis.topology
+            labels = pool.submit(lambda: (topology.non_manifold_vertices, analysis.components))
+            last = (check_non_manifold, check_orientation)
+            found = run([c for c in CHECKS if c in TOPOLOGICAL and c not in last])
+            labels.result()
+            found.update(run(list(last)))
+            found.update(side.result())
+    else:
+        found = run(CHECKS)
+    findings = [finding for check in CHECKS for finding in found[check]]
     return sorted(findings, key=lambda f: f.severity)

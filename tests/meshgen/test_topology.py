@@ -88,3 +88,19 @@ def test_numpy_components_of_a_long_shuffled_chain():
     n, labels = topology.connected_small(5001, order[:-1], order[1:])
     assert n == 2  # the chain, and node 5000 alone
     assert set(labels[order].tolist()) == {0} and labels[5000] == 1
+
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(triangle, min_size=1, max_size=16))
+def test_components_of_a_triangle_soup_number_as_the_numpy_search_does(triangles):
+    # SciPy labels a graph handed to it as CSR rows (repeated links and self links
+    # included) as the NumPy search does: by each component's lowest node
+    import scipy.sparse.csgraph  # noqa: F401  (in sys.modules: the SciPy path is taken)
+
+    topo = topology.topology_of(np.array(triangles))
+    neighbour = topo.partner // 3
+    rows = np.repeat(np.arange(topo.face_count), 3)
+    expected_n, expected = topology.connected_small(topo.face_count, rows, neighbour)
+    assert topo.component_count == expected_n
+    np.testing.assert_array_equal(topo.component_of_triangle, expected)
