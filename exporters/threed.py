@@ -151,10 +151,10 @@ def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndar
         at, pieces = _index_line(read, steps)
         count = None
         blocks = []
-        for _, width, _ in _SECTIONS:
+        for number, (_, width, _) in enumerate(_SECTIONS):
             at, count = _count_line(read, at, count, width, size)
             block = np.empty((count, width), np.float32)
-            at = _block_rows(read, at, block, steps)
+            at = _block_rows(read, at, block, steps, followed=number < len(_SECTIONS) - 1)
             blocks.append(block)
         if read(1, at):
             raise _NotPlainError  # more after the last texture coordinate
@@ -237,17 +237,27 @@ def _count_line(
 
 
 def _block_rows(
-    read: Callable[[int, int], bytes], at: int, block: np.ndarray, steps: _Steps
+    read: Callable[[int, int], bytes], at: int, block: np.ndarray, steps: _Steps,
+    followed: bool,
 ) -> int:
-    """Fill `block` with the rows from `at`, chunk by chunk, as steps; where the block ends."""
+    """Fill `block` with the rows from `at`, chunk by chunk, as steps; where the block ends.
+
+    followed: a count line (the block's own count) comes next. Where a chunk holds it, the
+    rows after it are not counted; should a row be that number, the block seems to end
+    early, and the next block's parse declines the rest.
+    """
     row = 0
+    count_line = b"\n%d\n" % len(block) if followed else None
     while row < len(block):
         chunk = read(_CHUNK_BYTES, at)
-        line_ends = np.frombuffer(chunk, np.uint8) == ord("\n")
+        bound = chunk.find(count_line) + 1 if count_line is not None else 0
+        line_ends = np.frombuffer(chunk, np.uint8, count=bound or len(chunk)) == ord("\n")
         lines = int(np.count_nonzero(line_ends))
         wanted = len(block) - row
         if lines >= wanted:  # the block ends in this chunk, after its `wanted`-th line end
             stop, lines = int(np.flatnonzero(line_ends)[wanted - 1]) + 1, wanted
+        elif bound:
+            stop = bound
         elif lines:
             stop = chunk.rfind(b"\n") + 1
         else:

@@ -358,6 +358,7 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b",\n", b",,\n", 1), id="two-final-commas"),
     pytest.param(lambda t: t.replace(b"\n8\n", b"\n9\n", 1), id="count"),
     pytest.param(lambda t: t + b"1 0\n", id="trailing-row"),
+    pytest.param(lambda t: t.replace(b"\n1 0 -1\n", b"\n8\n", 1), id="row-like-a-count"),
 ])
 def test_the_bulk_path_declines_what_the_careful_path_must_judge(change):
     from meshgen.exporters import threed
