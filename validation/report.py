@@ -10,7 +10,6 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from meshgen.validation._memory import reuse_freed_memory
 from meshgen.validation.analysis import MeshAnalysis
 from meshgen.validation.checks import Options, run_checks
 from meshgen.validation.findings import Finding, Severity
@@ -19,6 +18,7 @@ from meshgen.validation.render import html_page, markdown
 
 from meshgen import __version__
 from meshgen.errors import ParameterError
+from meshgen.memory import reuse_freed_memory
 from meshgen.mesh import Mesh
 
 _VALUE = r"(?:-?[0-9][0-9.eE+-]*|null|true|false)"

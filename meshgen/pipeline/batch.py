@@ -30,6 +30,7 @@ from typing import Protocol
 
 from meshgen import threads
 from meshgen.errors import MeshgenError, ParameterError
+from meshgen.memory import reuse_freed_memory
 from meshgen.pipeline import manifest as _manifest
 from meshgen.pipeline.convert import Options, Outcome
 from meshgen.pipeline.tasks import ConvertTask, Task
@@ -149,17 +150,49 @@ def temporary_names(target: Path) -> re.Pattern[str]:
     return re.compile(rf"^(\.{name}\.[A-Za-z0-9_]+\.tmp|\.{stem}\.[A-Za-z0-9_]+\.tmp{suffix})$")
 
 
+_RANDOM = re.compile(r"[A-Za-z0-9_]+")
+
+
+class _Temporaries:
+    """Which names in one folder are temporaries of these targets: `temporary_names` of
+    each target at once, without compiling a pattern per target (a batch has thousands)."""
+
+    def __init__(self, targets: Iterable[Path]) -> None:
+        targets = list(targets)
+        self._names = {t.name for t in targets}
+        self._stems = {(t.stem, t.suffix) for t in targets}
+
+    def match(self, name: str) -> bool:
+        """True for .NAME.XXXX.tmp and .STEM.XXXX.tmpSUFFIX of one of the targets."""
+        if not name.startswith("."):
+            return False
+        at = name.rfind(".tmp")
+        while at > 0:
+            base, dot, random = name[1:at].rpartition(".")
+            if dot and _RANDOM.fullmatch(random):
+                suffix = name[at + 4:]
+                if (base in self._names) if not suffix else ((base, suffix) in self._stems):
+                    return True
+            at = name.rfind(".tmp", 0, at)
+        return False
+
+
+def _by_folder(jobs: Iterable[Job]) -> dict[Path, list[Job]]:
+    folders: dict[Path, list[Job]] = {}
+    for job in jobs:
+        folders.setdefault(job.target.parent, []).append(job)
+    return folders
+
+
 def sweep_temporaries(jobs: Iterable[Job]) -> list[Path]:
     """Remove leftover temporary files of these jobs' outputs (a killed worker's); list them."""
-    by_folder: dict[Path, list[re.Pattern[str]]] = {}
-    for job in jobs:
-        by_folder.setdefault(job.target.parent, []).append(temporary_names(job.target))
     removed: list[Path] = []
-    for folder, patterns in by_folder.items():
+    for folder, folder_jobs in _by_folder(jobs).items():
         if not folder.is_dir():
             continue
+        temporaries = _Temporaries(job.target for job in folder_jobs)
         for entry in os.scandir(folder):
-            if entry.name.startswith(".") and any(p.match(entry.name) for p in patterns):
+            if temporaries.match(entry.name):
                 try:
                     os.unlink(entry.path)
                     removed.append(Path(entry.path))
@@ -184,16 +217,13 @@ def partial_outputs(jobs: Iterable[Job], since: float) -> list[Path]:
     buffer files (NAME.bin, NAME_k.bin) written since `since` (a time.time()) beside a
     .gltf that was not (an orphan: its .gltf never appeared)."""
     leftovers: list[Path] = []
-    by_folder: dict[Path, list[Job]] = {}
-    for job in jobs:
-        by_folder.setdefault(job.target.parent, []).append(job)
-    for folder, folder_jobs in by_folder.items():
+    for folder, folder_jobs in _by_folder(jobs).items():
         if not folder.is_dir():
             continue
         entries = list(os.scandir(folder))
+        temporaries = _Temporaries(job.target for job in folder_jobs)
+        leftovers += [Path(e.path) for e in entries if temporaries.match(e.name)]
         for job in folder_jobs:
-            pattern = temporary_names(job.target)
-            leftovers += [Path(e.path) for e in entries if pattern.match(e.name)]
             if job.target.suffix.lower() != ".gltf":
                 continue
             buffers = re.compile(rf"^{re.escape(job.target.stem)}(_\d+)?\.bin$")
@@ -251,7 +281,8 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
                 result.validation = previous.get("validation")
                 return result
         job.target.parent.mkdir(parents=True, exist_ok=True)
-        performed = task.perform(job.source, job.target)
+        with reuse_freed_memory():  # (a Dask worker's allocator returns memory at once)
+            performed = task.perform(job.source, job.target)
         result.status = task.done
         result.outcome, result.outputs = performed.outcome, performed.outputs
         result.validation = performed.validation

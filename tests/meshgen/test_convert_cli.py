@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from meshgen.exporters import registry
 
 from meshgen import Mesh, box, cylinder, exporters, sphere, torus
@@ -289,6 +291,28 @@ def test_two_inputs_for_one_output_name_is_a_usage_error(tmp_path, capsys):
                  str(tmp_path / "out"), "--to", "ply"])
     assert code == 2
     assert "would both be written to" in capsys.readouterr().err
+
+
+_PART = st.text("ab.tmp_1", min_size=1, max_size=6)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(_PART, st.sampled_from(["", ".glb", ".tmp", ".a.tmp"])),
+                min_size=1, max_size=4),
+       st.lists(st.tuples(_PART, _PART, st.sampled_from(["", ".glb", ".tmp", "x"])), max_size=6))
+def test_a_folders_temporaries_are_what_each_targets_pattern_matches(targets, names):
+    # one matcher for all of a folder's targets (no pattern compiled per target) must
+    # take exactly the names that some target's own pattern takes
+    from meshgen.pipeline.batch import _Temporaries
+
+    paths = [Path("/out") / (stem + suffix) for stem, suffix in targets]
+    candidates = [f".{base}.{rand}.tmp{tail}" for base, rand, tail in names]
+    candidates += [f".{p.name}.k2_x.tmp" for p in paths] + [f".{p.stem}.k2.tmp{p.suffix}"
+                                                              for p in paths]
+    matcher = _Temporaries(paths)
+    for name in candidates:
+        expected = any(temporary_names(p).match(name) for p in paths)
+        assert matcher.match(name) == expected, name
 
 
 def test_temporary_names_match_what_fileio_creates(tmp_path):

@@ -403,3 +403,25 @@ def test_an_interrupted_cluster_batch_stops_its_running_chunks(cluster, tmp_path
     # the first chunk, the one that ran beside it, and at most one more job on each
     # worker: not the four chunks left (16 jobs)
     assert len(seen) == 1 and 4 <= len(written) <= 10, written
+
+
+def test_a_job_keeps_freed_memory_for_reuse_while_it_runs(tmp_path, monkeypatch):
+    # a Dask worker's environment makes glibc give freed memory back at once; a job raises
+    # the thresholds for its own run (mallopt) and sets glibc's defaults back after it
+    from meshgen import memory
+    from meshgen.pipeline.batch import Job, run_job
+
+    calls = []
+
+    class Libc:
+        def mallopt(self, parameter, value):
+            calls.append((parameter, value))
+
+    monkeypatch.setattr(memory, "_LIBC", Libc())
+    exporters.write_mesh(box(1.0, 1.0, 1.0, 2), tmp_path / "box.3d")
+    result = run_job(Job(tmp_path / "box.3d", tmp_path / "box.glb"), Options())
+    assert result.status == "converted" and (tmp_path / "box.glb").is_file()
+    raised = [(memory._M_MMAP_THRESHOLD, memory._LARGE), (memory._M_TRIM_THRESHOLD, memory._LARGE)]
+    assert calls[:2] == raised
+    assert sorted(calls[2:]) == sorted([(memory._M_TRIM_THRESHOLD, memory._DEFAULT_TRIM_THRESHOLD),
+                                       (memory._M_MMAP_THRESHOLD, memory._DEFAULT_MMAP_THRESHOLD)])

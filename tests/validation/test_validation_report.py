@@ -152,7 +152,7 @@ def test_findings_are_ordered_by_severity():
 
 
 def test_memory_reuse_is_reentrant_and_can_be_switched_off(monkeypatch):
-    from meshgen.validation import _memory
+    from meshgen import memory as _memory
 
     with _memory.reuse_freed_memory(), _memory.reuse_freed_memory():
         inner = validate(sphere(1.0, 8, 4))

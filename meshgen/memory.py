@@ -1,6 +1,7 @@
-"""Keep freed memory for reuse while validating big meshes (glibc only; elsewhere a no-op).
+"""Keep freed memory for reuse while validating or converting (glibc only; elsewhere a no-op).
 
-Validation makes many short-lived arrays of tens of megabytes. glibc serves each from a
+Validation makes many short-lived arrays of tens of megabytes, and a batch job many of a
+few megabytes. glibc serves each from a
 fresh mmap and unmaps it on free, so every one is paid again in page faults: on the
 2-million-triangle benchmark sphere that is as much system time as the computing itself.
 Raising M_MMAP_THRESHOLD and M_TRIM_THRESHOLD (mallopt(3)) for the duration lets freed
