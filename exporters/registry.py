@@ -29,7 +29,8 @@ from meshgen.mesh import Mesh
 
 __all__ = [
     "ATTRIBUTES", "BUILT_IN", "MESH_ATTRIBUTES", "Format", "MeshReader", "MeshWriter",
-    "SceneWriter", "WRITE_ONLY", "format_for", "formats", "modules_for", "read_mesh",
+    "SceneWriter", "WRITE_ONLY", "check_format", "format_for", "formats", "modules_for",
+    "read_mesh",
     "readable_extensions", "register", "write_mesh", "write_scene",
 ]
 
@@ -145,6 +146,14 @@ def format_for(path: str | Path, name: str | None = None) -> Format:
             file=path,
         )
     return fmt
+
+
+def check_format(name: str) -> None:
+    """Raise what `format_for` raises for an unknown format name or extension, without
+    importing the module of a built-in one (a batch's client never reads or writes)."""
+    key = name.lower().lstrip(".")
+    if key not in BUILT_IN and "." + key not in _BUILT_IN_BY_EXTENSION:
+        format_for(Path("x"), name)
 
 
 def read_mesh(path: str | Path, format: str | None = None, **options: Any) -> Mesh:

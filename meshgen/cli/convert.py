@@ -203,8 +203,8 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
 
     if not args.to_format:
         raise ParameterError("a batch (-o OUTDIR) needs --to EXT for its outputs")
-    from meshgen import exporters
-    exporters.format_for(Path("x"), args.to_format)  # an unknown --to is a usage error
+    from meshgen.exporters import registry
+    registry.check_format(args.to_format)  # an unknown --to is a usage error
     task = ConvertTask(options)
     jobs = _batch.plan_jobs(args, task)
     results = _batch.run_jobs(args, task, jobs, "converting")

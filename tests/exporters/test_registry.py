@@ -102,3 +102,23 @@ def test_modules_for_names_the_format_module_and_the_libraries_it_loads_later(na
     assert modules[0] == wanted[0]
     assert set(wanted) <= set(modules) and not set(not_wanted) & set(modules)
     assert registry.modules_for("notes.txt") == []
+
+
+def test_checking_a_format_name_imports_no_format_module(tmp_path):
+    # a batch's client (--scheduler) checks --to without loading the writer it never uses
+    probe = (
+        "import json, sys\n"
+        "from meshgen.exporters import registry\n"
+        "for name in ('glb', '.GLB', 'usd', 'obj', '3d'):\n"
+        "    registry.check_format(name)\n"
+        "try:\n"
+        "    registry.check_format('xyz')\n"
+        "    refused = False\n"
+        "except Exception as exc:\n"
+        "    refused = 'unknown format' in str(exc)\n"
+        "print(json.dumps([refused, sorted(m for m in sys.modules\n"
+        "                                  if m.startswith('meshgen.exporters.'))]))\n"
+    )
+    refused, modules = _in_fresh_python(probe, tmp_path)
+    assert refused
+    assert modules == ["meshgen.exporters.format", "meshgen.exporters.registry"]
