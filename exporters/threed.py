@@ -146,6 +146,8 @@ def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndar
     every kind of error, raises _NotPlainError, so that the careful path finds and names
     the line.
     """
+    if not size or read(1, size - 1) != b"\n":
+        raise _NotPlainError  # (a file without its final line end: the careful path at once)
     workers = threads.available() if size >= _THREADS_FROM else 1
     with _Steps(workers) as steps:
         at, pieces = _index_line(read, steps)
@@ -262,6 +264,8 @@ def _block_rows(
             stop = chunk.rfind(b"\n") + 1
         else:
             raise _NotPlainError  # the file ends, or a line longer than a chunk
+        if b"\r" in chunk[:stop]:
+            raise _NotPlainError  # Arrow would end a row at a lone CR
         steps.submit(_plain_rows, memoryview(chunk)[:stop], block[row : row + lines])
         row += lines
         at += stop
@@ -279,15 +283,17 @@ def _plain_indices(text: bytes) -> np.ndarray:
     """The indices in `text` (digits, each followed by a comma, the last one maybe not) as
     uint32; else _NotPlainError.
 
-    NumPy's text reader takes the digits in one C pass, without the GIL. It raises on an
-    empty token ("1,,2") or one that is not an integer, and the checks below refuse what
-    it takes but the careful path would name (a sign, a number beyond uint32, a trailing
-    CR or space).
+    Anything but digits and commas is declined first (NumPy's reader would take a sign
+    or spaces, and "-0" as 0, which the careful path refuses). NumPy's text reader then
+    takes the digits in one C pass, without the GIL; it raises on an empty token
+    ("1,,2"), and the range check refuses a number beyond uint32.
     """
     commas = np.count_nonzero(np.frombuffer(text, np.uint8) == ord(","))
     tokens = int(commas) + (bool(text) and not text.endswith(b","))
     if not tokens:
         return np.zeros(0, np.uint32)
+    if text.translate(None, b"0123456789,"):
+        raise _NotPlainError  # a sign, a space, a CR: the careful path judges them
     try:
         values = np.fromstring(text, dtype=np.int64, sep=",")
     except ValueError:

@@ -4,10 +4,12 @@ Validation makes many short-lived arrays of tens of megabytes, and a batch job m
 few megabytes. glibc serves each from a
 fresh mmap and unmaps it on free, so every one is paid again in page faults: on the
 2-million-triangle benchmark sphere that is as much system time as the computing itself.
-Raising M_MMAP_THRESHOLD and M_TRIM_THRESHOLD (mallopt(3)) for the duration lets freed
-blocks be reused; afterwards the default values are set back (glibc's sliding mmap
-threshold stays off once set by hand, as with any mallopt call) and glibc returns the
-memory to the system at later frees as usual.
+Raising M_MMAP_THRESHOLD (to its 32 MiB ceiling) and M_TRIM_THRESHOLD (mallopt(3)) for
+the duration lets freed blocks be reused; afterwards the process's own values are set
+back (those of MALLOC_TRIM_THRESHOLD_ and MALLOC_MMAP_THRESHOLD_ when the environment
+sets them, as Dask's nanny does, else glibc's defaults; glibc's sliding mmap threshold
+stays off once set by hand, as with any mallopt call) and glibc returns the memory to
+the system at later frees as usual.
 """
 
 from __future__ import annotations
@@ -15,18 +17,23 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import ctypes.util
+import os
+import threading
 from collections.abc import Iterator
 
-# mallopt parameter numbers and glibc defaults, from glibc's malloc.h and mallopt(3)
+# mallopt parameter numbers and glibc defaults, from glibc's malloc.h and mallopt(3); the
+# mmap threshold cannot be set above 32 MiB on 64-bit systems (HEAP_MAX_SIZE / 2)
 _M_TRIM_THRESHOLD = -1
 _M_MMAP_THRESHOLD = -3
 _DEFAULT_TRIM_THRESHOLD = 128 * 1024
 _DEFAULT_MMAP_THRESHOLD = 128 * 1024
-_LARGE = 1 << 30
+_LARGE_TRIM = 1 << 30
+_LARGE_MMAP = 32 << 20
 
 #: set to False to leave the allocator alone
 ENABLED = True
 
+_lock = threading.Lock()
 _depth = 0
 
 
@@ -46,24 +53,38 @@ def _libc() -> ctypes.CDLL | None:
 _LIBC = _libc()
 
 
+def _setting(variable: str, default: int) -> int:
+    """What the environment set a threshold to (as Dask's nanny does), else glibc's default."""
+    try:
+        return int(os.environ.get(variable, default))
+    except ValueError:
+        return default
+
+
+#: the values set back after the outermost block: the process's own
+_TRIM_BEFORE = _setting("MALLOC_TRIM_THRESHOLD_", _DEFAULT_TRIM_THRESHOLD)
+_MMAP_BEFORE = _setting("MALLOC_MMAP_THRESHOLD_", _DEFAULT_MMAP_THRESHOLD)
+
+
 @contextlib.contextmanager
 def reuse_freed_memory() -> Iterator[None]:
-    """Within the block, freed big blocks stay in the process for the next arrays."""
+    """Within the block, freed big blocks stay in the process for the next arrays.
+
+    Thread-safe and nesting: the thresholds are raised when the first block in the
+    process starts and set back when the last one still running ends.
+    """
     global _depth
     libc = _LIBC if ENABLED else None
-    if libc is None or _depth:
+    with _lock:
         _depth += 1
-        try:
-            yield
-        finally:
-            _depth -= 1
-        return
-    libc.mallopt(_M_MMAP_THRESHOLD, _LARGE)
-    libc.mallopt(_M_TRIM_THRESHOLD, _LARGE)
-    _depth += 1
+        if _depth == 1 and libc is not None:
+            libc.mallopt(_M_MMAP_THRESHOLD, _LARGE_MMAP)
+            libc.mallopt(_M_TRIM_THRESHOLD, _LARGE_TRIM)
     try:
         yield
     finally:
-        _depth -= 1
-        libc.mallopt(_M_TRIM_THRESHOLD, _DEFAULT_TRIM_THRESHOLD)
-        libc.mallopt(_M_MMAP_THRESHOLD, _DEFAULT_MMAP_THRESHOLD)
+        with _lock:
+            _depth -= 1
+            if _depth == 0 and libc is not None:
+                libc.mallopt(_M_TRIM_THRESHOLD, _TRIM_BEFORE)
+                libc.mallopt(_M_MMAP_THRESHOLD, _MMAP_BEFORE)

@@ -45,8 +45,8 @@ class MeshAnalysis:
             job.result()
 
     def shared_facts(self) -> None:
-        """Compute what checks of both kinds read (per-vertex and per-triangle facts, and
-        the welded topology's), so that two threads running checks do not race for it."""
+        """Compute the per-vertex and per-triangle facts that checks of both kinds read, so
+        that two threads running checks do not compute them twice."""
         for name in ("corner_columns", "render_use", "finite_positions", "all_finite",
                      "finite_triangles", "collapsed", "degenerate"):
             getattr(self, name)

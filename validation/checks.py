@@ -499,6 +499,11 @@ def run_checks(analysis: MeshAnalysis, options: Options) -> list[Finding]:
             # components (after its own checks) while this one runs the checks that do not
             # read them; the two that do run last, here
             topology = analysis.topology
+            # (what both sides read of it first, here: the edges of one, three and two
+            # triangles wound alike, and the boundary loops)
+            for name in ("boundary_halves", "non_manifold_halves", "inconsistent_halves",
+                         "loop_count"):
+                getattr(topology, name)
             labels = pool.submit(lambda: (topology.non_manifold_vertices, analysis.components))
             last = (check_non_manifold, check_orientation)
             found = run([c for c in CHECKS if c in TOPOLOGICAL and c not in last])

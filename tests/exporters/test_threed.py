@@ -359,6 +359,9 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b"\n8\n", b"\n9\n", 1), id="count"),
     pytest.param(lambda t: t + b"1 0\n", id="trailing-row"),
     pytest.param(lambda t: t.replace(b"\n1 0 -1\n", b"\n8\n", 1), id="row-like-a-count"),
+    pytest.param(lambda t: t.replace(b"0,1,2,", b"-0,1,2,", 1), id="minus-zero-index"),
+    pytest.param(lambda t: t.replace(b",2,3,", b",+ 2,3,", 1), id="sign-and-space-index"),
+    pytest.param(lambda t: t.replace(b"\n1 0 -1\n", b"\n1 0\r-1 0\n\n", 1), id="lone-cr"),
 ])
 def test_the_bulk_path_declines_what_the_careful_path_must_judge(change):
     from meshgen.exporters import threed
@@ -382,6 +385,7 @@ def test_the_bulk_path_agrees_whatever_the_chunks_it_reads(monkeypatch, tmp_path
     assert_identical(Mesh(*threed._parse_fast(text)), mesh)
     assert_identical(Mesh(*threed._parse_fast(SEED_TEXT)), parse_threed(SEED_TEXT))
     (tmp_path / "sphere.3d").write_bytes(text)
+    monkeypatch.setattr(threed, "_parse_careful", None)  # the file is read in bulk, or fails
     assert_identical(read_threed(tmp_path / "sphere.3d"), mesh)
 
 
@@ -390,6 +394,7 @@ def test_the_bulk_path_agrees_whatever_the_chunks_it_reads(monkeypatch, tmp_path
                  id="trailing-space"),
     pytest.param(lambda t: t.replace(b"\n8\n0 1 0", b"\n8\n\n0 1 0", 1), None,
                  id="blank-line"),
+    pytest.param(lambda t: t[:-1], None, id="no-final-line-end"),
     pytest.param(lambda t: t[:-6], 27, id="truncated"),
     pytest.param(lambda t: t.replace(b"\n8\n", b"\n99999999999999999\n", 1), 11,
                  id="huge-count"),

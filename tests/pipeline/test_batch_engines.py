@@ -407,7 +407,7 @@ def test_an_interrupted_cluster_batch_stops_its_running_chunks(cluster, tmp_path
 
 def test_a_job_keeps_freed_memory_for_reuse_while_it_runs(tmp_path, monkeypatch):
     # a Dask worker's environment makes glibc give freed memory back at once; a job raises
-    # the thresholds for its own run (mallopt) and sets glibc's defaults back after it
+    # the thresholds for its own run (mallopt) and sets the process's own back after it
     from meshgen import memory
     from meshgen.pipeline.batch import Job, run_job
 
@@ -421,7 +421,8 @@ def test_a_job_keeps_freed_memory_for_reuse_while_it_runs(tmp_path, monkeypatch)
     exporters.write_mesh(box(1.0, 1.0, 1.0, 2), tmp_path / "box.3d")
     result = run_job(Job(tmp_path / "box.3d", tmp_path / "box.glb"), Options())
     assert result.status == "converted" and (tmp_path / "box.glb").is_file()
-    raised = [(memory._M_MMAP_THRESHOLD, memory._LARGE), (memory._M_TRIM_THRESHOLD, memory._LARGE)]
-    assert calls[:2] == raised
-    assert sorted(calls[2:]) == sorted([(memory._M_TRIM_THRESHOLD, memory._DEFAULT_TRIM_THRESHOLD),
-                                       (memory._M_MMAP_THRESHOLD, memory._DEFAULT_MMAP_THRESHOLD)])
+    assert calls[:2] == [(memory._M_MMAP_THRESHOLD, 32 << 20),
+                         (memory._M_TRIM_THRESHOLD, 1 << 30)]
+    assert sorted(calls[2:]) == sorted([(memory._M_TRIM_THRESHOLD, memory._TRIM_BEFORE),
+                                       (memory._M_MMAP_THRESHOLD, memory._MMAP_BEFORE)])
+    assert memory._depth == 0

@@ -17,8 +17,9 @@ pytestmark = pytest.mark.skipif(threads.cpus() < 2, reason="one CPU: no second t
 
 @pytest.fixture
 def limit():
+    before = threads.current_limit()
     yield threads.limit
-    threads.limit(None)
+    threads.limit(before)
 
 
 @pytest.mark.parametrize("case", all_cases(), ids=lambda case: case.name)
