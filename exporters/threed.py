@@ -19,6 +19,7 @@ from __future__ import annotations
 import os
 import re
 import stat
+import sys
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -99,7 +100,7 @@ def read_threed(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     try:
         with open(path, "rb") as handle:
             info = os.fstat(handle.fileno())
-            if stat.S_ISREG(info.st_mode):
+            if stat.S_ISREG(info.st_mode) and _bulk(info.st_size):
                 try:
                     arrays = _parse_stream(partial(os.pread, handle.fileno()), info.st_size)
                     return Mesh(*arrays, name=name, _owned=True)
@@ -115,6 +116,8 @@ def parse_threed(data: bytes, file: str | Path | None = None) -> Mesh:
     """Parse the bytes of a `.3d` file; errors name `file` and the line."""
     name = Path(file).stem if file is not None else None
     try:
+        if not _bulk(len(data)):
+            raise _NotPlainError
         arrays = _parse_fast(data)
     except _NotPlainError:
         arrays = _parse_careful(data, file)
@@ -130,6 +133,14 @@ class _NotPlainError(Exception):
 _CHUNK_BYTES = 1 << 22
 #: files of this many bytes or more are parsed in threads
 _THREADS_FROM = 1 << 20
+#: smaller files are parsed by the careful path (NumPy alone) unless Arrow is loaded
+#: already: importing pyarrow takes longer than that path needs for them
+_BULK_FROM = 1 << 18
+
+
+def _bulk(size: int) -> bool:
+    """Whether a file of `size` bytes goes through the bulk path (Arrow) first."""
+    return size >= _BULK_FROM or "pyarrow.csv" in sys.modules
 
 
 def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:

@@ -382,6 +382,7 @@ def test_the_bulk_path_agrees_whatever_the_chunks_it_reads(monkeypatch, tmp_path
     text = mesh_to_bytes(mesh)
     monkeypatch.setattr(threed, "_CHUNK_BYTES", chunk)
     monkeypatch.setattr(threed, "_THREADS_FROM", 0)  # and in threads, however small
+    monkeypatch.setattr(threed, "_BULK_FROM", 0)
     assert_identical(Mesh(*threed._parse_fast(text)), mesh)
     assert_identical(Mesh(*threed._parse_fast(SEED_TEXT)), parse_threed(SEED_TEXT))
     (tmp_path / "sphere.3d").write_bytes(text)
@@ -443,3 +444,32 @@ def test_a_big_file_with_one_bad_line_is_declined_in_bulk_and_named_by_line(big_
     with pytest.raises(MeshgenError) as caught:
         parse_threed(text, file="big.3d")
     assert f"big.3d:{line}:" in str(caught.value)
+
+
+def test_a_small_file_is_read_without_arrow_and_a_big_one_with_it(tmp_path):
+    # importing pyarrow takes longer than the careful path needs for a small file, so a
+    # command that reads one (meshgen convert small.3d ...) does not load it
+    write_threed(sphere(1.0, 10, 10), tmp_path / "small.3d")
+    write_threed(sphere(1.0, 80, 80), tmp_path / "big.3d")
+    probe = (
+        "import json, sys\n"
+        "from meshgen.exporters.threed import read_threed, _BULK_FROM\n"
+        "from pathlib import Path\n"
+        "sizes = [Path(n).stat().st_size for n in ('small.3d', 'big.3d')]\n"
+        "counts = [read_threed('small.3d').vertex_count]\n"
+        "seen = ['pyarrow' in sys.modules]\n"
+        "counts.append(read_threed('big.3d').vertex_count)\n"
+        "seen.append('pyarrow' in sys.modules)\n"
+        "print(json.dumps([sizes[0] < _BULK_FROM <= sizes[1], counts, seen]))\n"
+    )
+    import json
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=60)
+    assert done.returncode == 0, done.stderr
+    straddle, counts, seen = json.loads(done.stdout)
+    assert straddle
+    assert counts == [sphere(1.0, 10, 10).vertex_count, sphere(1.0, 80, 80).vertex_count]
+    assert seen == [False, True]
