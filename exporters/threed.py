@@ -134,13 +134,19 @@ _CHUNK_BYTES = 1 << 22
 #: files of this many bytes or more are parsed in threads
 _THREADS_FROM = 1 << 20
 #: smaller files are parsed by the careful path (NumPy alone) unless Arrow is loaded
-#: already: importing pyarrow takes longer than that path needs for them
+#: already, or this process has read that much that way: importing pyarrow takes longer
+#: than that path needs for a few small files, not for a batch of them
 _BULK_FROM = 1 << 18
+_read_carefully = 0  # bytes of small files this process sent to the careful path
 
 
 def _bulk(size: int) -> bool:
     """Whether a file of `size` bytes goes through the bulk path (Arrow) first."""
-    return size >= _BULK_FROM or "pyarrow.csv" in sys.modules
+    global _read_carefully
+    if size >= _BULK_FROM or _read_carefully >= _BULK_FROM or "pyarrow.csv" in sys.modules:
+        return True
+    _read_carefully += size
+    return False
 
 
 def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:

@@ -446,7 +446,7 @@ def test_a_big_file_with_one_bad_line_is_declined_in_bulk_and_named_by_line(big_
     assert f"big.3d:{line}:" in str(caught.value)
 
 
-def test_a_small_file_is_read_without_arrow_and_a_big_one_with_it(tmp_path):
+def test_a_small_file_is_read_without_arrow_and_a_big_one_or_many_with_it(tmp_path):
     # importing pyarrow takes longer than the careful path needs for a small file, so a
     # command that reads one (meshgen convert small.3d ...) does not load it
     write_threed(sphere(1.0, 10, 10), tmp_path / "small.3d")
@@ -462,6 +462,17 @@ def test_a_small_file_is_read_without_arrow_and_a_big_one_with_it(tmp_path):
         "seen.append('pyarrow' in sys.modules)\n"
         "print(json.dumps([sizes[0] < _BULK_FROM <= sizes[1], counts, seen]))\n"
     )
+    batch = (  # a process that reads many small files pays for Arrow once, then uses it
+        "import json, sys\n"
+        "from meshgen.exporters.threed import read_threed, _BULK_FROM\n"
+        "from pathlib import Path\n"
+        "size = Path('small.3d').stat().st_size\n"
+        "seen = []\n"
+        "for _ in range(_BULK_FROM // size + 2):\n"
+        "    read_threed('small.3d')\n"
+        "    seen.append('pyarrow' in sys.modules)\n"
+        "print(json.dumps(seen))\n"
+    )
     import json
     import subprocess
     import sys
@@ -473,3 +484,8 @@ def test_a_small_file_is_read_without_arrow_and_a_big_one_with_it(tmp_path):
     assert straddle
     assert counts == [sphere(1.0, 10, 10).vertex_count, sphere(1.0, 80, 80).vertex_count]
     assert seen == [False, True]
+    done = subprocess.run([sys.executable, "-c", batch], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=60)
+    assert done.returncode == 0, done.stderr
+    seen = json.loads(done.stdout)
+    assert not seen[0] and seen[-1]
