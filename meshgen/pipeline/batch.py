@@ -144,18 +144,13 @@ def up_to_date(job: Job) -> bool:
         return False
 
 
-def temporary_names(target: Path) -> re.Pattern[str]:
-    """The names meshgen.fileio gives the temporary files of `target` (both of its forms)."""
-    name, stem, suffix = (re.escape(x) for x in (target.name, target.stem, target.suffix))
-    return re.compile(rf"^(\.{name}\.[A-Za-z0-9_]+\.tmp|\.{stem}\.[A-Za-z0-9_]+\.tmp{suffix})$")
-
-
 _RANDOM = re.compile(r"[A-Za-z0-9_]+")
 
 
-class _Temporaries:
-    """Which names in one folder are temporaries of these targets: `temporary_names` of
-    each target at once, without compiling a pattern per target (a batch has thousands)."""
+class Temporaries:
+    """Which names in one folder are the temporary files meshgen.fileio makes for these
+    targets (.NAME.XXXX.tmp from atomic_output and write_together, .STEM.XXXX.tmpSUFFIX
+    from atomic_path), all targets at once: a batch has thousands."""
 
     def __init__(self, targets: Iterable[Path]) -> None:
         targets = list(targets)
@@ -177,6 +172,11 @@ class _Temporaries:
         return False
 
 
+def temporary_names(target: Path) -> Temporaries:
+    """The names meshgen.fileio gives the temporary files of `target` (`.match(name)`)."""
+    return Temporaries([target])
+
+
 def _by_folder(jobs: Iterable[Job]) -> dict[Path, list[Job]]:
     folders: dict[Path, list[Job]] = {}
     for job in jobs:
@@ -190,7 +190,7 @@ def sweep_temporaries(jobs: Iterable[Job]) -> list[Path]:
     for folder, folder_jobs in _by_folder(jobs).items():
         if not folder.is_dir():
             continue
-        temporaries = _Temporaries(job.target for job in folder_jobs)
+        temporaries = Temporaries(job.target for job in folder_jobs)
         for entry in os.scandir(folder):
             if temporaries.match(entry.name):
                 try:
@@ -221,7 +221,7 @@ def partial_outputs(jobs: Iterable[Job], since: float) -> list[Path]:
         if not folder.is_dir():
             continue
         entries = list(os.scandir(folder))
-        temporaries = _Temporaries(job.target for job in folder_jobs)
+        temporaries = Temporaries(job.target for job in folder_jobs)
         leftovers += [Path(e.path) for e in entries if temporaries.match(e.name)]
         for job in folder_jobs:
             if job.target.suffix.lower() != ".gltf":

@@ -3,6 +3,7 @@ up-to-date skips), loss warnings, and the measured format-preservation table."""
 
 import dataclasses
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -293,6 +294,11 @@ def test_two_inputs_for_one_output_name_is_a_usage_error(tmp_path, capsys):
     assert "would both be written to" in capsys.readouterr().err
 
 
+def _fileio_pattern(target: Path) -> re.Pattern[str]:
+    name, stem, suffix = (re.escape(x) for x in (target.name, target.stem, target.suffix))
+    return re.compile(rf"^(\.{name}\.[A-Za-z0-9_]+\.tmp|\.{stem}\.[A-Za-z0-9_]+\.tmp{suffix})$")
+
+
 _PART = st.text("ab.tmp_1", min_size=1, max_size=6)
 
 
@@ -301,17 +307,17 @@ _PART = st.text("ab.tmp_1", min_size=1, max_size=6)
                 min_size=1, max_size=4),
        st.lists(st.tuples(_PART, _PART, st.sampled_from(["", ".glb", ".tmp", "x"])), max_size=6))
 def test_a_folders_temporaries_are_what_each_targets_pattern_matches(targets, names):
-    # one matcher for all of a folder's targets (no pattern compiled per target) must
-    # take exactly the names that some target's own pattern takes
-    from meshgen.pipeline.batch import _Temporaries
+    # one matcher for all of a folder's targets must take exactly the names that some
+    # target's own pattern takes: fileio's two forms, written out as regular expressions
+    from meshgen.pipeline.batch import Temporaries
 
     paths = [Path("/out") / (stem + suffix) for stem, suffix in targets]
     candidates = [f".{base}.{rand}.tmp{tail}" for base, rand, tail in names]
     candidates += [f".{p.name}.k2_x.tmp" for p in paths] + [f".{p.stem}.k2.tmp{p.suffix}"
                                                               for p in paths]
-    matcher = _Temporaries(paths)
+    matcher = Temporaries(paths)
     for name in candidates:
-        expected = any(temporary_names(p).match(name) for p in paths)
+        expected = any(_fileio_pattern(p).match(name) for p in paths)
         assert matcher.match(name) == expected, name
 
 
