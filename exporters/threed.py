@@ -20,6 +20,7 @@ import os
 import re
 import stat
 import sys
+import warnings
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -296,36 +297,71 @@ def _plain_rows(text: memoryview, into: np.ndarray) -> None:
         raise _NotPlainError  # a short or blank row, NaN, or beyond float32
 
 
+def _numpy_refuses_what_it_cannot_read() -> bool:
+    """Whether np.fromstring raises ValueError when text stops being numbers and
+    separators (an empty number, a letter) rather than returning what it read so far, as
+    older NumPy does (with a DeprecationWarning; and with count=, values left unset)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        for text in (b"1,,2", b",1", b"1,2x,3", b"1,2.5", b"1,2/3"):
+            try:
+                np.fromstring(text, dtype=np.int64, sep=",")
+            except ValueError:
+                continue
+            return False
+    return True
+
+
+#: which check the index line's pieces get (tests set it to try both)
+_NUMPY_REFUSES = _numpy_refuses_what_it_cannot_read()
+
+
 def _plain_indices(chunk: bytes, stop: int) -> tuple[np.ndarray, int]:
     """The indices in chunk[:stop] (digits, each followed by a comma, the last one maybe
     not) as uint32, and the largest of them (-1 for none); else _NotPlainError.
 
     Only digits and commas, and no empty number (",," or a leading comma), are taken
     here; anything else (a sign, white space, "-0", a letter, binary data) is for the
-    careful path to judge. NumPy's text reader then takes the digits in one C pass,
-    without the GIL, told exactly how many numbers there are, so that it reads no further
-    than `stop` and never has to stop early; the range check refuses a number beyond
-    uint32.
+    careful path to judge. NumPy's text reader takes the digits in one C pass, without
+    the GIL. Where it refuses whatever is not a number or a comma, the bytes need only be
+    within "," to "9" (no white space, no sign) with no "-" among them: the others there
+    (".", "/") and an empty number it refuses itself. Older NumPy gets every byte
+    checked first. (chunk[:stop] is a copy, cheaper than a pass that counts the commas
+    for count=.) The range check refuses a number beyond uint32.
     """
+    if not stop:
+        return np.zeros(0, np.uint32), -1
     text = np.frombuffer(chunk, np.uint8, count=stop)
+    if _NUMPY_REFUSES:
+        if text.min() < ord(",") or text.max() > ord("9") or chunk.find(b"-", 0, stop) >= 0:
+            raise _NotPlainError
+        try:
+            values = np.fromstring(chunk[:stop], dtype=np.int64, sep=",")
+        except ValueError:
+            raise _NotPlainError from None
+    else:
+        values = _checked_indices(chunk, text)
+    # (a number beyond int64 reads as its largest value, so the range check catches it)
+    largest = int(values.max()) if values.size else -1
+    if largest >= 2**32:
+        raise _NotPlainError
+    return values.astype(np.uint32), largest
+
+
+def _checked_indices(chunk: bytes, text: np.ndarray) -> np.ndarray:
+    """`_plain_indices` for a NumPy that may read on past what is not a number: every
+    byte is checked, then NumPy is told exactly how many numbers to take."""
     other = (text - np.uint8(ord("0"))) > 9  # (uint8 wraps: every byte but a digit)
     commas = int(np.count_nonzero(text == ord(",")))
     if int(np.count_nonzero(other)) != commas:
         raise _NotPlainError  # a byte that is neither a digit nor a comma
-    tokens = commas + (stop > 0 and chunk[stop - 1] != ord(","))
-    if not tokens:
-        return np.zeros(0, np.uint32), -1
     if other[0] or np.logical_and(other[1:], other[:-1]).any():
         raise _NotPlainError  # an empty number
+    tokens = commas + (not other[-1])
     try:
-        values = np.fromstring(chunk, dtype=np.int64, sep=",", count=tokens)
+        return np.fromstring(chunk, dtype=np.int64, sep=",", count=tokens)
     except ValueError:  # (not expected after the checks above; declined all the same)
         raise _NotPlainError from None
-    # (a number beyond int64 reads as its largest value, so the range check catches it)
-    largest = int(values.max())
-    if largest >= 2**32:
-        raise _NotPlainError
-    return values.astype(np.uint32), largest
 
 
 _TEXT_BYTES = bytes(range(32, 127)) + b"\t\n\r\x0b\x0c"

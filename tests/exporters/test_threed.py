@@ -367,10 +367,18 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b"0,1,2,", b"-0,1,2,", 1), id="minus-zero-index"),
     pytest.param(lambda t: t.replace(b",2,3,", b",+ 2,3,", 1), id="sign-and-space-index"),
     pytest.param(lambda t: t.replace(b"\n1 0 -1\n", b"\n1 0\r-1 0\n\n", 1), id="lone-cr"),
+    pytest.param(lambda t: t.replace(b",2,3,", b",2.5,3,", 1), id="decimal-point-in-an-index"),
+    pytest.param(lambda t: t.replace(b",2,3,", b",2/3,", 1), id="slash-in-an-index"),
+    pytest.param(lambda t: t.replace(b",2,3,", b",2\x00,3,", 1), id="nul-after-an-index"),
 ])
-def test_the_bulk_path_declines_what_the_careful_path_must_judge(change):
+@pytest.mark.parametrize("numpy_refuses", [True, False], ids=["numpy-refuses", "bytes-checked"])
+def test_the_bulk_path_declines_what_the_careful_path_must_judge(monkeypatch, change,
+                                                                 numpy_refuses):
+    # both checks of the index line: the one for a NumPy that refuses junk itself, and the
+    # byte by byte one for older NumPy
     from meshgen.exporters import threed
 
+    monkeypatch.setattr(threed, "_NUMPY_REFUSES", numpy_refuses)
     text = change(SEED_TEXT)
     assert text != SEED_TEXT
     with pytest.raises(threed._NotPlainError):
@@ -401,6 +409,7 @@ def test_the_bulk_path_agrees_whatever_the_chunks_it_reads(monkeypatch, tmp_path
     pytest.param(lambda t: t.replace(b"\n8\n0 1 0", b"\n8\n\n0 1 0", 1), None,
                  id="blank-line"),
     pytest.param(lambda t: t[:-1], None, id="no-final-line-end"),
+    pytest.param(lambda t: t.replace(b",2,3,", b",2\t,3,", 1), None, id="tab-after-an-index"),
     pytest.param(lambda t: t[:-6], 27, id="truncated"),
     pytest.param(lambda t: t.replace(b"\n8\n", b"\n99999999999999999\n", 1), 11,
                  id="huge-count"),
