@@ -166,6 +166,13 @@ def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndar
     """
     if not size or read(1, size - 1) != b"\n":
         raise _NotPlainError  # (a file without its final line end: the careful path at once)
+    whole = read
+
+    def read(wanted: int, at: int) -> bytes:
+        # never more than the file holds: os.pread allocates all it is asked for and then
+        # shrinks it (a 4 MiB read of a 1.2 MB file takes ten times as long as an exact one)
+        return whole(max(0, min(wanted, size - at)), at)
+
     workers = threads.available() if size >= _THREADS_FROM else 1
     with _Steps(workers) as steps:
         at, pieces = _index_line(read, steps)
