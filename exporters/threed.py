@@ -185,7 +185,7 @@ def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndar
             at, row_bytes = _block_rows(read, at, block, steps, number_bytes * width)
             number_bytes = row_bytes / width
             blocks.append(block)
-        if read(1, at):
+        if whole(1, at):  # (beyond `size`: a file that grew while it was read)
             raise _NotPlainError  # more after the last texture coordinate
         steps.finish()
     parsed = [piece.result() for piece in pieces]
@@ -305,12 +305,18 @@ def _plain_rows(text: memoryview, into: np.ndarray) -> None:
 
 
 def _numpy_refuses_what_it_cannot_read() -> bool:
-    """Whether np.fromstring raises ValueError when text stops being numbers and
-    separators (an empty number, a letter) rather than returning what it read so far, as
-    older NumPy does (with a DeprecationWarning; and with count=, values left unset)."""
+    """Whether np.fromstring raises ValueError where text stops being numbers and commas
+    (an empty number, a letter, ".", "/", at the start, within or at the end) rather than
+    returning what it read so far, as NumPy before 2.3 does (with a DeprecationWarning),
+    and still reads plain numbers as they are."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
-        for text in (b"1,,2", b",1", b"1,2x,3", b"1,2.5", b"1,2/3"):
+        try:
+            if np.fromstring(b"1,23,4,", dtype=np.int64, sep=",").tolist() != [1, 23, 4]:
+                return False
+        except ValueError:
+            return False
+        for text in (b"1,,2", b",1", b"1,2,,", b"1,2x,3", b"1,2.5", b"1,2/3", b"1,2."):
             try:
                 np.fromstring(text, dtype=np.int64, sep=",")
             except ValueError:
@@ -329,12 +335,13 @@ def _plain_indices(chunk: bytes, stop: int) -> tuple[np.ndarray, int]:
 
     Only digits and commas, and no empty number (",," or a leading comma), are taken
     here; anything else (a sign, white space, "-0", a letter, binary data) is for the
-    careful path to judge. NumPy's text reader takes the digits in one C pass, without
-    the GIL. Where it refuses whatever is not a number or a comma, the bytes need only be
-    within "," to "9" (no white space, no sign) with no "-" among them: the others there
-    (".", "/") and an empty number it refuses itself. Older NumPy gets every byte
-    checked first. (chunk[:stop] is a copy, cheaper than a pass that counts the commas
-    for count=.) The range check refuses a number beyond uint32.
+    careful path to judge. NumPy's text reader takes the digits in one C pass, its parse
+    without the GIL. Where it refuses whatever is not a number or a comma, the bytes need
+    only be within "," to "9" (no white space, no sign) with no "-" among them: the others
+    there (".", "/") and an empty number it refuses itself. (The "-" search and the copy
+    chunk[:stop] hold the GIL, briefly: cheaper than a pass that counts the commas for
+    count=.) Older NumPy gets every byte checked first. The range check refuses a number
+    beyond uint32.
     """
     if not stop:
         return np.zeros(0, np.uint32), -1

@@ -361,6 +361,9 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b",2,3,", b",2x,3,", 1), id="letter-in-an-index"),
     pytest.param(lambda t: t.replace(b",\n", b"e5\n", 1), id="exponent-on-the-last-index"),
     pytest.param(lambda t: b"," + t, id="leading-comma"),
+    # (the same, with as many indices as before: a multiple of 3 still)
+    pytest.param(lambda t: t.replace(b"0,1,2,2,", b"0,1,,2,", 1), id="empty-for-an-index"),
+    pytest.param(lambda t: t.replace(b"0,1,2,", b",1,2,", 1), id="leading-comma-for-an-index"),
     pytest.param(lambda t: t.replace(b"\n8\n", b"\n9\n", 1), id="count"),
     pytest.param(lambda t: t + b"1 0\n", id="trailing-row"),
     pytest.param(lambda t: t.replace(b"\n1 0 -1\n", b"\n8\n", 1), id="row-like-a-count"),
@@ -375,15 +378,40 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
 def test_the_bulk_path_declines_what_the_careful_path_must_judge(monkeypatch, change,
                                                                  numpy_refuses):
     # both checks of the index line: the one for a NumPy that refuses junk itself, and the
-    # byte by byte one for older NumPy
+    # byte by byte one for older NumPy, tried against a text reader as lenient as that
+    # NumPy's (what it cannot read gives unset numbers, here zeros), so that the bytes
+    # check alone must decline
     from meshgen.exporters import threed
 
+    if numpy_refuses and not threed._numpy_refuses_what_it_cannot_read():
+        pytest.skip("this NumPy reads on past junk: its index lines get the bytes check")
+    if not numpy_refuses:
+        strict = np.fromstring
+
+        def lenient(text, dtype=float, count=-1, sep=""):
+            try:
+                return strict(text, dtype=dtype, count=count, sep=sep)
+            except ValueError:
+                return np.zeros(max(count, 0), dtype)
+
+        monkeypatch.setattr(np, "fromstring", lenient)
     monkeypatch.setattr(threed, "_NUMPY_REFUSES", numpy_refuses)
     text = change(SEED_TEXT)
     assert text != SEED_TEXT
     with pytest.raises(threed._NotPlainError):
         threed._parse_fast(text)
     error_of(text)  # and the careful path refuses it, naming the file
+
+
+def test_a_file_that_grows_while_the_bulk_path_reads_it_goes_to_the_careful_path():
+    # the bulk path reads no further than the size it was given, except to see that
+    # nothing follows: what was appended meanwhile is judged, not cut off unseen
+    from meshgen.exporters import threed
+
+    grown = SEED_TEXT + b"0 0\n"
+    assert Mesh(*threed._parse_stream(lambda n, at: SEED_TEXT[at : at + n], len(SEED_TEXT)))
+    with pytest.raises(threed._NotPlainError):
+        threed._parse_stream(lambda n, at: grown[at : at + n], len(SEED_TEXT))
 
 
 @pytest.mark.parametrize("chunk", [64, 100, 257, 4096])
