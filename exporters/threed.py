@@ -132,8 +132,11 @@ class _NotPlainError(Exception):
 #: bytes read and parsed at a time: small enough to stay in the processor's cache from
 #: the read to the parse, big enough that each parsing call's own cost vanishes
 _CHUNK_BYTES = 1 << 22
-#: files of this many bytes or more are parsed in threads
-_THREADS_FROM = 1 << 20
+#: files of this many bytes or more are parsed in threads: below it a file is a chunk or
+#: so a section, and threads gain nothing while costing CPU (read_threed, 1 against 2
+#: threads, best of 11: 1.2 MB 6.9 / 6.7 ms, 2.1 MiB 10.8 / 12.7 ms, 4.3 MiB 20.7 / 18.7
+#: ms, 6.7 MiB 34.3 / 25.6 ms)
+_THREADS_FROM = 1 << 22
 #: smaller files are parsed by the careful path (NumPy alone) unless Arrow is loaded
 #: already, or this process has read that much that way: importing pyarrow takes longer
 #: than that path needs for a few small files, not for a batch of them

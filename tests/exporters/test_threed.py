@@ -461,7 +461,7 @@ def test_a_file_the_bulk_path_declines_is_read_or_named_by_line(tmp_path, change
 
 @pytest.fixture(scope="module")
 def big_text():
-    text = mesh_to_bytes(sphere(1.0, 120, 100))
+    text = mesh_to_bytes(sphere(1.0, 200, 200))
     from meshgen.exporters import threed
 
     assert len(text) >= threed._THREADS_FROM  # the bulk path parses it in threads

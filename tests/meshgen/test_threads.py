@@ -53,7 +53,7 @@ def test_arrows_thread_pool_follows_the_limit():
 
 @pytest.mark.skipif(threads.cpus() < 2, reason="one CPU: the bulk path has no threads")
 def test_a_big_file_is_parsed_without_threads_under_a_limit_of_one(monkeypatch):
-    text = mesh_to_bytes(sphere(1.0, 120, 100))
+    text = mesh_to_bytes(sphere(1.0, 200, 200))
     assert len(text) >= threed._THREADS_FROM  # (without the limit: in threads)
     started = []
     real = threading.Thread.start
