@@ -17,17 +17,17 @@ import contextlib
 import glob
 import multiprocessing
 import os
-import queue
 import re
+import selectors
 import signal
 import socket
 import sys
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
-from concurrent.futures import Future, ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
+from multiprocessing.connection import Connection, wait
+from multiprocessing.reduction import ForkingPickler
 from pathlib import Path
 from typing import Protocol
 
@@ -44,8 +44,6 @@ GLOB_CHARS = re.compile(r"[*?\[]")
 _POLL_SECONDS = 0.05
 #: jobs handed to a pool at a time, for each of its workers (one running, one queued)
 _IN_FLIGHT_PER_WORKER = 2
-#: how long a broken pool may leave a job without an end before it is counted broken
-_STALLED_SECONDS = 2.0
 
 
 @dataclass(frozen=True)
@@ -441,13 +439,12 @@ def _context(task: Task) -> multiprocessing.context.BaseContext:
     return multiprocessing.get_context("fork" if fork else "spawn")
 
 
-def _stop(executor: ProcessPoolExecutor, grace: float = 5.0) -> None:
+def _stop(processes: list[multiprocessing.process.BaseProcess], grace: float = 5.0) -> None:
     """Terminate the workers (SIGTERM, then SIGKILL after `grace` seconds) and wait for them.
 
     SIGTERM is sent again every few milliseconds of the grace: a worker forked a moment
     before still has the parent's handler until its set-up runs, and that handler only
     notes the signal (the parent holds signals while the pool runs)."""
-    processes = list(getattr(executor, "_processes", {}).values())
     deadline = time.monotonic() + grace
     while time.monotonic() < deadline:
         alive = [process for process in processes if process.is_alive()]
@@ -460,7 +457,6 @@ def _stop(executor: ProcessPoolExecutor, grace: float = 5.0) -> None:
         if process.is_alive():
             process.kill()
         process.join()
-    executor.shutdown(wait=True, cancel_futures=True)
 
 
 def preload(task: Task | Options, jobs: Iterable[Job] = ()) -> list[str]:
@@ -518,6 +514,10 @@ def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest
                 broken.extend(cut)
             else:
                 unstarted.extend(cut)
+        if len(finished) == ended and not broken and unstarted:
+            # (workers that died before they could be handed a job: a try for the first,
+            # so that the rounds end)
+            broken.append(unstarted.pop(0))
         pending = unstarted  # (never sent to a worker, or cut short: not a try)
         for job in broken:
             attempts[job] = attempts.get(job, 0) + 1
@@ -528,88 +528,175 @@ def _run_parallel(todo: list[Job], task: Task, previous: dict[Job, dict], digest
                 pending.append(job)
 
 
+def _worker_loop(conn: Connection, task: Task, workers: int,
+                 parents: list[Connection]) -> None:
+    """A worker process: run each job the parent sends, in order, and send back its
+    result, until the parent says stop (None) or is gone.
+
+    `parents` are the parent's ends of this worker's pipe and of the workers started
+    before it, which a forked worker holds too: closed at once, so that the parent's
+    death is an end of file for every worker, not only for the last one started."""
+    for end in parents:
+        end.close()
+    _worker_start(workers)
+    while True:
+        try:
+            message = conn.recv()
+        except (EOFError, OSError):
+            return  # the parent has gone
+        if message is None:
+            return
+        job, previous, digest = message
+        result = run_job(job, task, previous, digest)
+        try:
+            conn.send(result)
+        except Exception as exc:  # e.g. a result that cannot be pickled
+            conn.send(JobResult(job, "failed", error=_one_line(
+                f"internal error: {type(exc).__name__}: {exc}")))
+
+
+class _Worker:
+    """One worker process of a local pool, its end of their pipe, and the jobs sent to it
+    that it has not answered yet, oldest (the one it is running) first."""
+
+    def __init__(self, context: multiprocessing.context.BaseContext, task: Task,
+                 workers: int, others: list[_Worker]) -> None:
+        self.conn, child = context.Pipe()
+        # (a spawned worker is given only what is passed to it; a forked one has them all)
+        forked = context.get_start_method() == "fork"
+        parents = [worker.conn for worker in others] + [self.conn] if forked else []
+        self.process = context.Process(target=_worker_loop,
+                                       args=(child, task, workers, parents))
+        try:
+            self.process.start()
+        finally:
+            child.close()
+        self.jobs: deque[Job] = deque()
+
+    def send(self, job: Job, message: bytes) -> bool:
+        """Hand `job` over (`message`, pickled); False if the worker is gone (its end and
+        its process will say so)."""
+        try:
+            self.conn.send_bytes(message)
+        except OSError:  # (a broken pipe: the worker has died)
+            return False
+        self.jobs.append(job)
+        return True
+
+    def answers(self, block: bool) -> tuple[list[JobResult], bool]:
+        """The results the worker has sent (waiting for one if `block`), and whether its
+        end of the pipe is closed: it has ended, or died."""
+        results = []
+        while block or self.conn.poll():
+            block = False
+            try:
+                data = self.conn.recv_bytes()
+            except (EOFError, OSError):  # (ended, or died, perhaps in the middle of a send)
+                return results, True
+            job = self.jobs.popleft()
+            try:
+                results.append(ForkingPickler.loads(data))
+            except Exception as exc:  # a result that cannot be unpickled here
+                results.append(JobResult(job, "failed", error=_one_line(
+                    f"internal error: {type(exc).__name__}: {exc}")))
+        return results, False
+
+
 def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: bool,
               workers: int, finish: Progress) -> tuple[list[Job], list[Job], list[Job]]:
-    """Run `batch` in one pool: (the jobs that were running or queued in a worker when the
-    pool broke, those cut short by a signal whose handler let the batch go on, those not
-    yet handed to it).
+    """Run `batch` in one pool of worker processes: (the jobs that were running in a
+    worker that died, those cut short by a signal whose handler let the batch go on,
+    those not yet handed to it).
 
-    Only a few jobs a worker are handed to the pool at a time, the next one as each ends,
-    and ends are taken from a queue the futures put themselves in: so the parent's work
-    and memory per job stay the same however many inputs a batch has (waiting on every
-    pending future at once costs a pass over all of them per job), and a worker that
-    crashes takes down only the jobs in flight, not every job not yet done.
+    The parent sends each worker its jobs down a pipe of its own, a few at a time and the
+    next one as each ends, and waits on every worker's pipe and process at once: one
+    thread, one message each way a job, so that the parent takes little of the CPUs
+    from the workers, and its work and memory per job stay the same however many inputs
+    a batch has. A worker that dies costs a try only to the job it was running: the
+    others it had been sent go back to the queue untried, the other workers finish
+    theirs, and the pool ends so that the next one (and the tries of the job that died)
+    can begin.
     """
     size = min(workers, len(batch))
-    executor = ProcessPoolExecutor(max_workers=size, mp_context=_context(task),
-                                   initializer=_worker_start, initargs=(size,))
-    ended: queue.SimpleQueue[Future] = queue.SimpleQueue()
-    in_flight: dict[Future, Job] = {}
+    context = _context(task)
     waiting = deque(batch)
     broken: list[Job] = []
+    pool: list[_Worker] = []
+    selector = selectors.DefaultSelector()
 
-    def hand_over() -> None:
-        job = waiting.popleft()
-        try:
-            future = executor.submit(run_job, job, task, previous.get(job), digest)
-        except (BrokenProcessPool, RuntimeError) as exc:
-            waiting.appendleft(job)
-            # (Python 3.11 marks a pool broken, then shut down, without the lock submit
-            # takes: in between, submit says it cannot schedule after a shutdown)
-            if isinstance(exc, BrokenProcessPool) or getattr(executor, "_broken", False):
-                raise BrokenProcessPool(str(exc)) from exc
-            raise
-        in_flight[future] = job
-        future.add_done_callback(ended.put)
+    def fill(worker: _Worker, first: bool = False) -> None:
+        # (the first jobs are handed over whatever signal came: cut short, they count a
+        # try when nothing else happened, so that signals faster than pools still end)
+        while (waiting and not broken and (first or not caught)
+               and len(worker.jobs) < _IN_FLIGHT_PER_WORKER):
+            job = waiting.popleft()
+            try:
+                message = ForkingPickler.dumps((job, previous.get(job), digest))
+            except Exception as exc:
+                finish(JobResult(job, "failed", error=_one_line(
+                    f"internal error: {type(exc).__name__}: {exc}")))
+                continue
+            if not worker.send(job, message):
+                waiting.appendleft(job)  # (the worker has died: on an earlier job)
+                return
 
-    def take(future: Future) -> None:
-        job = in_flight.pop(future, None)
-        if job is None:  # (already counted broken when the pool stalled)
-            return
-        try:
-            result = future.result()
-        except BrokenProcessPool:
-            broken.append(job)
-            return
-        except Exception as exc:  # e.g. a result that cannot be pickled back
-            result = JobResult(job, "failed", error=_one_line(
-                f"internal error: {type(exc).__name__}: {exc}"))
-        if waiting and not broken and not caught:
-            with contextlib.suppress(BrokenProcessPool):
-                hand_over()
-        finish(result)
+    def ended(worker: _Worker, block: bool, dead: bool = False) -> None:
+        results, closed = worker.answers(block) if not dead else ([], True)
+        if closed:
+            selector.unregister(worker.conn)
+            selector.unregister(worker.process.sentinel)
+            if worker.jobs:  # (the one it was running; those behind it never began)
+                broken.append(worker.jobs.popleft())
+                waiting.extendleft(reversed(worker.jobs))
+                worker.jobs.clear()
+        else:
+            fill(worker)
+        for result in results:
+            finish(result)
 
     # While the pool runs, SIGINT and SIGTERM are only recorded, and acted on between
-    # waits: raised as an exception inside concurrent.futures, an interrupt can leave a
-    # future's lock taken, and the executor's own thread then blocks on that lock for
-    # ever, so that shutting the pool down never returns.
-    with signals_held(os_level=False) as caught:
+    # waits, so that a signal never breaks into the pool's own bookkeeping.
+    with signals_held(os_level=False) as caught, selector:
         try:
-            with contextlib.suppress(BrokenProcessPool):
-                while waiting and len(in_flight) < _IN_FLIGHT_PER_WORKER * size:
-                    hand_over()
-            stalled = None
-            while in_flight and not caught:
-                try:
-                    take(ended.get(timeout=_POLL_SECONDS))
-                except queue.Empty:
-                    # A job handed over just as the pool broke may never be ended by it
-                    # (Python 3.11 fails the pending jobs without the submit lock).
-                    if getattr(executor, "_broken", False):
-                        stalled = stalled or time.monotonic()
-                        if time.monotonic() - stalled > _STALLED_SECONDS:
-                            for future in [f for f in in_flight if not f.done()]:
-                                broken.append(in_flight.pop(future))
-            if caught:
-                with contextlib.suppress(queue.Empty):
-                    while True:  # what ended before the signal is reported, not lost
-                        take(ended.get_nowait())
-                _stop(executor)
+            for _ in range(size):
+                worker = _Worker(context, task, size, pool)
+                pool.append(worker)
+                selector.register(worker.conn, selectors.EVENT_READ, worker)
+                selector.register(worker.process.sentinel, selectors.EVENT_READ, worker)
+                fill(worker, first=True)
+            while any(worker.jobs for worker in pool) and not caught:
+                events = selector.select(timeout=_POLL_SECONDS)
+                for key, _ in events:
+                    worker = key.data
+                    if key.fd in selector.get_map():  # (not unregistered this round)
+                        ended(worker, block=key.fileobj is worker.conn)
+                if not events:
+                    # a worker gone while a process it started holds its pipe and its
+                    # sentinel open (a fork of it): neither ends, so it is asked (its
+                    # last results, if any, are not read: a half-sent one would block)
+                    for worker in pool:
+                        if (worker.jobs and not worker.process.is_alive()
+                                and not wait([worker.process.sentinel], 0)):
+                            ended(worker, block=False, dead=True)
+            if caught:  # what ended before the signal is reported, not lost
+                for worker in pool:
+                    for result in worker.answers(block=False)[0]:
+                        finish(result)
+                _stop([worker.process for worker in pool])
             else:
-                executor.shutdown(wait=True)
+                for worker in pool:
+                    with contextlib.suppress(OSError):
+                        worker.conn.send(None)
+                deadline = time.monotonic() + 5.0
+                for worker in pool:  # (each ends as soon as it reads the None)
+                    worker.process.join(max(0.0, deadline - time.monotonic()))
+                _stop([worker.process for worker in pool])
         except BaseException:
-            _stop(executor)
+            _stop([worker.process for worker in pool])
             raise
+        finally:
+            for worker in pool:
+                worker.conn.close()
     # (stopped by a signal whose handler let the batch go on: the jobs cut short are
     # handed to the next pool)
-    return broken, list(in_flight.values()), list(waiting)
+    return broken, [job for worker in pool for job in worker.jobs], list(waiting)

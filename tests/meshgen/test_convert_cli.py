@@ -441,10 +441,11 @@ def test_a_file_that_crashes_its_worker_is_reported_and_the_rest_converted(
         assert (tmp_path / "out" / f"{name}.ply").is_file()
 
 
-def test_a_crashing_file_costs_only_the_jobs_in_flight_a_try(tmp_path, capsys, monkeypatch):
-    # A pool that breaks fails every job it holds. Handed all 40 inputs at once, it took
-    # them all down with the crash, and after two crashes each of them ran alone, in a
-    # pool (a process) of its own; handed a few at a time, the rest are not touched.
+def test_a_crashing_file_costs_a_try_to_itself_only(tmp_path, capsys, monkeypatch):
+    # A pool that breaks used to fail every job it held. Handed all 40 inputs at once, it
+    # took them all down with the crash, and after two crashes each of them ran alone, in
+    # a pool (a process) of its own; handed a few at a time, the jobs in flight still
+    # counted a try each. Now only the job the worker was running when it died does.
     import json
 
     (tmp_path / "in").mkdir()
@@ -470,6 +471,10 @@ def test_a_crashing_file_costs_only_the_jobs_in_flight_a_try(tmp_path, capsys, m
     assert "crashed" in failed[0]["error"]
     workers = {e["worker"] for e in lines if e["status"] == "ok"}
     assert len(workers) <= 12, sorted(workers)  # 3 pools of 2, and a few jobs alone
+    # and only the file that crashed is counted a try: no other ever has to run alone, in
+    # a pool of its own (each worker of a pool of 2 is handed 2 jobs at once)
+    ran = Counter(e["worker"] for e in lines if e["status"] == "ok")
+    assert min(ran.values()) >= 2, ran
 
 
 def test_progress_bar_only_on_a_terminal(tmp_path):
