@@ -26,7 +26,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from multiprocessing.connection import Connection, wait
+from multiprocessing.connection import Connection
 from multiprocessing.reduction import ForkingPickler
 from pathlib import Path
 from typing import Protocol
@@ -549,10 +549,14 @@ def _worker_loop(conn: Connection, task: Task, workers: int,
         job, previous, digest = message
         result = run_job(job, task, previous, digest)
         try:
-            conn.send(result)
+            answer = ForkingPickler.dumps(result)
         except Exception as exc:  # e.g. a result that cannot be pickled
-            conn.send(JobResult(job, "failed", error=_one_line(
+            answer = ForkingPickler.dumps(JobResult(job, "failed", error=_one_line(
                 f"internal error: {type(exc).__name__}: {exc}")))
+        try:
+            conn.send_bytes(answer)
+        except OSError:
+            return  # the parent has gone
 
 
 class _Worker:
@@ -569,9 +573,14 @@ class _Worker:
                                        args=(child, task, workers, parents))
         try:
             self.process.start()
+        except BaseException:
+            self.conn.close()
+            raise
         finally:
             child.close()
         self.jobs: deque[Job] = deque()
+        #: still waited on (not yet seen to end)
+        self.open = True
 
     def send(self, job: Job, message: bytes) -> bool:
         """Hand `job` over (`message`, pickled); False if the worker is gone (its end and
@@ -641,8 +650,9 @@ def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: b
                 return
 
     def ended(worker: _Worker, block: bool, dead: bool = False) -> None:
-        results, closed = worker.answers(block) if not dead else ([], True)
-        if closed:
+        results, closed = worker.answers(block)
+        if closed or dead:
+            worker.open = False
             selector.unregister(worker.conn)
             selector.unregister(worker.process.sentinel)
             if worker.jobs:  # (the one it was running; those behind it never began)
@@ -664,24 +674,26 @@ def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: b
                 selector.register(worker.conn, selectors.EVENT_READ, worker)
                 selector.register(worker.process.sentinel, selectors.EVENT_READ, worker)
                 fill(worker, first=True)
+            checked = time.monotonic()
             while any(worker.jobs for worker in pool) and not caught:
-                events = selector.select(timeout=_POLL_SECONDS)
-                for key, _ in events:
+                for key, _ in selector.select(timeout=_POLL_SECONDS):
                     worker = key.data
-                    if key.fd in selector.get_map():  # (not unregistered this round)
-                        ended(worker, block=key.fileobj is worker.conn)
-                if not events:
-                    # a worker gone while a process it started holds its pipe and its
-                    # sentinel open (a fork of it): neither ends, so it is asked (its
-                    # last results, if any, are not read: a half-sent one would block)
+                    if worker.open:  # (not seen to end this round already)
+                        # (its process ended: dead, even if a fork of it holds the pipe)
+                        ended(worker, block=key.fileobj is worker.conn,
+                              dead=key.fileobj is not worker.conn)
+                if time.monotonic() - checked >= _POLL_SECONDS:
+                    # a worker gone while a fork of it holds its pipe and its sentinel
+                    # open: neither says so, so each is asked now and then
+                    checked = time.monotonic()
                     for worker in pool:
-                        if (worker.jobs and not worker.process.is_alive()
-                                and not wait([worker.process.sentinel], 0)):
+                        if worker.open and worker.jobs and not worker.process.is_alive():
                             ended(worker, block=False, dead=True)
             if caught:  # what ended before the signal is reported, not lost
                 for worker in pool:
-                    for result in worker.answers(block=False)[0]:
-                        finish(result)
+                    if worker.open:
+                        for result in worker.answers(block=False)[0]:
+                            finish(result)
                 _stop([worker.process for worker in pool])
             else:
                 for worker in pool:

@@ -59,7 +59,9 @@ def test_workers_end_when_the_batch_process_is_killed(tmp_path):
     """)
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
         p for p in (str(HERE), os.environ.get("PYTHONPATH", "")) if p))
-    parent = subprocess.Popen([sys.executable, "-c", script], env=env)
+    parent = subprocess.Popen([sys.executable, "-c", script], env=env,
+                              stderr=subprocess.PIPE, text=True)
+    workers: list[int] = []
     try:
         deadline = time.monotonic() + 60
         while len(_children(parent.pid)) < 2:
@@ -74,11 +76,14 @@ def test_workers_end_when_the_batch_process_is_killed(tmp_path):
         while any(_running(pid) for pid in workers) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert not [pid for pid in workers if _running(pid)]
+        # and they went quietly (the workers share the batch's stderr)
+        assert parent.stderr.read() == ""
     finally:
         if parent.poll() is None:
             parent.kill()
-        for pid in _children(parent.pid):
-            os.kill(pid, signal.SIGKILL)
+        for pid in workers + _children(parent.pid):
+            if _running(pid):
+                os.kill(pid, signal.SIGKILL)
 
 
 def test_a_job_that_cannot_be_handed_over_fails_and_the_others_run(tmp_path):
