@@ -302,7 +302,7 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
             message = f"{exc.strerror or exc}" + (f": {exc.filename}" if exc.filename else "")
         result.error = _one_line(message)
     except Exception as exc:  # a bug or a library's surprise: still one line, still skipped
-        result.error = _one_line(f"internal error: {type(exc).__name__}: {exc}")
+        result.error = _internal_error(exc)
     finally:
         result.seconds = time.perf_counter() - start
         result.peak_memory = peak_memory()
@@ -311,6 +311,11 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
 
 def _one_line(text: str) -> str:
     return " ".join(text.split())
+
+
+def _internal_error(exc: BaseException) -> str:
+    """The one-line error of a job that met a bug or a library's surprise."""
+    return _one_line(f"internal error: {type(exc).__name__}: {exc}")
 
 
 def manifest_entry(result: JobResult, task: Task) -> dict:
@@ -551,8 +556,7 @@ def _worker_loop(conn: Connection, task: Task, workers: int,
         try:
             answer = ForkingPickler.dumps(result)
         except Exception as exc:  # e.g. a result that cannot be pickled
-            answer = ForkingPickler.dumps(JobResult(job, "failed", error=_one_line(
-                f"internal error: {type(exc).__name__}: {exc}")))
+            answer = ForkingPickler.dumps(JobResult(job, "failed", error=_internal_error(exc)))
         try:
             conn.send_bytes(answer)
         except OSError:
@@ -606,8 +610,7 @@ class _Worker:
             try:
                 results.append(ForkingPickler.loads(data))
             except Exception as exc:  # a result that cannot be unpickled here
-                results.append(JobResult(job, "failed", error=_one_line(
-                    f"internal error: {type(exc).__name__}: {exc}")))
+                results.append(JobResult(job, "failed", error=_internal_error(exc)))
         return results, False
 
 
@@ -642,8 +645,7 @@ def _run_pool(batch: list[Job], task: Task, previous: dict[Job, dict], digest: b
             try:
                 message = ForkingPickler.dumps((job, previous.get(job), digest))
             except Exception as exc:
-                finish(JobResult(job, "failed", error=_one_line(
-                    f"internal error: {type(exc).__name__}: {exc}")))
+                finish(JobResult(job, "failed", error=_internal_error(exc)))
                 continue
             if not worker.send(job, message):
                 waiting.appendleft(job)  # (the worker has died: on an earlier job)
