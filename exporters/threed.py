@@ -311,17 +311,21 @@ def _numpy_refuses_what_it_cannot_read() -> bool:
     """Whether np.fromstring raises ValueError where text stops being numbers and commas
     (an empty number, a letter, ".", "/", at the start, within or at the end) rather than
     returning what it read so far, as NumPy before 2.3 does (with a DeprecationWarning),
-    and still reads plain numbers as they are."""
+    also when told how many numbers to read, and still reads plain numbers as they are."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
         try:
-            if np.fromstring(b"1,23,4,", dtype=np.int64, sep=",").tolist() != [1, 23, 4]:
+            if np.fromstring(b"1,23,4,", dtype=np.uint64, sep=",", count=3).tolist() != [
+                1, 23, 4
+            ]:
                 return False
         except ValueError:
             return False
-        for text in (b"1,,2", b",1", b"1,2,,", b"1,2x,3", b"1,2.5", b"1,2/3", b"1,2."):
+        for text, count in ((b"1,,2", -1), (b",1", -1), (b"1,2,,", -1), (b"1,2x,3", -1),
+                            (b"1,2.5", -1), (b"1,2/3", -1), (b"1,2.", -1), (b"1,,2", 3),
+                            (b",1,2", 3), (b"1,2x,3", 3), (b"1,2.5,3", 3), (b"1,2/3,4", 3)):
             try:
-                np.fromstring(text, dtype=np.int64, sep=",")
+                np.fromstring(text, dtype=np.uint64, sep=",", count=count)
             except ValueError:
                 continue
             return False
@@ -339,12 +343,13 @@ def _plain_indices(chunk: bytes, stop: int) -> tuple[np.ndarray, int]:
     Only digits and commas, and no empty number (",," or a leading comma), are taken
     here; anything else (a sign, white space, "-0", a letter, binary data) is for the
     careful path to judge. NumPy's text reader takes the digits in one C pass, its parse
-    without the GIL. Where it refuses whatever is not a number or a comma, the bytes need
-    only be within "," to "9" (no white space, no sign) with no "-" among them: the others
-    there (".", "/") and an empty number it refuses itself. (The "-" search and the copy
-    chunk[:stop] hold the GIL, briefly: cheaper than a pass that counts the commas for
-    count=.) Older NumPy gets every byte checked first. The range check refuses a number
-    beyond uint32.
+    without the GIL, as uint64: its unsigned reader is the faster one (2.4 against 3.0
+    ns a byte for int64, NumPy 2.4, 4 MiB pieces of the 1000x1000 sphere's index line,
+    25 rounds interleaved). Where it refuses whatever is not a number or a comma, the
+    bytes need only be within "," to "9" (no white space, no sign) with no "-" among
+    them: the others there (".", "/") and an empty number it refuses itself, except
+    after the last number, which is checked here. Older NumPy gets every byte checked
+    first. The range check refuses a number beyond uint32.
     """
     if not stop:
         return np.zeros(0, np.uint32), -1
@@ -352,13 +357,25 @@ def _plain_indices(chunk: bytes, stop: int) -> tuple[np.ndarray, int]:
     if _NUMPY_REFUSES:
         if text.min() < ord(",") or text.max() > ord("9") or chunk.find(b"-", 0, stop) >= 0:
             raise _NotPlainError
+        # Told how many numbers there are, NumPy reads them into an array of that size
+        # at once; it checks what follows each number but the last one, which is
+        # checked here (digits, and not empty).
+        body = stop - (chunk[stop - 1] == ord(","))  # (without a final comma)
+        last = chunk.rfind(b",", 0, body) + 1
+        if not chunk[last:body].isdigit():
+            raise _NotPlainError
+        numbers = int(np.count_nonzero(text == ord(","))) + (body == stop)
+        # (NumPy stops after the last number: the chunk needs no copy when a comma, the
+        # line end or the chunk's end follows that number, as the callers' pieces do)
+        whole = body == len(chunk) or chunk[body] in b",\n"
         try:
-            values = np.fromstring(chunk[:stop], dtype=np.int64, sep=",")
+            values = np.fromstring(chunk if whole else chunk[:stop], dtype=np.uint64,
+                                   sep=",", count=numbers)
         except ValueError:
             raise _NotPlainError from None
     else:
         values = _checked_indices(chunk, text)
-    # (a number beyond int64 reads as its largest value, so the range check catches it)
+    # (a number beyond uint64 reads as its largest value, so the range check catches it)
     largest = int(values.max()) if values.size else -1
     if largest >= 2**32:
         raise _NotPlainError
@@ -376,7 +393,7 @@ def _checked_indices(chunk: bytes, text: np.ndarray) -> np.ndarray:
         raise _NotPlainError  # an empty number
     tokens = commas + (not other[-1])
     try:
-        return np.fromstring(chunk, dtype=np.int64, sep=",", count=tokens)
+        return np.fromstring(chunk, dtype=np.uint64, sep=",", count=tokens)
     except ValueError:  # (not expected after the checks above; declined all the same)
         raise _NotPlainError from None
 

@@ -373,6 +373,10 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b",2,3,", b",2.5,3,", 1), id="decimal-point-in-an-index"),
     pytest.param(lambda t: t.replace(b",2,3,", b",2/3,", 1), id="slash-in-an-index"),
     pytest.param(lambda t: t.replace(b",2,3,", b",2\x00,3,", 1), id="nul-after-an-index"),
+    # (after the last index, which NumPy, told how many numbers to read, does not look at)
+    pytest.param(lambda t: t.replace(b",\n", b".5,\n", 1), id="decimal-point-in-the-last-index"),
+    pytest.param(lambda t: t.replace(b",\n", b"/5,\n", 1), id="slash-in-the-last-index"),
+    pytest.param(lambda t: t.replace(b",\n", b".\n", 1), id="point-after-the-last-index"),
 ])
 @pytest.mark.parametrize("numpy_refuses", [True, False], ids=["numpy-refuses", "bytes-checked"])
 def test_the_bulk_path_declines_what_the_careful_path_must_judge(monkeypatch, change,
