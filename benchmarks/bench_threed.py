@@ -4,7 +4,9 @@ Baselines, each given the mesh's four arrays as separate files of the same numbe
 indices, three or two floats to a line) and the same warm-up and repeats as meshgen:
 - writing: pyarrow's CSV writer (float32 in shortest digits, like ours), and np.savetxt
   with %.9g (the shortest printf format that is lossless for float32);
-- reading: pandas' C parser (float64, then float32) and np.loadtxt.
+- reading: pandas' C parser (float64, then float32) and np.loadtxt, each in a fresh
+  interpreter of its own (harness.InChild), so that neither shares a process, its heap
+  or its allocator settings with meshgen's reads.
 Every write goes through meshgen.fileio.atomic_output (temporary file, fsync, rename), as
 write_threed does; the library rows run round by round, baseline first, so that a slow
 spell of the machine hits both sides alike, and each NumPy row times meshgen's side again
@@ -14,13 +16,14 @@ fast as pyarrow and 4x np.savetxt; reading at least as fast as pandas and 2x np.
 
 from __future__ import annotations
 
+import inspect
 import tempfile
 from pathlib import Path
 
 import numpy as np
 from meshgen.exporters.threed import read_threed, write_threed
 
-from benchmarks.harness import Result, compare, interleaved, scaled
+from benchmarks.harness import InChild, Result, compare, interleaved, scaled
 from meshgen import sphere
 from meshgen.fileio import atomic_output
 
@@ -82,9 +85,15 @@ def _lossless(arrays, mesh) -> bool:
     return all(_same_bits(a, b) for a, b in zip(arrays, _arrays(mesh)))
 
 
+def _child_setup(folder: Path, *functions) -> str:
+    """What a baseline's own interpreter runs first: its imports, its functions, `folder`."""
+    return "\n".join(["import numpy as np", "from pathlib import Path",
+                      f"NAMES = {NAMES!r}", f"folder = Path({str(folder)!r})",
+                      *(inspect.getsource(fn) for fn in functions)])
+
+
 def run() -> list[Result]:
-    import pandas  # noqa: F401  (library imports are nobody's time: both sides load before)
-    import pyarrow.csv  # noqa: F401
+    import pyarrow.csv  # noqa: F401  (library imports are nobody's time: both sides load before)
 
     size = scaled(1000, 20)
     mesh = sphere(1.0, size, size)
@@ -98,10 +107,14 @@ def run() -> list[Result]:
                                           lambda: write_threed(mesh, target)], 5, warmup)
         write_again, savetxt = compare(lambda: write_threed(mesh, target),
                                        lambda: _savetxt(mesh, folder), repeat, warmup)
-        pandas_read, read = interleaved([lambda: _pandas_read(folder),
-                                         lambda: read_threed(target)], 7, warmup)
-        read_again, loadtxt = compare(lambda: read_threed(target),
-                                      lambda: _loadtxt(folder), repeat, warmup)
+        setup = _child_setup(folder, _pandas_read, _loadtxt)
+        with InChild(setup + "\nimport pandas", "_pandas_read(folder)") as pandas_child:
+            _, read = interleaved([pandas_child, lambda: read_threed(target)], 7, warmup)
+            pandas_read = pandas_child.timing(len(read.runs))
+        with InChild(setup, "_loadtxt(folder)") as loadtxt_child:
+            _, read_again = interleaved([loadtxt_child, lambda: read_threed(target)], repeat,
+                                        warmup)
+            loadtxt = loadtxt_child.timing(len(read_again.runs))
         if not _lossless(_arrays(read_threed(target)), mesh):
             raise AssertionError(".3d round trip of the sphere is not bit-identical")
         lossless = {"pandas": _lossless(_pandas_read(folder), mesh),

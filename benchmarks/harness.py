@@ -7,7 +7,8 @@ number printed is relative to something measured minutes earlier on the same mac
 Fairness rules, kept here so that no benchmark has to remember them:
 - `compare` gives both sides the same warm-up and the same repeats, and times the
   baseline first, before meshgen's side has run in the process (a baseline that must not
-  share the process at all runs through `time_in_subprocess`);
+  share the process at all runs through `time_in_subprocess`, or `InChild` for one that
+  takes turns with meshgen's side round by round);
 - every timing keeps all its runs, and rows report the minimum and the median;
 - a fixed budget is a `Result.budget` row: a target, not a comparison.
 `SMOKE` (set by `python -m benchmarks --smoke`) makes every benchmark run at tiny sizes
@@ -128,6 +129,65 @@ def time_in_subprocess(setup: str, statement: str, repeat: int = 3, warmup: int 
     if done.returncode != 0:
         raise RuntimeError(f"baseline subprocess failed: {done.stderr.strip()[-2000:]}")
     return Timing(tuple(json.loads(done.stdout.strip().splitlines()[-1])))
+
+
+_SERVING_CHILD = """
+import gc, sys, time
+namespace = {}
+exec(compile(sys.argv[1], "<setup>", "exec"), namespace)
+statement = compile(sys.argv[2], "<timed>", "exec")
+print("ready", flush=True)
+for line in sys.stdin:
+    gc.collect()
+    start = time.perf_counter()
+    exec(statement, namespace)
+    print(f"done {time.perf_counter() - start!r}", flush=True)
+"""
+
+
+class InChild:
+    """`statement` run in a fresh interpreter of its own (that has run `setup`, untimed)
+    once per call: a baseline that must not share meshgen's process, yet takes its turn
+    in `interleaved` round by round. The child times each run itself, after a gc.collect
+    as `interleaved` does for the parent's sides, so that the pipe between them is not
+    counted; `timing(n)` gives its last n runs (the timed ones, after the warm-up). Use
+    it as a context manager: the interpreter ends with the block."""
+
+    def __init__(self, setup: str, statement: str) -> None:
+        self._process = subprocess.Popen(
+            [sys.executable, "-c", _SERVING_CHILD, setup, statement],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+        )
+        self.runs: list[float] = []
+        self._answer()
+
+    def _answer(self) -> str:
+        assert self._process.stdout is not None
+        line = self._process.stdout.readline().strip()
+        if line != "ready" and not line.startswith("done "):
+            self.close()
+            raise RuntimeError(f"baseline subprocess failed (exit {self._process.returncode})")
+        return line
+
+    def __call__(self) -> None:
+        assert self._process.stdin is not None
+        self._process.stdin.write("run\n")
+        self._process.stdin.flush()
+        self.runs.append(float(self._answer().split()[1]))
+
+    def timing(self, count: int) -> Timing:
+        return Timing(tuple(self.runs[-count:]))
+
+    def close(self) -> None:
+        if self._process.stdin is not None and not self._process.stdin.closed:
+            self._process.stdin.close()
+        self._process.wait()
+
+    def __enter__(self) -> InChild:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 def time_commands(commands: Sequence[Sequence[str]], repeat: int = 5,
