@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
-import ctypes.util
 import os
 import threading
 from collections.abc import Iterator
@@ -38,11 +37,11 @@ _depth = 0
 
 
 def _libc() -> ctypes.CDLL | None:
-    name = ctypes.util.find_library("c")
-    if not name:
-        return None
+    """The C library this interpreter runs on, if it has mallopt (glibc does, musl and
+    macOS do not). dlopen(NULL) finds it among the process's own libraries: asking
+    ctypes.util.find_library("c") instead runs `ldconfig -p` in a subprocess."""
     try:
-        libc = ctypes.CDLL(name)
+        libc = ctypes.CDLL(None)
     except OSError:
         return None
     if not hasattr(libc, "mallopt"):
