@@ -40,6 +40,8 @@ def _libc() -> ctypes.CDLL | None:
     """The C library this interpreter runs on, if it has mallopt (glibc does, musl and
     macOS do not). dlopen(NULL) finds it among the process's own libraries: asking
     ctypes.util.find_library("c") instead runs `ldconfig -p` in a subprocess."""
+    if os.name == "nt":  # (no C library of that kind; and CDLL(None) raises TypeError there)
+        return None
     try:
         libc = ctypes.CDLL(None)
     except OSError:
