@@ -17,6 +17,7 @@ with one run and no warm-up, to check that the benchmark code works, not to meas
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import json
 import os
@@ -133,15 +134,16 @@ def time_in_subprocess(setup: str, statement: str, repeat: int = 3, warmup: int 
 
 _SERVING_CHILD = """
 import gc, sys, time
+answers, sys.stdout = sys.stdout, sys.stderr  # (what the code prints cannot fill the pipe)
 namespace = {}
 exec(compile(sys.argv[1], "<setup>", "exec"), namespace)
 statement = compile(sys.argv[2], "<timed>", "exec")
-print("ready", flush=True)
+print("ready", file=answers, flush=True)
 for line in sys.stdin:
     gc.collect()
     start = time.perf_counter()
     exec(statement, namespace)
-    print(f"done {time.perf_counter() - start!r}", flush=True)
+    print(f"done {time.perf_counter() - start!r}", file=answers, flush=True)
 """
 
 
@@ -166,7 +168,8 @@ class InChild:
         line = self._process.stdout.readline().strip()
         if line != "ready" and not line.startswith("done "):
             self.close()
-            raise RuntimeError(f"baseline subprocess failed (exit {self._process.returncode})")
+            raise RuntimeError(f"baseline subprocess failed (exit {self._process.returncode}"
+                               f", said {line[:200]!r})")
         return line
 
     def __call__(self) -> None:
@@ -176,11 +179,12 @@ class InChild:
         self.runs.append(float(self._answer().split()[1]))
 
     def timing(self, count: int) -> Timing:
-        return Timing(tuple(self.runs[-count:]))
+        return Timing(tuple(self.runs[len(self.runs) - count:]))
 
     def close(self) -> None:
         if self._process.stdin is not None and not self._process.stdin.closed:
-            self._process.stdin.close()
+            with contextlib.suppress(BrokenPipeError):  # (the child has died)
+                self._process.stdin.close()
         self._process.wait()
 
     def __enter__(self) -> InChild:
