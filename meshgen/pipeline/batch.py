@@ -355,8 +355,9 @@ class LocalEngine:
             finish: Progress) -> None:
         """Run every job, in `workers` processes when there is more than one."""
         if self.workers <= 1 or len(todo) <= 1:
-            for job in todo:
-                finish(run_job(job, task, previous.get(job), digest))
+            with reuse_freed_memory():  # (for the whole batch, as a worker process does)
+                for job in todo:
+                    finish(run_job(job, task, previous.get(job), digest))
         else:
             _run_parallel(todo, task, previous, digest, self.workers, finish)
 
@@ -544,6 +545,17 @@ def _worker_loop(conn: Connection, task: Task, workers: int,
     for end in parents:
         end.close()
     _worker_start(workers)
+    # What a job frees is kept for the next ones for the worker's whole life, not only
+    # while each job runs: between jobs glibc would hand the freed top of the heap back,
+    # and a forked worker faulted about 230 pages a job in again (400 small .3d -> .glb,
+    # -j 2: 2.90 / 2.69 s -> 2.77 / 2.50 s, 1 to 3 faults a job). Its memory is the
+    # system's again when it ends, with the batch.
+    with reuse_freed_memory():
+        _worker_jobs(conn, task)
+
+
+def _worker_jobs(conn: Connection, task: Task) -> None:
+    """`_worker_loop`'s jobs, until the parent says stop (None) or is gone."""
     while True:
         try:
             message = conn.recv()
