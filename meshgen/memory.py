@@ -85,7 +85,24 @@ def reuse_freed_memory() -> Iterator[None]:
         yield
     finally:
         with _lock:
-            _depth -= 1
+            # (never below 0: a forked child that leaves a block its parent was in)
+            _depth = max(0, _depth - 1)
             if _depth == 0 and libc is not None:
                 libc.mallopt(_M_TRIM_THRESHOLD, _TRIM_BEFORE)
                 libc.mallopt(_M_MMAP_THRESHOLD, _MMAP_BEFORE)
+
+
+def _after_fork_in_child() -> None:
+    """A forked child runs none of the blocks its parent's other threads were in: it
+    starts with a lock of its own (the parent's may have been held at the fork) and its
+    own thresholds."""
+    global _lock, _depth
+    _lock = threading.Lock()
+    if _depth and _LIBC is not None:
+        _LIBC.mallopt(_M_TRIM_THRESHOLD, _TRIM_BEFORE)
+        _LIBC.mallopt(_M_MMAP_THRESHOLD, _MMAP_BEFORE)
+    _depth = 0
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_after_fork_in_child)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import subprocess
 import sys
 import threading
@@ -53,3 +54,48 @@ def test_the_values_set_back_are_the_environments_when_it_sets_them(tmp_path):
                           env=env, cwd=tmp_path, timeout=60)
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout) == [65536, 128 * 1024]
+
+
+def test_a_forked_child_starts_outside_its_parents_blocks_and_lock(monkeypatch):
+    # a thread of the parent is inside a block and holds the lock when the process
+    # forks: the child (a batch worker) must neither wait for that lock for ever nor
+    # count the parent's block as its own
+    libc = _Libc()
+    monkeypatch.setattr(memory, "_LIBC", libc)
+    inside, release = threading.Event(), threading.Event()
+
+    def job() -> None:
+        with memory.reuse_freed_memory():
+            with memory._lock:
+                inside.set()
+                release.wait(10)
+
+    other = threading.Thread(target=job)
+    other.start()
+    assert inside.wait(10)
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: report, and leave without running the parent's code
+        try:
+            signal.alarm(20)  # (stuck on the lock: killed, and the parent reads nothing)
+            depth = memory._depth
+            with memory.reuse_freed_memory():
+                during = memory._depth
+            os.write(write_end, json.dumps([depth, during, memory._depth,
+                                            libc.calls]).encode())
+        finally:
+            os._exit(0)
+    os.close(write_end)
+    with os.fdopen(read_end) as answer:
+        depth, during, after, calls = json.loads(answer.read() or "null")
+    release.set()
+    other.join(10)
+    _, status = os.waitpid(pid, 0)
+    assert status == 0
+    assert (depth, during, after) == (0, 1, 0)
+    back = [[memory._M_TRIM_THRESHOLD, memory._TRIM_BEFORE],
+            [memory._M_MMAP_THRESHOLD, memory._MMAP_BEFORE]]
+    raised = [[memory._M_MMAP_THRESHOLD, memory._LARGE_MMAP],
+              [memory._M_TRIM_THRESHOLD, memory._LARGE_TRIM]]
+    # the parent's raise, set back at the fork, then the child's own block
+    assert calls == raised + back + raised + back
