@@ -548,8 +548,9 @@ def _worker_loop(conn: Connection, task: Task, workers: int,
     # What a job frees is kept for the next ones for the worker's whole life, not only
     # while each job runs: between jobs glibc would hand the freed top of the heap back,
     # and a forked worker faulted about 230 pages a job in again (400 small .3d -> .glb,
-    # -j 2: 2.90 / 2.69 s -> 2.77 / 2.50 s, 1 to 3 faults a job). Its memory is the
-    # system's again when it ends, with the batch.
+    # -j 2: 2.90 / 2.69 s -> 2.77 / 2.50 s; after its first jobs, 1 to 3 faults a job).
+    # It holds what its biggest job needed (in blocks under 32 MiB: bigger ones go back
+    # at once) until it ends, with the batch.
     with reuse_freed_memory():
         _worker_jobs(conn, task)
 

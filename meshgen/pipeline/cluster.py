@@ -23,7 +23,6 @@ from typing import Any
 
 from meshgen import threads
 from meshgen.errors import MeshgenError, ParameterError
-from meshgen.memory import reuse_freed_memory
 from meshgen.pipeline.batch import Job, JobResult, Progress, run_job
 from meshgen.pipeline.tasks import Task
 
@@ -69,13 +68,10 @@ def _remote(jobs: list[Job], previous: list[dict | None], *, task: Task,
     threads.limit(1)
     try:
         results = []
-        # (what a job frees is kept for the chunk's next jobs, as a local worker keeps it
-        # for its life: the worker's allocator has it back when the chunk ends)
-        with reuse_freed_memory():
-            for job, last in zip(jobs, previous):
-                if _cancelled():
-                    break
-                results.append(run_job(job, task, last, digest))
+        for job, last in zip(jobs, previous):
+            if _cancelled():
+                break
+            results.append(run_job(job, task, last, digest))
         return results
     finally:
         threads.limit(before)
