@@ -52,10 +52,11 @@ def main(argv: list[str]) -> int:
     for name in names:
         print(f"running {name} ...", flush=True)
         start = time.perf_counter()
-        module = importlib.import_module(f"benchmarks.{name}")
-        for result in module.run():
-            results.append(result)
-            print(_row(result), flush=True)
+        with harness.kept_environment():  # (nothing one sets reaches the next)
+            module = importlib.import_module(f"benchmarks.{name}")
+            for result in module.run():
+                results.append(result)
+                print(_row(result), flush=True)
         print(f"  ({name} took {time.perf_counter() - start:.1f} s)", flush=True)
     if args.json:
         Path(args.json).write_text(json.dumps(

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from benchmarks.bench_convert import LOOP_FILES, _generate, _loop, _timed
 from benchmarks.bench_startup import meshgen_command
-from benchmarks.harness import SMOKE, Result, Timing, scaled
+from benchmarks.harness import SMOKE, Result, Timing, kept_environment, scaled
 
 FILES = scaled(400, 4)
 
@@ -35,7 +35,9 @@ def _cluster_run(command: list[str], root: Path, src: Path) -> float:
     """Time `command` (a --scheduler batch) against a freshly started and warmed cluster."""
     from distributed import LocalCluster
 
-    with tempfile.TemporaryDirectory(dir=root) as scratch, LocalCluster(
+    # (kept_environment: what the cluster sets in this process for its workers must not
+    # reach the local engine's commands of the next rounds)
+    with kept_environment(), tempfile.TemporaryDirectory(dir=root) as scratch, LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
         local_directory=scratch,
     ) as cluster:

@@ -26,7 +26,7 @@ import subprocess
 import sys
 import time
 import tracemalloc
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -52,6 +52,23 @@ class Timing:
     @property
     def median(self) -> float:
         return statistics.median(self.runs)
+
+
+@contextlib.contextmanager
+def kept_environment() -> Iterator[None]:
+    """os.environ as it was before the block, after it: what a benchmark's libraries set
+    there must not reach the processes that later benchmarks start (distributed's
+    LocalCluster sets MALLOC_TRIM_THRESHOLD_=65536 and OMP_, MKL_ and
+    OPENBLAS_NUM_THREADS=1 in its own process for its workers, and every child started
+    after it would inherit them: a pandas baseline in its own interpreter then took 317
+    ms a read instead of about 240)."""
+    saved = dict(os.environ)
+    try:
+        yield
+    finally:
+        if dict(os.environ) != saved:
+            os.environ.clear()
+            os.environ.update(saved)
 
 
 def _runs(repeat: int, warmup: int) -> tuple[int, int]:
