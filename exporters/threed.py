@@ -179,6 +179,8 @@ def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndar
     workers = threads.available() if size >= _THREADS_FROM else 1
     with _Steps(workers) as steps:
         at, pieces = _index_line(read, steps)
+        # (joined as a step too: while the numbers below are parsed, not after them)
+        joined = steps.submit(_joined_indices, pieces)
         count = None
         blocks = []
         number_bytes = 12.0  # a first guess ("-0.12345678 "), then what the numbers took
@@ -191,9 +193,8 @@ def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndar
         if whole(1, at):  # (beyond `size`: a file that grew while it was read)
             raise _NotPlainError  # more after the last texture coordinate
         steps.finish()
-    parsed = [piece.result() for piece in pieces]
-    index = np.concatenate([values for values, _ in parsed])
-    if index.size % 3 or max(largest for _, largest in parsed) >= count:
+    index, largest = joined.result()
+    if index.size % 3 or largest >= count:
         raise _NotPlainError
     positions, normals, uvs = blocks
     return positions, index.reshape(-1, 3), normals, uvs
@@ -250,6 +251,15 @@ def _index_line(read: Callable[[int, int], bytes], steps: _Steps) -> tuple[int, 
             raise _NotPlainError  # a chunk without a comma holds no plain index
         pieces.append(steps.submit(_plain_indices, chunk, cut))
         at += cut
+
+
+def _joined_indices(pieces: list[Future]) -> tuple[np.ndarray, int]:
+    """The indices of the line's pieces as one array, and the largest of them (-1 for
+    none). A step: the pieces were handed to the steps before it, so each has begun (or
+    ended) when it waits for them."""
+    parsed = [piece.result() for piece in pieces]
+    values = parsed[0][0] if len(parsed) == 1 else np.concatenate([v for v, _ in parsed])
+    return values, max(largest for _, largest in parsed)
 
 
 def _count_line(
