@@ -34,6 +34,7 @@ ENABLED = True
 
 _lock = threading.Lock()
 _depth = 0
+_raised = False  # the thresholds are (or may still be) raised
 
 
 def _libc() -> ctypes.CDLL | None:
@@ -74,11 +75,12 @@ def reuse_freed_memory() -> Iterator[None]:
     Thread-safe and nesting: the thresholds are raised when the first block in the
     process starts and set back when the last one still running ends.
     """
-    global _depth
+    global _depth, _raised
     libc = _LIBC if ENABLED else None
     with _lock:
         _depth += 1
         if _depth == 1 and libc is not None:
+            _raised = True
             libc.mallopt(_M_MMAP_THRESHOLD, _LARGE_MMAP)
             libc.mallopt(_M_TRIM_THRESHOLD, _LARGE_TRIM)
     try:
@@ -90,18 +92,19 @@ def reuse_freed_memory() -> Iterator[None]:
             if _depth == 0 and libc is not None:
                 libc.mallopt(_M_TRIM_THRESHOLD, _TRIM_BEFORE)
                 libc.mallopt(_M_MMAP_THRESHOLD, _MMAP_BEFORE)
+                _raised = False
 
 
 def _after_fork_in_child() -> None:
     """A forked child runs none of the blocks its parent's other threads were in: it
     starts with a lock of its own (the parent's may have been held at the fork) and its
     own thresholds."""
-    global _lock, _depth
+    global _lock, _depth, _raised
     _lock = threading.Lock()
-    if _depth and _LIBC is not None:
+    if _raised and _LIBC is not None:  # (raised, or not yet all set back, at the fork)
         _LIBC.mallopt(_M_TRIM_THRESHOLD, _TRIM_BEFORE)
         _LIBC.mallopt(_M_MMAP_THRESHOLD, _MMAP_BEFORE)
-    _depth = 0
+    _depth, _raised = 0, False
 
 
 if hasattr(os, "register_at_fork"):

@@ -76,6 +76,7 @@ def test_a_forked_child_starts_outside_its_parents_blocks_and_lock(monkeypatch):
     read_end, write_end = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child: report, and leave without running the parent's code
+        code = 1
         try:
             signal.alarm(20)  # (stuck on the lock: killed, and the parent reads nothing)
             depth = memory._depth
@@ -83,15 +84,19 @@ def test_a_forked_child_starts_outside_its_parents_blocks_and_lock(monkeypatch):
                 during = memory._depth
             os.write(write_end, json.dumps([depth, during, memory._depth,
                                             libc.calls]).encode())
+            code = 0
         finally:
-            os._exit(0)
-    os.close(write_end)
-    with os.fdopen(read_end) as answer:
-        depth, during, after, calls = json.loads(answer.read() or "null")
-    release.set()
-    other.join(10)
-    _, status = os.waitpid(pid, 0)
-    assert status == 0
+            os._exit(code)
+    try:
+        os.close(write_end)
+        with os.fdopen(read_end) as answer:
+            said = answer.read()
+    finally:
+        release.set()
+        other.join(10)
+        _, status = os.waitpid(pid, 0)
+    assert status == 0 and said, f"the child ended with status {status}, saying {said!r}"
+    depth, during, after, calls = json.loads(said)
     assert (depth, during, after) == (0, 1, 0)
     back = [[memory._M_TRIM_THRESHOLD, memory._TRIM_BEFORE],
             [memory._M_MMAP_THRESHOLD, memory._MMAP_BEFORE]]
