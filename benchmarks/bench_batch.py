@@ -35,9 +35,12 @@ def _cluster_run(command: list[str], root: Path, src: Path) -> float:
     """Time `command` (a --scheduler batch) against a freshly started and warmed cluster."""
     from distributed import LocalCluster
 
-    # (kept_environment: what the cluster sets in this process for its workers must not
-    # reach the local engine's commands of the next rounds)
-    with kept_environment(), tempfile.TemporaryDirectory(dir=root) as scratch, LocalCluster(
+    # (kept_environment: what the cluster sets in this process for its workers reaches
+    # neither the client commands, started with the environment from before it, nor the
+    # local engine's commands of the next rounds)
+    with kept_environment() as environment, tempfile.TemporaryDirectory(
+        dir=root
+    ) as scratch, LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
         local_directory=scratch,
     ) as cluster:
@@ -46,8 +49,9 @@ def _cluster_run(command: list[str], root: Path, src: Path) -> float:
         warm.mkdir()
         for source in sorted(src.iterdir())[:8]:
             os.link(source, warm / source.name)
-        _timed(_command(command[0], warm, Path(scratch) / "warm-out", "--scheduler", address))
-        return _timed([*command, "--scheduler", address])
+        _timed(_command(command[0], warm, Path(scratch) / "warm-out", "--scheduler", address),
+               env=environment)
+        return _timed([*command, "--scheduler", address], env=environment)
 
 
 def run() -> list[Result]:

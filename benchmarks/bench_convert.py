@@ -38,9 +38,9 @@ def _generate(folder: Path, count: int = FILES) -> None:
         exporters.write_mesh(makers[i % len(makers)](i), folder / f"mesh{i:03d}.3d")
 
 
-def _timed(command: list[str]) -> float:
+def _timed(command: list[str], env: dict[str, str] | None = None) -> float:
     start = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True)
+    done = subprocess.run(command, capture_output=True, text=True, env=env)
     elapsed = time.perf_counter() - start
     if done.returncode != 0:
         raise RuntimeError(f"{' '.join(command)} failed: {done.stderr.strip()}")

@@ -55,20 +55,23 @@ class Timing:
 
 
 @contextlib.contextmanager
-def kept_environment() -> Iterator[None]:
-    """os.environ as it was before the block, after it: what a benchmark's libraries set
-    there must not reach the processes that later benchmarks start (distributed's
-    LocalCluster sets MALLOC_TRIM_THRESHOLD_=65536 and OMP_, MKL_ and
-    OPENBLAS_NUM_THREADS=1 in its own process for its workers, and every child started
-    after it would inherit them: a pandas baseline in its own interpreter then took 317
-    ms a read instead of about 240)."""
+def kept_environment() -> Iterator[dict[str, str]]:
+    """os.environ as it was before the block, after it (the block is given a copy of it,
+    for the processes it starts): what a benchmark's libraries set there must not reach
+    the processes that later benchmarks start (distributed's LocalCluster sets
+    MALLOC_TRIM_THRESHOLD_=65536 and OMP_, MKL_ and OPENBLAS_NUM_THREADS=1 in its own
+    process for its workers, and every child started after it would inherit them: a
+    pandas baseline in its own interpreter then took 300-318 ms a read instead of about
+    240). Only what changed is put back, one variable at a time."""
     saved = dict(os.environ)
     try:
-        yield
+        yield dict(saved)
     finally:
-        if dict(os.environ) != saved:
-            os.environ.clear()
-            os.environ.update(saved)
+        for key in [key for key in os.environ if key not in saved]:
+            del os.environ[key]
+        for key, value in saved.items():
+            if os.environ.get(key) != value:
+                os.environ[key] = value
 
 
 def _runs(repeat: int, warmup: int) -> tuple[int, int]:
