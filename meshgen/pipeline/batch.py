@@ -355,7 +355,9 @@ class LocalEngine:
             finish: Progress) -> None:
         """Run every job, in `workers` processes when there is more than one."""
         if self.workers <= 1 or len(todo) <= 1:
-            with reuse_freed_memory():  # (for the whole batch, as a worker process does)
+            # (for the whole batch, as a worker process does; not for a batch with nothing
+            # to do, which then leaves the caller's allocator as it was)
+            with reuse_freed_memory() if todo else contextlib.nullcontext():
                 for job in todo:
                     finish(run_job(job, task, previous.get(job), digest))
         else:
