@@ -7,8 +7,8 @@ number printed is relative to something measured minutes earlier on the same mac
 Fairness rules, kept here so that no benchmark has to remember them:
 - `compare` gives both sides the same warm-up and the same repeats, and times the
   baseline first, before meshgen's side has run in the process (a baseline that must not
-  share the process at all runs through `time_in_subprocess`, or `InChild` for one that
-  takes turns with meshgen's side round by round);
+  share the process at all runs in an `InChild`, which takes turns with meshgen's side
+  round by round in `interleaved`);
 - every timing keeps all its runs, and rows report the minimum and the median;
 - a fixed budget is a `Result.budget` row: a target, not a comparison.
 `SMOKE` (set by `python -m benchmarks --smoke`) makes every benchmark run at tiny sizes
@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import contextlib
 import gc
-import json
 import os
 import statistics
 import subprocess
@@ -120,36 +119,6 @@ def interleaved(fns: Sequence[Callable[[], Any]], repeat: int = 5,
 def best_time(fn: Callable[[], Any], repeat: int = 3, warmup: int = 1) -> float:
     """The best of `measure` (for rows that compare against something that is not timed)."""
     return measure(fn, repeat, warmup).best
-
-
-_CHILD = """
-import gc, json, sys, time
-namespace = {}
-exec(compile(sys.argv[1], "<setup>", "exec"), namespace)
-statement = compile(sys.argv[2], "<timed>", "exec")
-repeat, warmup = int(sys.argv[3]), int(sys.argv[4])
-for _ in range(warmup):
-    exec(statement, namespace)
-runs = []
-for _ in range(repeat):
-    gc.collect()
-    start = time.perf_counter()
-    exec(statement, namespace)
-    runs.append(time.perf_counter() - start)
-print(json.dumps(runs))
-"""
-
-
-def time_in_subprocess(setup: str, statement: str, repeat: int = 3, warmup: int = 1) -> Timing:
-    """Times of `statement` in a fresh interpreter that has run `setup` (untimed) first."""
-    repeat, warmup = _runs(repeat, warmup)
-    done = subprocess.run(
-        [sys.executable, "-c", _CHILD, setup, statement, str(repeat), str(warmup)],
-        capture_output=True, text=True,
-    )
-    if done.returncode != 0:
-        raise RuntimeError(f"baseline subprocess failed: {done.stderr.strip()[-2000:]}")
-    return Timing(tuple(json.loads(done.stdout.strip().splitlines()[-1])))
 
 
 _SERVING_CHILD = """
