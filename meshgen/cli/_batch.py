@@ -71,6 +71,7 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
     progress: Any = None
     task_id: Any = None
     if sys.stdout.isatty():
+        from rich.markup import escape
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
         progress = Progress("[progress.description]{task.description}", BarColumn(),
@@ -87,7 +88,9 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
             # display's refresh thread must not exist when they are
             progress.start()
             task_id = progress.add_task(verb, total=len(jobs))
-        progress.update(task_id, completed=len(done), description=result.job.source.name)
+        # (the description column reads markup: a name's brackets are escaped)
+        progress.update(task_id, completed=len(done),
+                        description=escape(result.job.source.name))
 
     try:
         if manifest is not None:
@@ -118,10 +121,22 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
 
 
 def console() -> Any:
-    """stdout's rich Console: a terminal's own width; a pipe or a log gets unwrapped lines."""
+    """stdout's rich Console, for tables: a terminal's own width; a pipe or a log gets
+    unwrapped lines. (Lines of text are printed as they are, without it: importing rich
+    and drawing the first line takes a tenth of a second, a batch's whole summary when
+    there is no table.)"""
     from rich.console import Console
 
     return Console() if sys.stdout.isatty() else Console(width=250)
+
+
+def plain_text(text: str) -> Any:
+    """`text` for a rich table cell or description, shown as it is: rich would read file
+    names and error messages ("in[/x].3d", a token quoted from a hostile file) as markup,
+    drop what looks like a style, and refuse a closing tag that opens nothing."""
+    from rich.text import Text
+
+    return Text(text)
 
 
 def failures_table(results: list[JobResult], title: str) -> Any:
@@ -135,7 +150,7 @@ def failures_table(results: list[JobResult], title: str) -> Any:
     table.add_column("file", overflow="fold")
     table.add_column("error", overflow="fold")
     for r in failed:
-        table.add_row(str(r.job.source), r.error or "")
+        table.add_row(plain_text(str(r.job.source)), plain_text(r.error or ""))
     return table
 
 

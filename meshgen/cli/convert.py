@@ -220,19 +220,18 @@ def run_batch(args: argparse.Namespace, options: Options) -> int:
 def _print_batch_summary(args: argparse.Namespace, results: list[JobResult]) -> int:
     from meshgen.cli import _batch
 
-    console = _batch.console()
     shown = listed(results)
     if shown:
-        console.print(summary_table(shown))
+        _batch.console().print(summary_table(shown))
     if len(shown) < len(results):
         more = len(results) - len(shown)
         noun = "other file" if shown else "file"
         where = (f"{args.manifest} records each one" if args.manifest
                  else "--manifest FILE would record each one")
-        console.print(f"{plural(more, noun)} converted or up to date without notes, not "
-                      f"listed (over {TABLE_FILES} files; {where})", highlight=False)
+        print(f"{plural(more, noun)} converted or up to date without notes, not listed "
+              f"(over {TABLE_FILES} files; {where})")
     _print_batch_warnings(results)
-    console.print(_batch.counts_line(results, "converted"), highlight=False)
+    print(_batch.counts_line(results, "converted"))
     return 1 if any(r.status == "failed" for r in results) else 0
 
 
@@ -272,6 +271,9 @@ def listed(results: list[JobResult], limit: int = TABLE_FILES) -> list[JobResult
 def summary_table(results: list[JobResult]) -> Table:
     """The rich Table printed after a batch: file, result, vertices, triangles, time."""
     from rich.table import Table
+    from rich.text import Text
+
+    from meshgen.cli._batch import plain_text
 
     table = Table(title="meshgen convert", title_justify="left")
     table.add_column("file", overflow="fold")
@@ -284,17 +286,18 @@ def summary_table(results: list[JobResult]) -> Table:
         table.add_column("notes", overflow="fold")
     for r in results:
         if r.status == "failed":
-            result = f"[red]failed[/red]: {r.error}"
+            result = Text.assemble(("failed", "red"), f": {r.error}")
         elif r.status == "skipped":
-            result = "up to date"
+            result = Text("up to date")
         else:
-            result = "[green]converted[/green]"
+            result = Text("converted", "green")
         vertices = f"{r.outcome.vertices:,}" if r.outcome else ""
         triangles = f"{r.outcome.triangles:,}" if r.outcome else ""
         seconds = f"{r.seconds:.2f} s" if r.status != "skipped" else ""
-        row = [str(r.job.source), result, vertices, triangles, seconds]
+        # (names, errors and notes as they are, not read as markup: _batch.plain_text)
+        row = [plain_text(str(r.job.source)), result, vertices, triangles, seconds]
         if with_notes:
-            row.append("; ".join(_notes(r.outcome)) if r.outcome else "")
+            row.append(plain_text("; ".join(_notes(r.outcome)) if r.outcome else ""))
         table.add_row(*row)
     return table
 

@@ -150,9 +150,8 @@ def run_batch(args: argparse.Namespace) -> int:
     results = _batch.run_jobs(args, task, jobs, "rendering")
     if isinstance(results, int):
         return results
-    console = _batch.console()
     failures = _batch.failures_table(results, "meshgen render: failed")
     if failures is not None:
-        console.print(failures)
-    console.print(_batch.counts_line(results, "rendered"), highlight=False)
+        _batch.console().print(failures)
+    print(_batch.counts_line(results, "rendered"))
     return 1 if any(r.status == "failed" for r in results) else 0

@@ -157,14 +157,12 @@ def run_batch(args: argparse.Namespace, options: ValidateOptions) -> int:
     if isinstance(results, int):
         return results
     summary, written = write_summary(results, args.output_dir)
-    console = _batch.console()
     failures = _batch.failures_table(results, "meshgen validate: not validated")
     if failures is not None:
-        console.print(failures)
+        _batch.console().print(failures)
     for row in summary.codes():
         if row["severity"] in ("error", "warning"):
-            console.print(f"{row['code']} ({row['severity']}): {row['files']:,} files",
-                          highlight=False)
-    console.print(f"{_batch.counts_line(results, 'validated')}; "
-                  f"{summary.with_errors} with errors -> {written[1]}", highlight=False)
+            print(f"{row['code']} ({row['severity']}): {row['files']:,} files")
+    print(f"{_batch.counts_line(results, 'validated')}; {summary.with_errors} with errors "
+          f"-> {written[1]}")
     return 0 if summary.passed(args.strict) else 1

@@ -187,3 +187,61 @@ def test_every_command_prints_a_repeated_reader_warning_once(tmp_path, capsys, c
     assert line == (f"meshgen: warning: {scene} <colour>: <colour> in a group is an extension; "
                     "used as the diffuse colour of the group's models (0..255 values scaled to "
                     "0..1) (8 times, lines 2, 3, 4, 5, 6 and 3 more)")
+
+
+def _bracketed_batch(tmp_path):
+    """A folder "in[" holding a good mesh "good].3d" (its path reads "in[/good]") and a file
+    whose error quotes "[/x]" from its second line: markup to rich, text to a user."""
+    folder = tmp_path / "in["
+    folder.mkdir()
+    write_threed(shapes.cube(1.0), folder / "good].3d")
+    (folder / "bad.3d").write_bytes(b"0,1,2,\n[/x]\n")
+    return folder
+
+
+@pytest.mark.parametrize("command", ["convert", "validate"])
+def test_a_batch_summary_shows_brackets_in_names_and_errors_as_they_are(tmp_path, capsys,
+                                                                        command):
+    folder = _bracketed_batch(tmp_path)
+    out_dir = tmp_path / "out"
+    extra = ["--to", "glb"] if command == "convert" else []
+    # (validate takes -o for a folder when it ends in "/")
+    code, out, err = _run(capsys, command, folder, "-o", f"{out_dir}/", *extra, "-j", "1")
+    assert code == 1, err
+    assert "internal error" not in err
+    assert f"{folder}/bad.3d" in out and "found '[/x]'" in out
+    if command == "convert":  # (validate lists only the files it could not validate)
+        assert f"{folder}/good].3d" in out
+        assert (out_dir / "good].glb").stat().st_size > 0
+    assert "1 failed" in out
+
+
+_NO_RICH_PROBE = """
+import json, sys
+from meshgen.cli import main
+code = main(sys.argv[1:])
+print(json.dumps({"code": code, "rich": any(m.split(".")[0] == "rich" for m in sys.modules)}))
+"""
+
+
+def test_a_batch_into_a_pipe_with_no_table_to_print_does_not_load_rich(tmp_path):
+    """Over TABLE_FILES files, with none failed, a batch prints two lines: without rich,
+    whose import and first line take a tenth of a second (its progress bar is for
+    terminals only)."""
+    import json
+    import subprocess
+    import sys
+
+    from meshgen.cli.convert import TABLE_FILES
+
+    folder = tmp_path / "in"
+    folder.mkdir()
+    for k in range(TABLE_FILES + 1):
+        write_threed(shapes.cube(1.0 + k), folder / f"m{k}.3d")
+    done = subprocess.run([sys.executable, "-c", _NO_RICH_PROBE, "convert", str(folder), "-o",
+                           str(tmp_path / "out"), "--to", "obj", "-j", "1"],
+                          capture_output=True, text=True, timeout=300)
+    *printed, last = done.stdout.strip().splitlines()
+    assert json.loads(last) == {"code": 0, "rich": False}, done.stderr
+    assert printed[-1] == f"{TABLE_FILES + 1} converted, 0 up to date, 0 failed"
+    assert printed[0].startswith(f"{TABLE_FILES + 1} files converted or up to date")
