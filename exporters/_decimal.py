@@ -32,7 +32,9 @@ _POW10 = np.array([10.0**k for k in range(23)])
 _POW10_INT = np.array([10**k for k in range(20)], dtype=np.uint64)
 _CHUNK = 1 << 16
 
-_FLOAT_RE = re.compile(rb"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+# (one way only to match each digit: "[0-9]+\.?[0-9]*" could split a run of digits in
+# quadratically many ways, and took seconds to refuse a 16 KB run followed by a letter)
+_FLOAT_RE = re.compile(rb"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
 _INT_RE = re.compile(rb"\+?[0-9]+")
 
 #: rows per writing task: big enough that Arrow's per-call cost vanishes, small enough to

@@ -33,6 +33,7 @@ from meshgen.exporters._decimal import parse_numbers, read_rows, row_buffers
 from meshgen.exporters.format import Format
 
 from meshgen import threads
+from meshgen.confine import DEFAULT_MAX_BYTES, check_regular
 from meshgen.errors import MeshgenError
 from meshgen.fileio import atomic_output
 from meshgen.mesh import Mesh
@@ -98,18 +99,36 @@ def read_threed(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     del allow_outside
     path = Path(path)
     name = path.stem
+    check_regular(path)  # (a FIFO, a device or a folder is refused without being opened)
     try:
-        with open(path, "rb") as handle:
-            info = os.fstat(handle.fileno())
-            if stat.S_ISREG(info.st_mode) and _bulk(info.st_size):
+        # O_NONBLOCK: should the path have become a FIFO since the check, open() does not
+        # wait for a writer
+        with os.fdopen(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb") as handle:
+            fd = handle.fileno()
+            info = os.fstat(fd)
+            if not stat.S_ISREG(info.st_mode):
+                raise MeshgenError("is no longer a regular file", file=path)
+            if _bulk(info.st_size):
                 try:
-                    arrays = _parse_stream(partial(os.pread, handle.fileno()), info.st_size)
+                    arrays = _parse_stream(partial(os.pread, fd), info.st_size)
                     return Mesh(*arrays, name=name, _owned=True, _checked=True)
                 except _NotPlainError:
-                    handle.seek(0)
-            data = handle.read()
+                    pass
+            # the careful path takes the file whole: binary data at its start (a sparse or
+            # random file, say) is refused before the rest is read, and a size limit holds
+            _refuse_binary(os.pread(fd, min(_CHUNK_BYTES, info.st_size), 0), path)
+            if info.st_size > DEFAULT_MAX_BYTES:
+                raise MeshgenError(f"has {info.st_size:,} bytes, over the limit of "
+                                   f"{DEFAULT_MAX_BYTES:,}", file=path)
+            # (one byte more than fstat said: a file that has grown is read on to its end)
+            data = os.pread(fd, info.st_size + 1, 0)
+            if len(data) > info.st_size:
+                handle.seek(len(data))
+                data += handle.read(DEFAULT_MAX_BYTES + 1 - len(data))
     except OSError as exc:
         raise MeshgenError(f"cannot read: {exc.strerror}", file=path) from None
+    if len(data) > DEFAULT_MAX_BYTES:
+        raise MeshgenError(f"has more than {DEFAULT_MAX_BYTES:,} bytes, the limit", file=path)
     return Mesh(*_parse_careful(data, path), name=name, _owned=True)
 
 
@@ -301,13 +320,18 @@ def _block_rows(
             stop = chunk.rfind(b"\n") + 1
         else:
             raise _NotPlainError  # the file ends, or a line longer than a chunk
-        if chunk.find(b"\r", 0, stop) >= 0:
-            raise _NotPlainError  # Arrow would end a row at a lone CR
+        if chunk.find(b"\r", 0, stop) >= 0 or chunk.startswith(_BOM):
+            # Arrow would end a row at a lone CR, and skip a byte-order mark at the start
+            # of what it is given (each chunk), which the careful path refuses
+            raise _NotPlainError
         steps.submit(_plain_rows, memoryview(chunk)[:stop], block[row : row + lines])
         row += lines
         at += stop
         row_bytes = (at - start) / row
     return at, row_bytes
+
+
+_BOM = b"\xef\xbb\xbf"  # UTF-8's byte-order mark
 
 
 def _plain_rows(text: memoryview, into: np.ndarray) -> None:
@@ -411,14 +435,9 @@ def _checked_indices(chunk: bytes, text: np.ndarray) -> np.ndarray:
 _TEXT_BYTES = bytes(range(32, 127)) + b"\t\n\r\x0b\x0c"
 
 
-def _fail(message: str, file: str | Path | None, line: int) -> MeshgenError:
-    return MeshgenError(message, file=file, line=line)
-
-
-def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ...]:
-    """Any tolerated layout, line by line; the first problem is reported with its line."""
-    if not data.strip():
-        raise _fail("empty file: expected the index line, then the vertex counts", file, 1)
+def _refuse_binary(data: bytes, file: str | Path | None) -> None:
+    """Raise for the first byte in `data` (the start of a file, or all of it) that no .3d
+    text holds, naming its line."""
     junk = data.translate(None, _TEXT_BYTES)
     if junk:
         at = data.index(junk[:1])
@@ -427,6 +446,17 @@ def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ..
             file,
             data.count(b"\n", 0, at) + 1,
         )
+
+
+def _fail(message: str, file: str | Path | None, line: int) -> MeshgenError:
+    return MeshgenError(message, file=file, line=line)
+
+
+def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ...]:
+    """Any tolerated layout, line by line; the first problem is reported with its line."""
+    if not data.strip():
+        raise _fail("empty file: expected the index line, then the vertex counts", file, 1)
+    _refuse_binary(data, file)
     lines = data.split(b"\n")
     numbered = [(i + 1, text) for i, text in enumerate(lines) if text.strip()]
     # the first line holds the indices; when it is blank, the mesh has no triangles
@@ -454,7 +484,12 @@ def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ..
                 else ""
             )
             raise _fail(f"expected {what}, found {text.strip().decode()[:60]!r}{hint}", file, no)
-        n = int(tokens[0])
+        digits = tokens[0].lstrip(b"+").lstrip(b"0")
+        if len(digits) > 18:  # (beyond any file's lines, and beyond what int() converts)
+            what = "the vertex count" if count is None else f"the {label} count"
+            raise _fail(f"{what} has {len(digits):,} digits: more vertices than a file can "
+                        "hold", file, no)
+        n = int(digits or b"0")
         if count is not None and n != count:
             raise _fail(
                 f"{label} count {n} differs from the position count {count} on line "

@@ -377,6 +377,9 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b",\n", b".5,\n", 1), id="decimal-point-in-the-last-index"),
     pytest.param(lambda t: t.replace(b",\n", b"/5,\n", 1), id="slash-in-the-last-index"),
     pytest.param(lambda t: t.replace(b",\n", b".\n", 1), id="point-after-the-last-index"),
+    # (Arrow skips a byte-order mark at the start of what it is given: each block)
+    pytest.param(lambda t: t.replace(b"\n8\n0 1 0\n", b"\n8\n\xef\xbb\xbf0 1 0\n", 1),
+                 id="byte-order-mark-before-a-block"),
 ])
 @pytest.mark.parametrize("numpy_refuses", [True, False], ids=["numpy-refuses", "bytes-checked"])
 def test_the_bulk_path_declines_what_the_careful_path_must_judge(monkeypatch, change,
@@ -573,3 +576,50 @@ def test_the_bulk_path_reads_rows_far_shorter_or_longer_than_it_guesses(monkeypa
     monkeypatch.setattr(threed, "_THREADS_FROM", 0)
     expected = Mesh(*threed._parse_careful(text, None))
     assert_identical(Mesh(*threed._parse_fast(text)), expected)
+
+
+def test_a_long_run_of_digits_before_junk_is_refused_at_once():
+    # the careful path's token pattern once matched a run of digits in quadratically many
+    # ways before it could refuse: a 100 kB token then took minutes; now linear
+    import time
+
+    from meshgen.exporters import _decimal
+
+    token = b"1" * 100_000 + b"x"
+    started = time.process_time()
+    assert _decimal._FLOAT_RE.fullmatch(token) is None
+    # (a bound on the work, not a benchmark: the old pattern needs thousands of times this)
+    assert time.process_time() - started < 5.0
+    rows = lines(SEED_TEXT)
+    rows[2] = token + b" 0 -1"
+    assert error_of(join(rows)).line == 3
+
+
+def test_a_count_of_thousands_of_digits_is_named_not_an_internal_error():
+    rows = lines(SEED_TEXT)
+    rows[1] = b"9" * 5000
+    error = error_of(join(rows))
+    assert error.line == 2 and "5,000 digits" in error.message
+    rows[1] = b"0" * 5000 + b"8"  # (leading zeros: the count it is, 8)
+    assert parse_threed(join(rows)).vertex_count == 8
+
+
+def test_read_threed_refuses_what_is_not_a_regular_file_without_waiting(tmp_path):
+    import os
+
+    fifo = tmp_path / "pipe.3d"
+    os.mkfifo(fifo)  # (opening it to read would wait for a writer for ever)
+    for path, words in ((fifo, "FIFO"), (tmp_path, "folder"), (Path("/dev/zero"), "device")):
+        with pytest.raises(MeshgenError) as info:
+            read_threed(path)
+        assert words in info.value.message and "not a regular file" in info.value.message
+
+
+def test_a_huge_sparse_file_is_refused_from_its_first_bytes(tmp_path):
+    # 64 GiB of zeros on disk in a few blocks: the careful path would have read it whole
+    path = tmp_path / "sparse.3d"
+    with open(path, "wb") as handle:
+        handle.truncate(64 << 30)
+    with pytest.raises(MeshgenError) as info:
+        read_threed(path)
+    assert info.value.line == 1 and "binary data (byte 0x00)" in info.value.message
