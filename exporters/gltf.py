@@ -3,8 +3,11 @@ read any .glb/.gltf back as one Mesh. The mapping is docs/export.md's."""
 
 from __future__ import annotations
 
+import contextlib
+import os
 from collections.abc import Iterable
 from pathlib import Path
+from urllib.parse import quote
 
 from meshgen.exporters._gltf_draco import DracoOptions, options_from
 from meshgen.exporters._gltf_read import read_gltf_mesh
@@ -20,7 +23,7 @@ from meshgen.scenes.keys import ANIMATION_TOLERANCE
 from meshgen.scenes.model import Scene
 
 from meshgen.errors import MeshgenError
-from meshgen.fileio import atomic_output, write_together
+from meshgen.fileio import atomic_output, claim, signals_held, temporary_for
 from meshgen.mesh import Mesh
 
 __all__ = ["ANIMATIONS", "DracoOptions", "read_mesh", "write_mesh", "write_scene"]
@@ -46,8 +49,8 @@ def write_mesh(mesh: Mesh, path: str | Path, *, draco: bool | DracoOptions = Fal
     """
     path = Path(path)
     glb = _is_glb(path, container)
-    doc, bin_name = _document(path, glb, draco)
-    _write(mesh_document(mesh, path.stem, doc), path, bin_name, glb)
+    doc, names = _document(path, glb, draco)
+    _write(mesh_document(mesh, path.stem, doc), path, names, glb)
 
 
 def write_scene(
@@ -66,7 +69,7 @@ def write_scene(
     """
     path = Path(path)
     glb = _is_glb(path, container)
-    doc, bin_name = _document(path, glb, draco)
+    doc, names = _document(path, glb, draco)
     try:
         document = scene_document(scene, doc, aspect_ratio, animation=animation,
                                   tolerance=tolerance, duration=duration)
@@ -74,7 +77,7 @@ def write_scene(
         if exc.file is not None:
             raise
         raise MeshgenError(exc.message, file=path) from None
-    _write(document, path, bin_name, glb)
+    _write(document, path, names, glb)
 
 
 def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
@@ -86,34 +89,66 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
 
 
 def _document(path: Path, glb: bool,
-              draco: bool | DracoOptions = False) -> tuple[Document, str | None]:
-    """An empty document for `path`, and for a .gltf the name of its buffer file."""
+              draco: bool | DracoOptions = False) -> tuple[Document, _Names | None]:
+    """An empty document for `path`, and for a .gltf the names of its files beside it."""
     compression = options_from(draco)
     if glb:
         return Document(embed_images=True, draco=compression), None
-    directory = path.parent
-    taken: dict[str, bytes] = {}
-    bin_name = _bin_name(path)
-    reserved = {path.name, bin_name}
+    names = _Names(path)
+    return Document(embed_images=False, name_image=names.image, draco=compression), names
 
-    def name_image(wanted: str, data: bytes) -> str:
+
+class _Names:
+    """The names of a .gltf's buffer and images beside it.
+
+    They are chosen while the document is built, from what the folder holds then: an image
+    takes its source's name unless a file of other bytes has it (then NAME_1, NAME_2, ...),
+    and shares a file that holds the same bytes. A name is only claimed when the files are
+    placed (_place), atomically; one that another writer took in between (another
+    conversion into the same folder) is given up there for the next free one (`refuse`).
+    """
+
+    def __init__(self, path: Path) -> None:
+        self.directory = path.parent
+        #: the buffers the .gltf already at `path` names: the ones this output may replace
+        self.own = _buffers_of(path)
+        self.refused: set[str] = set()
+        self.bin = _bin_name(path, self.own, self.refused)
+        self.reserved = {path.name, self.bin}
+        #: image name -> its bytes, and the name it was derived from
+        self.taken: dict[str, bytes] = {}
+        self.wanted: dict[str, str] = {}
+
+    def image(self, wanted: str, data: bytes) -> str:
         """A file name beside the .gltf for an image: never one holding other bytes."""
         stem, suffix = Path(wanted).stem, Path(wanted).suffix
         candidate, k = wanted, 0
         while True:
-            target = directory / candidate
-            if candidate in taken:
-                if taken[candidate] == data:
+            if candidate in self.taken:
+                if self.taken[candidate] == data:
                     return candidate
-            elif candidate not in reserved and (
-                not target.exists() or _same_bytes(target, data)
-            ):
-                taken[candidate] = data
-                return candidate
+            elif candidate not in self.reserved and candidate not in self.refused:
+                target = self.directory / candidate
+                if not target.exists() or _same_bytes(target, data):
+                    self.taken[candidate] = data
+                    self.wanted[candidate] = wanted
+                    return candidate
             k += 1
             candidate = f"{stem}_{k}{suffix}"
 
-    return Document(embed_images=False, name_image=name_image, draco=compression), bin_name
+    def refuse(self, name: str) -> str:
+        """The next name for the image named `name`, which another file has taken."""
+        data, wanted = self.taken.pop(name), self.wanted.pop(name)
+        self.refused.add(name)
+        return self.image(wanted, data)
+
+    def refuse_bin(self, path: Path) -> str:
+        """The next name for the buffer, whose name another file has taken."""
+        self.refused.add(self.bin)
+        self.reserved.discard(self.bin)
+        self.bin = _bin_name(path, self.own, self.refused)
+        self.reserved.add(self.bin)
+        return self.bin
 
 
 def _same_bytes(target: Path, data: bytes) -> bool:
@@ -123,12 +158,14 @@ def _same_bytes(target: Path, data: bytes) -> bool:
         return False
 
 
-def _bin_name(path: Path) -> str:
+def _bin_name(path: Path, own: set[str], refused: set[str]) -> str:
     """The buffer file of the .gltf `path`: NAME.bin, unless a file of that name beside it
-    is not this output's (not named by the .gltf already there), then NAME_1.bin, ..."""
-    own = _buffers_of(path)
+    is not this output's (not in `own`, the buffers the .gltf already there names), or the
+    name is `refused`; then NAME_1.bin, ..."""
     candidate, k = f"{path.stem}.bin", 0
-    while (path.parent / candidate).exists() and candidate not in own:
+    while candidate in refused or (
+        (path.parent / candidate).exists() and candidate not in own
+    ):
         k += 1
         candidate = f"{path.stem}_{k}.bin"
     return candidate
@@ -154,7 +191,7 @@ def _buffers_of(path: Path) -> set[str]:
 _OWN_JSON_LIMIT = 64 << 20
 
 
-def _write(doc: Document, path: Path, bin_name: str | None, glb: bool) -> None:
+def _write(doc: Document, path: Path, names: _Names | None, glb: bool) -> None:
     if glb:
         try:
             chunks = doc.glb_chunks()
@@ -166,22 +203,98 @@ def _write(doc: Document, path: Path, bin_name: str | None, glb: bool) -> None:
         return
     # .gltf: the JSON (which names the others) is made before anything is written, so a
     # value it cannot hold writes nothing; then the files are placed all together or none
+    assert names is not None
     if not path.parent.is_dir():
         raise MeshgenError(f"cannot write {path}: folder {path.parent} does not exist")
-    files: list[tuple[Path, Iterable[bytes]]] = []
-    for image in doc.image_files:
-        target = path.parent / image.name
-        if not _same_bytes(target, image.data):
-            files.append((target, [image.data]))
     if doc.length:
-        assert bin_name is not None
-        doc.finish(buffer_uri=bin_name)
-        files.append((path.parent / bin_name, doc.pieces))
+        doc.finish(buffer_uri=names.bin)
     try:
-        files.append((path, [doc.json_bytes(indent=1)]))
+        document = doc.json_bytes(indent=1)
     except MeshgenError as exc:
         raise MeshgenError(exc.message, file=path) from None
-    write_together(files)
+    _place(doc, path, names, document)
+
+
+def _place(doc: Document, path: Path, names: _Names, document: bytes) -> None:
+    """Put a .gltf and its files in place: after this returns all are there; if it raises,
+    none that it created is left.
+
+    As in meshgen.fileio.write_together, each file is first written in full to a temporary
+    `.NAME.gltf.XXXX.tmp` beside it (the pattern meshgen.pipeline.batch sweeps), and only
+    then, with SIGINT and SIGTERM held off, are they placed, the .gltf last. But an
+    image, or a buffer the .gltf there does not already name, is never put in place by
+    replacing: its name is claimed atomically (a hard link of the temporary, which fails if
+    the name exists), so that two writers into one folder that chose the same name while
+    building their documents cannot both get it. The one that comes second shares the file
+    if it holds the same bytes, else takes the next free name, and its JSON is made again.
+    """
+    directory = path.parent
+    temporaries: list[Path] = []
+
+    def temporary(pieces: Iterable[bytes | memoryview]) -> Path:
+        temporaries.append(temporary_for(path, directory, pieces))
+        return temporaries[-1]
+
+    images: dict[str, bytes] = {}
+    for image in doc.image_files:
+        images.setdefault(image.name, image.data)
+    try:
+        # an image already there with the same bytes is shared, not written again
+        pending = {name: None if _same_bytes(directory / name, data) else temporary([data])
+                   for name, data in images.items()}
+        buffer = temporary(doc.pieces) if doc.length else None
+        main = temporary([document])
+        placed: list[Path] = []
+        with signals_held():
+            try:
+                renamed = False
+                for name, tmp in pending.items():
+                    data = images[name]
+                    while not _same_bytes(directory / name, data):
+                        if tmp is None:  # the identical file went away: write one after all
+                            tmp = temporary([data])
+                        if claim(tmp, directory / name):
+                            placed.append(directory / name)
+                            break
+                        if _same_bytes(directory / name, data):
+                            break
+                        name = _rename_image(doc, name, names.refuse(name))
+                        renamed = True
+                if buffer is not None:
+                    if claim(buffer, directory / names.bin):
+                        placed.append(directory / names.bin)
+                    elif names.bin in names.own:  # the one the .gltf there names: replaced
+                        os.replace(buffer, directory / names.bin)
+                        placed.append(directory / names.bin)
+                    else:
+                        while not claim(buffer, directory / names.refuse_bin(path)):
+                            pass
+                        placed.append(directory / names.bin)
+                        doc.finish(buffer_uri=names.bin)
+                        renamed = True
+                if renamed:
+                    main = temporary([doc.json_bytes(indent=1)])
+                os.replace(main, path)
+            except BaseException:
+                for target in placed:  # back out: none of the set, rather than part of it
+                    with contextlib.suppress(OSError):
+                        target.unlink()
+                raise
+    finally:
+        for tmp in temporaries:
+            with contextlib.suppress(FileNotFoundError):
+                tmp.unlink()
+
+
+def _rename_image(doc: Document, old: str, new: str) -> str:
+    """Point the document's images named `old` at `new` instead; returns `new`."""
+    for image in doc.image_files:
+        if image.name == old:
+            image.name = new
+    for entry in doc.gltf.images:
+        if entry.uri == quote(old):
+            entry.uri = quote(new)
+    return new
 
 
 FORMAT = Format(

@@ -134,6 +134,51 @@ def signals_held(os_level: bool = True) -> Iterator[list[int]]:
             signal.raise_signal(caught[0])
 
 
+def temporary_for(main: Path, directory: Path, pieces: Iterable[bytes | memoryview]) -> Path:
+    """A new temporary file in `directory` holding `pieces`, written in full and synced,
+    named `.MAIN.XXXX.tmp` after `main` (the output it belongs to), which is the pattern
+    meshgen.pipeline.batch sweeps. The caller renames or removes it."""
+    fd, name = tempfile.mkstemp(prefix=f".{main.name}.", suffix=".tmp", dir=directory)
+    tmp = Path(name)
+    try:
+        _usual_mode(tmp)
+        with os.fdopen(fd, "wb") as handle:
+            for piece in pieces:
+                handle.write(piece)
+            handle.flush()
+            os.fsync(handle.fileno())
+    except BaseException:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise
+    return tmp
+
+
+def claim(tmp: Path, target: Path) -> bool:
+    """Put the file `tmp` in place as `target` only if no file has that name (True), and
+    atomically: of writers claiming one name at once, one gets it and the others False,
+    never a replaced file (a hard link, which fails where the name exists; on a file system
+    without them, the name is created exclusively, then filled)."""
+    try:
+        os.link(tmp, target)
+        return True
+    except FileExistsError:
+        return False
+    except OSError:
+        pass
+    try:
+        os.close(os.open(target, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+    except FileExistsError:
+        return False
+    try:
+        os.replace(tmp, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            target.unlink()
+        raise
+    return True
+
+
 def write_together(files: Sequence[tuple[Path, Iterable[bytes]]]) -> None:
     """Write files that only make sense together (a `.gltf`, its `.bin`, its images): after
     this returns all of them are in place; if it raises, none of them was put in place.
@@ -155,14 +200,7 @@ def write_together(files: Sequence[tuple[Path, Iterable[bytes]]]) -> None:
             directory = target.parent if str(target.parent) else Path(".")
             if not directory.is_dir():
                 raise MeshgenError(f"cannot write {target}: folder {directory} does not exist")
-            fd, name = tempfile.mkstemp(prefix=f".{main.name}.", suffix=".tmp", dir=directory)
-            temporaries.append((Path(name), target))
-            _usual_mode(Path(name))
-            with os.fdopen(fd, "wb") as handle:
-                for piece in pieces:
-                    handle.write(piece)
-                handle.flush()
-                os.fsync(handle.fileno())
+            temporaries.append((temporary_for(main, directory, pieces), target))
         placed: list[Path] = []
         with signals_held():
             try:
