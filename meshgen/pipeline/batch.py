@@ -21,6 +21,7 @@ import re
 import selectors
 import signal
 import socket
+import stat
 import sys
 import time
 from collections import deque
@@ -32,6 +33,7 @@ from pathlib import Path
 from typing import Protocol
 
 from meshgen import threads
+from meshgen.confine import check_regular
 from meshgen.errors import MeshgenError, ParameterError
 from meshgen.fileio import signals_held
 from meshgen.memory import reuse_freed_memory
@@ -96,35 +98,57 @@ def expand_inputs(inputs: Iterable[str], recursive: bool = False) -> list[tuple[
     sub-folders, keeping the sub-folder layout) or a glob pattern (`**` needs `recursive`).
     A name that matches nothing is kept, so that it is reported as a failure.
     """
+    return [(source, base) for source, base, _ in _expanded(inputs, recursive)]
+
+
+def _expanded(inputs: Iterable[str], recursive: bool) -> list[tuple[Path, Path, bool]]:
+    """expand_inputs, and whether each file was found in a folder or by a pattern (True)
+    rather than named."""
     from meshgen.exporters import registry
 
-    out: list[tuple[Path, Path]] = []
+    out: list[tuple[Path, Path, bool]] = []
     extensions = registry.readable_extensions()  # (every format that reads meshes)
     for item in inputs:
         path = Path(item)
         if path.is_dir():
             found = path.rglob("*") if recursive else path.glob("*")
             files = sorted(p for p in found if p.is_file() and p.suffix.lower() in extensions)
-            out.extend((p, path) for p in files)
+            out.extend((p, path, True) for p in files)
         elif not path.exists() and GLOB_CHARS.search(item):
             matches = sorted(glob.glob(item, recursive=recursive))
             if not matches:
                 raise ParameterError(f"no files match {item!r}")
-            out.extend((Path(m), Path(m).parent) for m in matches if Path(m).is_file())
+            out.extend((Path(m), Path(m).parent, True) for m in matches if Path(m).is_file())
         else:
-            out.append((path, path.parent))
+            out.append((path, path.parent, False))
     return out
+
+
+def _within(path: Path, folder: Path) -> bool:
+    try:
+        path.resolve().relative_to(folder)
+        return True
+    except ValueError:
+        return False
 
 
 def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
          recursive: bool = False) -> list[Job]:
-    """The jobs of a batch: each input to OUTPUT_DIR/<relative path>.<extension>."""
+    """The jobs of a batch: each input to OUTPUT_DIR/<relative path>.<extension>.
+
+    Files of that extension inside OUTPUT_DIR that a folder or a pattern finds are this
+    batch's outputs, not its inputs (an OUTPUT_DIR inside the input folder, or the input
+    folder itself, would otherwise have each run convert the last one's outputs again).
+    """
     ext = "." + extension.lower().lstrip(".")
     outdir = Path(output_dir)
+    resolved_outdir = outdir.resolve()
     jobs: list[Job] = []
     claimed: dict[Path, Path] = {}
     seen: set[Path] = set()
-    for source, base in expand_inputs(inputs, recursive):
+    for source, base, found in _expanded(inputs, recursive):
+        if found and source.suffix.lower() == ext and _within(source, resolved_outdir):
+            continue
         key = source.resolve() if source.exists() else source
         if key in seen:
             continue
@@ -145,14 +169,18 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
 
 
 def up_to_date(job: Job) -> bool:
-    """True when the output exists and is newer than the input."""
+    """True when the output is a file newer than the input (a folder in its place is not
+    an output: the job runs, and says why it cannot write there)."""
     try:
-        return job.target.stat().st_mtime_ns > job.source.stat().st_mtime_ns
+        target = job.target.stat()
+        return stat.S_ISREG(target.st_mode) and target.st_mtime_ns > job.source.stat().st_mtime_ns
     except OSError:
         return False
 
 
-_RANDOM = re.compile(r"[A-Za-z0-9_]+")
+#: the random part of tempfile.mkstemp's names (8 of [a-z0-9_]), which meshgen.fileio
+#: uses for every temporary: a name like ".s.v2.tmp.obj" is somebody's file
+_RANDOM = re.compile(r"[a-z0-9_]{8}")
 
 
 class Temporaries:
@@ -185,6 +213,13 @@ def temporary_names(target: Path) -> Temporaries:
     return Temporaries([target])
 
 
+def _resolved(path: Path) -> Path:
+    try:
+        return path.resolve()
+    except OSError:  # (a symlink loop, say)
+        return path.absolute()
+
+
 def _by_folder(jobs: Iterable[Job]) -> dict[Path, list[Job]]:
     folders: dict[Path, list[Job]] = {}
     for job in jobs:
@@ -195,12 +230,20 @@ def _by_folder(jobs: Iterable[Job]) -> dict[Path, list[Job]]:
 def sweep_temporaries(jobs: Iterable[Job]) -> list[Path]:
     """Remove leftover temporary files of these jobs' outputs (a killed worker's); list them."""
     removed: list[Path] = []
+    jobs = list(jobs)
+    inputs: set[Path] | None = None  # (resolved, when a name first matches)
     for folder, folder_jobs in _by_folder(jobs).items():
         if not folder.is_dir():
             continue
         temporaries = Temporaries(job.target for job in folder_jobs)
         for entry in os.scandir(folder):
             if temporaries.match(entry.name):
+                # an input named like a temporary (".s.v2.tmp.obj" in a folder that is
+                # its own OUTDIR) is the user's file: never removed
+                if inputs is None:
+                    inputs = {_resolved(job.source) for job in jobs}
+                if _resolved(Path(entry.path)) in inputs:
+                    continue
                 try:
                     os.unlink(entry.path)
                     removed.append(Path(entry.path))
@@ -225,12 +268,15 @@ def partial_outputs(jobs: Iterable[Job], since: float) -> list[Path]:
     buffer files (NAME.bin, NAME_k.bin) written since `since` (a time.time()) beside a
     .gltf that was not (an orphan: its .gltf never appeared)."""
     leftovers: list[Path] = []
+    jobs = list(jobs)
+    inputs = {_resolved(job.source) for job in jobs}
     for folder, folder_jobs in _by_folder(jobs).items():
         if not folder.is_dir():
             continue
         entries = list(os.scandir(folder))
         temporaries = Temporaries(job.target for job in folder_jobs)
-        leftovers += [Path(e.path) for e in entries if temporaries.match(e.name)]
+        leftovers += [Path(e.path) for e in entries if temporaries.match(e.name)
+                      and _resolved(Path(e.path)) not in inputs]
         for job in folder_jobs:
             if job.target.suffix.lower() != ".gltf":
                 continue
@@ -281,6 +327,7 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
     result = JobResult(job, "failed", worker=worker_name())
     try:
         if digest:
+            check_regular(job.source)  # (hashing a FIFO would wait for a writer for ever)
             result.size, result.sha256 = _manifest.file_digest(job.source)
             if _manifest.reusable(previous, result.size, result.sha256, task.kind,
                                   task.settings()):
@@ -299,7 +346,9 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
         if isinstance(exc, MeshgenError) and exc.file == str(job.source) and exc.line is None:
             message = exc.message if exc.element is None else f"<{exc.element}>: {exc.message}"
         if isinstance(exc, OSError) and not isinstance(exc, MeshgenError):
-            message = f"{exc.strerror or exc}" + (f": {exc.filename}" if exc.filename else "")
+            # (a rename's error names the output it was to replace, not the temporary)
+            name = exc.filename2 or exc.filename
+            message = f"{exc.strerror or exc}" + (f": {name}" if name else "")
         result.error = _one_line(message)
     except Exception as exc:  # a bug or a library's surprise: still one line, still skipped
         result.error = _internal_error(exc)
@@ -357,9 +406,14 @@ class LocalEngine:
         if self.workers <= 1 or len(todo) <= 1:
             # (for the whole batch, as a worker process does; not for a batch with nothing
             # to do, which then leaves the caller's allocator as it was)
+            # A signal is acted on between two jobs, as the pool's parent does between its
+            # waits (its workers it kills): raised inside a job, a library may catch the
+            # KeyboardInterrupt in a broad `except` and go on (trimesh's OBJ export does),
+            # which failed that job and let the batch run on to its end.
             with reuse_freed_memory() if todo else contextlib.nullcontext():
                 for job in todo:
-                    finish(run_job(job, task, previous.get(job), digest))
+                    with signals_held(os_level=False):
+                        finish(run_job(job, task, previous.get(job), digest))
         else:
             _run_parallel(todo, task, previous, digest, self.workers, finish)
 

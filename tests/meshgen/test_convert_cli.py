@@ -296,16 +296,19 @@ def test_two_inputs_for_one_output_name_is_a_usage_error(tmp_path, capsys):
 
 def _fileio_pattern(target: Path) -> re.Pattern[str]:
     name, stem, suffix = (re.escape(x) for x in (target.name, target.stem, target.suffix))
-    return re.compile(rf"^(\.{name}\.[A-Za-z0-9_]+\.tmp|\.{stem}\.[A-Za-z0-9_]+\.tmp{suffix})$")
+    # (the random part is mkstemp's: 8 of [a-z0-9_])
+    return re.compile(rf"^(\.{name}\.[a-z0-9_]{{8}}\.tmp|\.{stem}\.[a-z0-9_]{{8}}\.tmp{suffix})$")
 
 
 _PART = st.text("ab.tmp_1", min_size=1, max_size=6)
+_RANDOM_PART = st.one_of(_PART, st.text("ab.tmp_1A", min_size=7, max_size=9))
 
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.tuples(_PART, st.sampled_from(["", ".glb", ".tmp", ".a.tmp"])),
                 min_size=1, max_size=4),
-       st.lists(st.tuples(_PART, _PART, st.sampled_from(["", ".glb", ".tmp", "x"])), max_size=6))
+       st.lists(st.tuples(_PART, _RANDOM_PART, st.sampled_from(["", ".glb", ".tmp", "x"])),
+                max_size=6))
 def test_a_folders_temporaries_are_what_each_targets_pattern_matches(targets, names):
     # one matcher for all of a folder's targets must take exactly the names that some
     # target's own pattern takes: fileio's two forms, written out as regular expressions
@@ -313,8 +316,9 @@ def test_a_folders_temporaries_are_what_each_targets_pattern_matches(targets, na
 
     paths = [Path("/out") / (stem + suffix) for stem, suffix in targets]
     candidates = [f".{base}.{rand}.tmp{tail}" for base, rand, tail in names]
-    candidates += [f".{p.name}.k2_x.tmp" for p in paths] + [f".{p.stem}.k2.tmp{p.suffix}"
-                                                              for p in paths]
+    candidates += [f".{p.name}.k2_x9q1a.tmp" for p in paths] + [
+        f".{p.stem}.k2ab_c0d.tmp{p.suffix}" for p in paths] + [
+        f".{p.stem}.k2.tmp{p.suffix}" for p in paths]  # (not mkstemp's: somebody's file)
     matcher = Temporaries(paths)
     for name in candidates:
         expected = any(_fileio_pattern(p).match(name) for p in paths)
@@ -336,7 +340,8 @@ def test_temporary_names_match_what_fileio_creates(tmp_path):
             tmp.write_bytes(b"x")
             assert pattern.match(tmp.name)
             raise RuntimeError
-    assert not pattern.match("x.ply") and not pattern.match(".y.ply.abc.tmp")
+    assert not pattern.match("x.ply") and not pattern.match(".y.ply.abcdefgh.tmp")
+    assert not pattern.match(".x.v2.tmp.ply")  # (a name like it, but not mkstemp's)
 
 
 def test_stale_temporaries_of_ours_are_swept_and_others_kept(tmp_path, capsys):
@@ -686,3 +691,77 @@ def test_scale_and_up_axis_move_a_whole_scene(target, tmp_path, capsys):
     np.testing.assert_allclose(moved.positions, np.stack([x, -z, y], axis=1), atol=1e-5)
     expected = change_up_axis(original, "z")
     np.testing.assert_allclose(moved.normals, expected.normals, atol=1e-5)
+
+
+def test_an_outdir_inside_the_input_folder_is_not_read_back_as_input(tmp_path, capsys):
+    # a folder input finds the files of the batch's own output extension in OUTDIR: they
+    # are the last run's outputs, not inputs (each run nested them one level deeper)
+    make_inputs(tmp_path / "d", count=2, bad=())
+    out = tmp_path / "d" / "out"
+    for _ in range(3):
+        assert main(["convert", str(tmp_path / "d"), "-r", "-o", str(out), "--to", "ply"]) == 0
+    assert sorted(p.relative_to(out).as_posix() for p in out.rglob("*")) == ["t0.ply", "t1.ply"]
+
+
+def test_a_batch_into_its_own_input_folder_runs_again_and_keeps_lookalike_files(tmp_path,
+                                                                                capsys):
+    folder = tmp_path / "q"
+    make_inputs(folder, count=1, bad=())
+    # a user's file with a name like a temporary of t0.obj, but not mkstemp's 8 characters
+    (folder / ".t0.v2.tmp.ply").write_bytes(b"ply\n")
+    assert main(["convert", str(folder), "-o", str(folder), "--to", "ply"]) == 0
+    capsys.readouterr()
+    # the second run: t0.ply is an output, not a second input for t0.ply
+    assert main(["convert", str(folder), "-o", str(folder), "--to", "ply"]) == 0
+    assert "1 up to date" in capsys.readouterr().out
+    assert (folder / ".t0.v2.tmp.ply").read_bytes() == b"ply\n"
+
+
+def test_a_folder_where_an_output_goes_is_not_up_to_date_and_is_named(tmp_path, capsys):
+    make_inputs(tmp_path / "in", count=1, bad=())
+    (tmp_path / "out" / "t0.ply").mkdir(parents=True)
+    assert main(["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), "--to",
+                 "ply"]) == 1
+    line = next(x for x in capsys.readouterr().out.splitlines() if "t0.obj" in x)
+    assert "failed" in line and str(tmp_path / "out" / "t0.ply") in line and ".tmp" not in line
+
+
+def test_a_fifo_among_the_inputs_of_a_manifest_batch_fails_without_waiting(tmp_path):
+    # hashed for the manifest before anything checked it, a FIFO waited for a writer
+    make_inputs(tmp_path / "in", count=1, bad=())
+    os.mkfifo(tmp_path / "in" / "f.obj")  # (named: a folder's listing leaves FIFOs out)
+    done = subprocess.run([sys.executable, "-m", "meshgen", "convert",
+                           str(tmp_path / "in" / "f.obj"), str(tmp_path / "in" / "t0.obj"),
+                           "-o", str(tmp_path / "out"), "--to", "ply", "-j", "1",
+                           "--manifest", str(tmp_path / "m.jsonl")],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1, done.stderr
+    assert "FIFO" in next(x for x in done.stdout.splitlines() if "f.obj" in x)
+    assert (tmp_path / "out" / "t0.ply").stat().st_size > 0
+
+
+def test_ctrl_c_in_a_job_that_swallows_it_stops_a_one_worker_batch(tmp_path, monkeypatch):
+    # trimesh's OBJ export catches BaseException: a KeyboardInterrupt raised inside a job
+    # run in this process was swallowed there, the job failed, and the batch went on
+    from meshgen.pipeline import batch
+
+    make_inputs(tmp_path / "in", count=3, bad=())
+    jobs = batch.plan([str(tmp_path / "in")], tmp_path / "out", "ply")
+    real, ran = batch.run_job, []
+
+    def swallowing(job, *args, **kwargs):
+        ran.append(job)
+        if len(ran) == 1:
+            try:
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(0.5)  # (the signal arrives in here)
+            except BaseException:  # noqa: BLE001 (as the library does)
+                pass
+        return real(job, *args, **kwargs)
+
+    monkeypatch.setattr(batch, "run_job", swallowing)
+    with pytest.raises(batch.Interrupted) as info:
+        batch.run_batch(jobs, batch.Options(), workers=1, force=True)
+    assert info.value.exit_code == 130 and info.value.leftovers == []
+    assert ran == jobs[:1]  # the job that was running ended whole; no other began
+    assert (tmp_path / "out" / "t0.ply").stat().st_size > 0

@@ -160,11 +160,11 @@ def test_partial_outputs_finds_orphan_buffers_and_temporaries_only(tmp_path):
 
     since = time.time() - 1.0
     old = since - 100
-    for name in ("a.bin", "b.gltf", "b.bin", "c.bin", ".d.gltf.x1y2.tmp", "e.bin"):
+    for name in ("a.bin", "b.gltf", "b.bin", "c.bin", ".d.gltf.x1y2_k9z.tmp", "e.bin"):
         (tmp_path / name).write_bytes(b"x")
     os.utime(tmp_path / "c.bin", (old, old))  # there before the run: not ours to count
     jobs = [Job(tmp_path / f"{s}.3d", tmp_path / f"{s}.gltf") for s in "abcd"]
-    assert partial_outputs(jobs, since) == [tmp_path / ".d.gltf.x1y2.tmp", tmp_path / "a.bin"]
+    assert partial_outputs(jobs, since) == [tmp_path / ".d.gltf.x1y2_k9z.tmp", tmp_path / "a.bin"]
 
 
 _INTERRUPTED_OVER_AND_OVER = """
