@@ -137,7 +137,9 @@ class Report:
         issues.messages has one entry per finding (not per element: `count` says how many
         elements, `sample` lists the first ones); severity is numbered as glTF-Validator
         does (0 error, 1 warning, 2 information, 3 hint), and `pointer` is a JSON pointer
-        into `info.meshes`. numErrors etc. count findings.
+        into `info.meshes`. numErrors etc. count findings. A measurement that is not a
+        finite number (an area that overflows, a NaN in a sample) is null: JSON has no
+        infinity or NaN, and every mesh a reader accepts gets a report.
         """
         messages = []
         for index, mesh in enumerate(self.meshes):
@@ -153,7 +155,7 @@ class Report:
                 })
         tally = {s: sum(1 for m in messages if m["severity"] == s) for s in Severity}
         sources = [m.source for m in self.meshes if m.source]
-        return {
+        return _json_safe({
             "uri": sources[0] if len(sources) == 1 and len(self.meshes) == 1 else "",
             "mimeType": None,
             "validatorVersion": f"meshgen {__version__}",
@@ -186,7 +188,7 @@ class Report:
                     for m in self.meshes
                 ],
             },
-        }
+        })
 
     def to_json(self, indent: int | None = 2) -> str:
         """The glTF-Validator-shaped report as JSON text (short number lists on one line)."""
@@ -214,8 +216,23 @@ def _finite_or_none(value: float) -> float | None:
     return float(value) if np.isfinite(value) else None
 
 
+def _json_safe(value: object) -> object:
+    """`value` with every non-finite float (inf, NaN) anywhere in it made None (JSON null)."""
+    if isinstance(value, float):
+        return value if np.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: _json_safe(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(item) for item in value]
+    return value
+
+
 def statistics(analysis: MeshAnalysis) -> dict:
-    """Counts, bounds, area, volume, components, Euler characteristic, genus and holes."""
+    """Counts, bounds, area, volume, components, Euler characteristic, genus and holes.
+
+    A measurement that is not finite (the area of triangles too large for float32, a
+    volume that overflows) is None, as a volume that cannot be judged is.
+    """
     mesh = analysis.mesh
     stats: dict = {
         "vertices": mesh.vertex_count,
@@ -231,7 +248,7 @@ def statistics(analysis: MeshAnalysis) -> dict:
     areas = analysis.double_areas
     if not analysis.all_finite:
         areas = areas[analysis.finite_triangles]
-    stats["area"] = float(areas.sum(dtype=np.float64) / 2)
+    stats["area"] = _finite_or_none(areas.sum(dtype=np.float64) / 2)
     if mesh.triangle_count == 0:
         stats.update(edges=0, boundary_edges=0, non_manifold_edges=0, holes=0, components=0,
                      closed=False, volume=None, euler_characteristic=None, genus=None,

@@ -5,6 +5,11 @@ A line is written whole: one `write` of the encoded line under an exclusive lock
 file, then flush and fsync, so an interrupted run leaves complete lines only. A process
 killed in the middle of that write (or a full disk) can still leave a torn last line:
 readers ignore it, and the next writer cuts it off (under the lock) before it appends.
+
+Readers take a manifest line by line (never the whole file at once, and no line over
+MAX_LINE bytes), from a regular file only: a FIFO or a device is refused before it is
+opened. A line that is not a manifest line (not JSON, no "input" or "status", or a field
+of docs/batch.md with a value of the wrong type) is an error naming the file and the line.
 """
 
 from __future__ import annotations
@@ -15,15 +20,20 @@ import fcntl
 import hashlib
 import json
 import os
-from collections.abc import Iterator
+import stat
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
+from typing import BinaryIO
 
+from meshgen.confine import check_regular
 from meshgen.errors import MeshgenError
 
 #: the statuses of a line: done, failed (with the error), skipped (the earlier ok still holds)
 STATUSES = ("ok", "failed", "skipped")
 #: bytes hashed per read: a file is hashed in pieces, never held whole
 CHUNK = 1 << 20
+#: the longest line a reader takes, in bytes (a written line is a few hundred)
+MAX_LINE = 16 << 20
 
 
 def file_digest(path: str | Path) -> tuple[int, str]:
@@ -45,34 +55,105 @@ def now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="milliseconds")
 
 
-def _lines(data: bytes, path: Path) -> Iterator[tuple[int, dict]]:
-    """(line number, entry) of each whole line; a torn last line (no newline) is left out."""
-    pieces = data.split(b"\n")
-    whole = pieces[:-1]  # the last piece is empty (data ends in a newline) or torn
-    for number, raw in enumerate(whole, start=1):
+def _shown(value: object, limit: int = 60) -> str:
+    """A value as JSON, cut to about `limit` characters for a message."""
+    text = json.dumps(value, ensure_ascii=True)
+    return text if len(text) <= limit else f"{text[:limit - 10]}... ({len(text):,} characters)"
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _is_paths(value: object) -> bool:
+    return isinstance(value, list) and all(isinstance(p, str) and p for p in value)
+
+
+def validation_counts(value: object) -> bool:
+    """Whether `value` is a line's "validation" when not null: {"errors": n, "warnings": n,
+    "codes": {"CODE": count}} with whole numbers."""
+    return (isinstance(value, dict) and _is_int(value.get("errors"))
+            and _is_int(value.get("warnings")) and isinstance(value.get("codes"), dict)
+            and all(isinstance(k, str) and _is_int(n) for k, n in value["codes"].items()))
+
+
+#: the fields of a line besides "input" and "status" (docs/batch.md), each with what its
+#: value must be when it is there and not null, as said in an error
+FIELDS: dict[str, tuple[Callable[[object], bool], str]] = {
+    "size": (lambda v: _is_int(v) and v >= 0, "a size in bytes"),
+    "sha256": (lambda v: isinstance(v, str), "a hex digest"),
+    "task": (lambda v: isinstance(v, str), "a task's name"),
+    "settings": (lambda v: isinstance(v, str), "a digest of settings"),
+    "outputs": (_is_paths, "a list of paths"),
+    "error": (lambda v: isinstance(v, str), "a message"),
+    "seconds": (_is_number, "a number"),
+    "peak_memory": (_is_int, "a number of bytes"),
+    "validation": (validation_counts,
+                   '{"errors": n, "warnings": n, "codes": {"CODE": count}}'),
+    "worker": (lambda v: isinstance(v, str), "host:pid"),
+    "finished": (lambda v: isinstance(v, str), "a time"),
+}
+
+
+def _lines(data: Iterable[bytes], path: Path) -> Iterator[tuple[int, dict]]:
+    """(line number, entry) of each whole line of `data` (its lines, each with its newline);
+    a torn last line (no newline) is left out."""
+    for number, raw in enumerate(data, start=1):
+        if len(raw) > MAX_LINE:
+            raise MeshgenError(f"not a manifest line: longer than {MAX_LINE:,} bytes",
+                               file=path, line=number)
+        if not raw.endswith(b"\n"):
+            break  # torn: the last line, cut short by a writer that was killed
         if not raw.strip():
             continue
         try:
             entry = json.loads(raw)
-        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        except (ValueError, RecursionError) as exc:  # (not UTF-8, not JSON, nested too deep)
             raise MeshgenError(f"not a manifest line: {exc}", file=path, line=number) from None
         if not isinstance(entry, dict) or not isinstance(entry.get("input"), str) \
                 or entry.get("status") not in STATUSES:
             raise MeshgenError("not a manifest line: needs an \"input\" and a \"status\" of "
                                + ", ".join(STATUSES), file=path, line=number)
+        for name, (fits, what) in FIELDS.items():
+            value = entry.get(name)
+            if value is not None and not fits(value):
+                raise MeshgenError(f"not a manifest line: \"{name}\" is {_shown(value)}, "
+                                   f"not {what} or null", file=path, line=number)
         yield number, entry
+
+
+def _pieces(handle: BinaryIO) -> Iterator[bytes]:
+    """The lines of an open file, each read on its own and cut after MAX_LINE + 1 bytes."""
+    while True:
+        raw = handle.readline(MAX_LINE + 1)
+        if not raw:
+            return
+        yield raw
 
 
 def read_entries(path: str | Path) -> list[dict]:
     """Every whole line of a manifest, in order (a torn last line is ignored)."""
     path = Path(path)
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise MeshgenError("no such manifest", file=path) from None
-    except IsADirectoryError:
-        raise MeshgenError("is a folder, not a manifest", file=path) from None
-    return [entry for _, entry in _lines(data, path)]
+    if not os.path.exists(path):
+        raise MeshgenError("no such manifest", file=path)
+    if path.is_dir():
+        raise MeshgenError("is a folder, not a manifest", file=path)
+    check_regular(path)  # a FIFO, a device: refused before anything waits on it
+    try:  # (O_NONBLOCK: should it have become a FIFO since, open() does not wait)
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except OSError as exc:
+        raise MeshgenError(f"cannot be read ({exc.strerror})", file=path) from None
+    with os.fdopen(fd, "rb") as handle:
+        if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
+            raise MeshgenError("is no longer a regular file", file=path)
+        try:
+            return [entry for _, entry in _lines(_pieces(handle), path)]
+        except OSError as exc:
+            raise MeshgenError(f"cannot be read ({exc.strerror})", file=path) from None
 
 
 def latest(entries: list[dict]) -> dict[str, dict]:
@@ -92,8 +173,8 @@ def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: st
         return False
     if (entry.get("task"), entry.get("settings")) != (task, settings):
         return False
-    outputs = entry.get("outputs") or []
-    return bool(outputs) and all(Path(p).is_file() for p in outputs)
+    outputs = entry.get("outputs")  # (read_entries refuses a line whose outputs are not paths)
+    return _is_paths(outputs) and bool(outputs) and all(Path(p).is_file() for p in outputs)
 
 
 class Manifest:

@@ -8,9 +8,15 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
+from meshgen.confine import read_regular
+from meshgen.errors import MeshgenError
 from meshgen.fileio import write_together
 from meshgen.pipeline.batch import JobResult
+from meshgen.pipeline.manifest import validation_counts
 from meshgen.validation.summary import FileRow, Summary
+
+#: the most bytes of a per-file report read back for its counts
+REPORT_BYTES = 1 << 30
 
 #: the summary's file names in the output folder (no input's report may take them)
 NAMES = ("summary.json", "summary.html")
@@ -18,8 +24,13 @@ NAMES = ("summary.json", "summary.html")
 
 def file_row(result: JobResult, folder: Path) -> FileRow:
     """One input's row: its counts, or why it was not validated; its report's path relative
-    to the folder the summary is in (the HTML page links to it)."""
-    found = result.validation
+    to the folder the summary is in (the HTML page links to it).
+
+    Counts not in the shape of a manifest line's "validation" (a hand-edited manifest
+    that Python code passed on unchecked) are not trusted: a skipped input's counts are
+    then read from its report, else it is listed as not validated.
+    """
+    found = result.validation if validation_counts(result.validation) else None
     if found is None and result.status == "skipped" and result.outputs:
         found = counts_of(result.outputs[0])  # up to date: what its report says
     if result.status == "failed" or found is None:
@@ -32,14 +43,15 @@ def file_row(result: JobResult, folder: Path) -> FileRow:
 def counts_of(report: Path) -> dict | None:
     """{"errors", "warnings", "codes"} of a per-file JSON report (None if it is not one)."""
     try:
-        data = json.loads(Path(report).read_text(encoding="utf-8"))
+        data = json.loads(read_regular(report, max_bytes=REPORT_BYTES))
         issues = data["issues"]
         codes: dict[str, int] = {}
         for message in issues["messages"]:
             codes[message["code"]] = codes.get(message["code"], 0) + int(message["count"])
         return {"errors": int(issues["numErrors"]), "warnings": int(issues["numWarnings"]),
                 "codes": codes}
-    except (OSError, ValueError, KeyError, TypeError):
+    except (MeshgenError, OSError, ValueError, KeyError, TypeError, ArithmeticError,
+            RecursionError):
         return None
 
 
