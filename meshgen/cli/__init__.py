@@ -229,7 +229,7 @@ def _main(parser: _Parser, argv: Sequence[str] | None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
-    except KeyboardInterrupt as exc:  # Ctrl-C 130; SIGTERM (cli.convert.Terminated) 143
+    except KeyboardInterrupt as exc:  # Ctrl-C 130; SIGTERM (cli._batch.Terminated) 143
         print("meshgen: interrupted", file=sys.stderr)
         return getattr(exc, "exit_code", 130)
     except OSError as exc:

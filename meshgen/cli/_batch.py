@@ -7,8 +7,11 @@ The batches themselves are meshgen.pipeline.batch's; this module only parses and
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -17,6 +20,31 @@ from meshgen.errors import ParameterError
 if TYPE_CHECKING:
     from meshgen.pipeline.batch import Job, JobResult
     from meshgen.pipeline.tasks import Task
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised as an interrupt so cleanup runs; exits 143 (128 + SIGTERM), not 130."""
+
+    exit_code = 128 + signal.SIGTERM
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt() -> Iterator[None]:
+    """Turn SIGTERM into KeyboardInterrupt (Terminated) for the block, so that cleanup runs
+    (every batch, and a single conversion)."""
+
+    def handler(signum: int, frame: object) -> None:
+        raise Terminated
+
+    try:
+        previous = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def add_batch_options(parser: argparse.ArgumentParser, noun: str) -> None:
@@ -47,10 +75,17 @@ def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = 
     if outdir.exists() and not outdir.is_dir():
         raise ParameterError(f"{outdir} is not a folder")
     jobs = batch.plan(args.paths, outdir, task.extension, recursive=args.recursive)
+    manifest = Path(args.manifest).resolve() if getattr(args, "manifest", None) else None
     for job in jobs:
         if job.target.parent == outdir and job.target.name in reserved:
             raise ParameterError(f"{job.source} would be written to {job.target}, which the "
                                  "batch keeps for itself")
+        # (appended to as each job ends, the manifest would be overwritten by an output,
+        # or would write its lines into an input)
+        if manifest is not None and manifest in (job.target.resolve(), job.source.resolve()):
+            role = "an output" if manifest == job.target.resolve() else "an input"
+            raise ParameterError(f"--manifest {args.manifest} is {role} of this batch "
+                                 f"({job.source} -> {job.target}); keep it elsewhere")
     outdir.mkdir(parents=True, exist_ok=True)
     return jobs
 
@@ -95,8 +130,9 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
     try:
         if manifest is not None:
             manifest.__enter__()
-        return batch.run_batch(jobs, task, workers=args.jobs, force=args.force,
-                               progress=step, manifest=manifest, engine=engine)
+        with sigterm_as_interrupt():  # (SIGTERM stops a batch as Ctrl-C does, 143)
+            return batch.run_batch(jobs, task, workers=args.jobs, force=args.force,
+                                   progress=step, manifest=manifest, engine=engine)
     except KeyboardInterrupt as exc:
         if progress is not None:
             progress.stop()

@@ -8,15 +8,12 @@ batches themselves are meshgen.pipeline's.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import os
-import signal
 import sys
-from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from meshgen.cli._batch import add_batch_options
+from meshgen.cli._batch import add_batch_options, sigterm_as_interrupt
 from meshgen.cli._inputs import add_scene_options, print_warnings
 from meshgen.errors import ParameterError, group_warnings
 from meshgen.words import plural
@@ -118,30 +115,6 @@ def options_from(args: argparse.Namespace) -> Options:
         tolerance=args.tolerance,
         duration=args.duration,
     ).check()
-
-
-class Terminated(KeyboardInterrupt):
-    """SIGTERM, raised as an interrupt so cleanup runs; exits 143 (128 + SIGTERM), not 130."""
-
-    exit_code = 128 + signal.SIGTERM
-
-
-@contextlib.contextmanager
-def sigterm_as_interrupt() -> Iterator[None]:
-    """Turn SIGTERM into KeyboardInterrupt (Terminated) while converting, so cleanup runs."""
-
-    def handler(signum: int, frame: object) -> None:
-        raise Terminated
-
-    try:
-        previous = signal.signal(signal.SIGTERM, handler)
-    except ValueError:  # not the main thread: leave signals alone
-        yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -765,3 +765,37 @@ def test_ctrl_c_in_a_job_that_swallows_it_stops_a_one_worker_batch(tmp_path, mon
     assert info.value.exit_code == 130 and info.value.leftovers == []
     assert ran == jobs[:1]  # the job that was running ended whole; no other began
     assert (tmp_path / "out" / "t0.ply").stat().st_size > 0
+
+
+def test_a_manifest_that_is_an_output_or_an_input_of_the_batch_is_refused(tmp_path, capsys):
+    make_inputs(tmp_path / "in", count=1, bad=())
+    out = tmp_path / "out"
+    for manifest, role in ((out / "t0.ply", "an output"), (tmp_path / "in" / "t0.obj",
+                                                          "an input")):
+        before = manifest.read_bytes() if manifest.exists() else None
+        code = main(["convert", str(tmp_path / "in"), "-o", str(out), "--to", "ply",
+                     "--manifest", str(manifest)])
+        assert code == 2 and f"is {role} of this batch" in capsys.readouterr().err
+        assert (manifest.read_bytes() if manifest.exists() else None) == before
+
+
+@pytest.mark.parametrize("command", ["validate", "render"])
+def test_sigterm_stops_a_validate_or_render_batch_as_it_stops_convert(tmp_path, command):
+    # only convert turned SIGTERM into the batch's interrupt: validate and render were
+    # killed outright, without the message or the sweep of their temporaries
+    folder = tmp_path / "in"
+    folder.mkdir()
+    for k in range(40):
+        write(sphere(1.0, 120, 120), folder / f"s{k}.3d")
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "meshgen", command, str(folder), "-o",
+                             f"{out}/", "-j", "2"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not any(out.glob("s*.*")) and proc.poll() is None:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143, err
+    assert "interrupted after" in err and "no partial outputs were left" in err
+    assert not [p for p in out.iterdir() if ".tmp" in p.name]

@@ -170,7 +170,7 @@ def test_partial_outputs_finds_orphan_buffers_and_temporaries_only(tmp_path):
 _INTERRUPTED_OVER_AND_OVER = """
 import os, random, signal, sys, threading, time
 from pathlib import Path
-from meshgen.cli.convert import Terminated, sigterm_as_interrupt
+from meshgen.cli._batch import Terminated, sigterm_as_interrupt
 from meshgen.pipeline.batch import Interrupted, plan, run_batch
 from meshgen.pipeline.convert import Options
 
