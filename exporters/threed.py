@@ -178,7 +178,8 @@ def _parse_fast(data: bytes) -> tuple[np.ndarray, ...]:
 
 
 def _parse_stream(read: Callable[[int, int], bytes], size: int) -> tuple[np.ndarray, ...]:
-    """Files laid out as meshgen writes them (single spaces, LF, no blank lines), in bulk.
+    """Files laid out as meshgen writes them (single spaces, LF or CRLF line ends, no blank
+    lines), in bulk.
 
     `read(n, offset)` gives up to n bytes of the file from offset (as os.pread does), and
     the file is `size` bytes long. It is read a chunk at a time, and each chunk is parsed
@@ -263,7 +264,8 @@ def _index_line(read: Callable[[int, int], bytes], steps: _Steps) -> tuple[int, 
             raise _NotPlainError  # the file ends within its first line
         end = chunk.find(b"\n")
         if end >= 0:
-            pieces.append(steps.submit(_plain_indices, chunk, end))
+            stop = end - (end > 0 and chunk[end - 1] == ord("\r"))  # (a CRLF line end)
+            pieces.append(steps.submit(_plain_indices, chunk, stop))
             return at + end + 1, pieces
         cut = chunk.rfind(b",") + 1
         if not cut:
@@ -287,7 +289,7 @@ def _count_line(
     """The count line at `at`, equal to `count` if given: (where its block starts, count)."""
     head = read(24, at)  # a count too long for that is no plain count
     stop = head.find(b"\n")
-    text = head[:stop]
+    text = head[:stop].removesuffix(b"\r")  # (a CRLF line end)
     if stop < 0 or not text.isdigit() or (count is not None and int(text) != count):
         raise _NotPlainError
     count = int(text)
@@ -320,9 +322,11 @@ def _block_rows(
             stop = chunk.rfind(b"\n") + 1
         else:
             raise _NotPlainError  # the file ends, or a line longer than a chunk
-        if chunk.find(b"\r", 0, stop) >= 0 or chunk.startswith(_BOM):
-            # Arrow would end a row at a lone CR, and skip a byte-order mark at the start
-            # of what it is given (each chunk), which the careful path refuses
+        if chunk.startswith(_BOM) or (chunk.find(b"\r", 0, stop) >= 0 and chunk.count(
+                b"\r", 0, stop) != chunk.count(b"\r\n", 0, stop)):
+            # Arrow would skip a byte-order mark at the start of what it is given (each
+            # chunk), which the careful path refuses, and end a row at a lone CR, where
+            # the careful path sees white space; CRLF line ends it reads as LF ones
             raise _NotPlainError
         steps.submit(_plain_rows, memoryview(chunk)[:stop], block[row : row + lines])
         row += lines

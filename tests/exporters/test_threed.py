@@ -184,11 +184,13 @@ def significant_digits(text: str) -> int:
 
 
 def test_large_round_trip_through_the_bulk_path():
+    from meshgen.exporters import threed
+
     mesh = sphere(1.0, 300, 200)
     text = mesh_to_bytes(mesh)
     assert_identical(parse_threed(text), mesh)
     # the careful path (taken for any non-canonical file) gives the same arrays
-    assert_identical(parse_threed(text.replace(b"\n", b"\r\n")), mesh)
+    assert_identical(Mesh(*threed._parse_careful(text.replace(b"\n", b"  \n"), None)), mesh)
 
 
 def test_mesh_without_normals_gets_vertex_normals_and_zero_uvs():
@@ -370,6 +372,7 @@ def test_what_meshgen_writes_takes_the_bulk_path_and_agrees_with_the_careful_one
     pytest.param(lambda t: t.replace(b"0,1,2,", b"-0,1,2,", 1), id="minus-zero-index"),
     pytest.param(lambda t: t.replace(b",2,3,", b",+ 2,3,", 1), id="sign-and-space-index"),
     pytest.param(lambda t: t.replace(b"\n1 0 -1\n", b"\n1 0\r-1 0\n\n", 1), id="lone-cr"),
+
     pytest.param(lambda t: t.replace(b",2,3,", b",2.5,3,", 1), id="decimal-point-in-an-index"),
     pytest.param(lambda t: t.replace(b",2,3,", b",2/3,", 1), id="slash-in-an-index"),
     pytest.param(lambda t: t.replace(b",2,3,", b",2\x00,3,", 1), id="nul-after-an-index"),
@@ -433,12 +436,21 @@ def test_the_bulk_path_agrees_whatever_the_chunks_it_reads(monkeypatch, tmp_path
     monkeypatch.setattr(threed, "_BULK_FROM", 0)
     assert_identical(Mesh(*threed._parse_fast(text)), mesh)
     assert_identical(Mesh(*threed._parse_fast(SEED_TEXT)), parse_threed(SEED_TEXT))
+    # CRLF line ends (a CR and its LF may fall in two chunks) are read in bulk too
+    assert_identical(Mesh(*threed._parse_fast(text.replace(b"\n", b"\r\n"))), mesh)
     (tmp_path / "sphere.3d").write_bytes(text)
     monkeypatch.setattr(threed, "_parse_careful", None)  # the file is read in bulk, or fails
     assert_identical(read_threed(tmp_path / "sphere.3d"), mesh)
 
 
 @pytest.mark.parametrize(("change", "line"), [
+    # (a CR not right before its LF: white space to the careful path, a row end to Arrow)
+    pytest.param(lambda t: t.replace(b"\n", b"\r\n").replace(b"\n1 0 -1\r", b"\n1 0 -1\r\r", 1),
+                 None, id="cr-cr-lf"),
+    pytest.param(lambda t: t.replace(b"\n8\n", b"\n8\r\r\n", 1), None,
+                 id="cr-cr-lf-after-a-count"),
+    pytest.param(lambda t: t.replace(b",\n", b",\r\r\n", 1), None,
+                 id="cr-cr-lf-after-the-indices"),
     pytest.param(lambda t: t.replace(b"\n8\n1 0 1\n", b"\n8\n1 0 1 \n", 1), None,
                  id="trailing-space"),
     pytest.param(lambda t: t.replace(b"\n8\n0 1 0", b"\n8\n\n0 1 0", 1), None,
