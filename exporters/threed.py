@@ -456,29 +456,67 @@ def _fail(message: str, file: str | Path | None, line: int) -> MeshgenError:
     return MeshgenError(message, file=file, line=line)
 
 
+#: the bytes that bytes.split() and strip() take for white space
+_WHITE = np.zeros(256, dtype=bool)
+_WHITE[list(b" \t\n\r\x0b\x0c")] = True
+
+
+class _Lines:
+    """A file's lines as offsets into it (line k is data[starts[k]:ends[k]], without its
+    LF) and the non-blank ones among them: NumPy arrays of a few bytes a line, not a
+    Python object for each line and each number (which took 50 times the file's size)."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.buf = np.frombuffer(data, np.uint8)
+        line_ends = np.flatnonzero(self.buf == ord("\n"))
+        self.starts = np.concatenate([[0], line_ends + 1])
+        self.ends = np.concatenate([line_ends, [len(data)]])
+        #: bytes that are not white space
+        self.ink = ~_WHITE[self.buf]
+        # a line is blank when its bytes (with its LF) hold no ink; the last line, after
+        # the final LF, may have none at all
+        real = self.starts < len(data)
+        inked = np.zeros(len(self.starts), dtype=bool)
+        if real.any():
+            inked[real] = np.logical_or.reduceat(self.ink, self.starts[real])
+        #: the indices of the non-blank lines (line number = index + 1)
+        self.numbered = np.flatnonzero(inked)
+
+    def text(self, k: int) -> bytes:
+        return self.data[int(self.starts[k]) : int(self.ends[k])]
+
+    def tokens(self, first: int, last: int) -> tuple[np.ndarray, np.ndarray]:
+        """The starts and ends of the white-space separated tokens of lines first..last."""
+        lo, hi = int(self.starts[first]), int(self.ends[last])
+        edges = np.diff(self.ink[lo:hi].view(np.int8), prepend=np.int8(0), append=np.int8(0))
+        return np.flatnonzero(edges == 1) + lo, np.flatnonzero(edges == -1) + lo
+
+
 def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ...]:
     """Any tolerated layout, line by line; the first problem is reported with its line."""
-    if not data.strip():
+    if not data or data.isspace():
         raise _fail("empty file: expected the index line, then the vertex counts", file, 1)
     _refuse_binary(data, file)
-    lines = data.split(b"\n")
-    numbered = [(i + 1, text) for i, text in enumerate(lines) if text.strip()]
+    lines = _Lines(data)
+    numbered = lines.numbered
     # the first line holds the indices; when it is blank, the mesh has no triangles
     # (unless the next non-blank line has commas: then leading blank lines are tolerated)
-    if lines[0].strip() or (numbered and b"," in numbered[0][1]):
-        index_no, index_line = numbered.pop(0)
+    cursor = 0
+    if numbered[0] == 0 or b"," in lines.text(numbered[0]):
+        index_no, index_line = int(numbered[0]) + 1, lines.text(numbered[0])
+        cursor = 1
     else:
         index_no, index_line = 1, b""
     triangles = _parse_indices(index_line, index_no, file)
-    cursor = 0
     blocks = []
     count = count_no = None
     for label, width, shape in _SECTIONS:
         if cursor >= len(numbered):
-            last = numbered[-1][0] if numbered else index_no
+            last = int(numbered[-1]) + 1 if len(numbered) else index_no
             what = "the vertex count" if count is None else f"the {label} count"
             raise _fail(f"file ends before {what} (truncated?)", file, last + 1)
-        no, text = numbered[cursor]
+        no, text = int(numbered[cursor]) + 1, lines.text(numbered[cursor])
         tokens = text.split()
         if len(tokens) != 1 or not re.fullmatch(rb"\+?[0-9]+", tokens[0]):
             what = "the vertex count" if count is None else f"the {label} count"
@@ -503,27 +541,10 @@ def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ..
             )
         count, count_no = n, no
         rows = numbered[cursor + 1 : cursor + 1 + n]
-        for k, (row_no, row) in enumerate(rows):
-            found = len(row.split())
-            if found != width:
-                raise _fail(
-                    f"expected {width} numbers \"{shape}\" ({label[:-1]} {k + 1} of the {n} "
-                    f"announced on line {no}), found {found}",
-                    file,
-                    row_no,
-                )
-        if len(rows) < n:
-            last = rows[-1][0] if rows else no
-            raise _fail(
-                f"file ends after {len(rows)} of the {n} {label} announced on line {no} "
-                "(truncated?)",
-                file,
-                last + 1,
-            )
-        blocks.append(_parse_block(rows, width, label, file))
+        blocks.append(_parse_block(lines, rows, width, label, shape, n, no, file))
         cursor += 1 + n
     if cursor < len(numbered):
-        no, text = numbered[cursor]
+        no, text = int(numbered[cursor]) + 1, lines.text(numbered[cursor])
         raise _fail(
             f"unexpected data after the last texture coordinate: {text.strip().decode()[:60]!r}"
             f" (line {count_no} announced {count} vertices: is that count wrong?)",
@@ -547,14 +568,6 @@ def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ..
     )
 
 
-def _tokens_buffer(tokens: list[bytes]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Tokens joined by spaces as a byte array, with each token's start and end."""
-    joined = np.frombuffer(b" ".join(tokens), dtype=np.uint8) if tokens else np.zeros(0, np.uint8)
-    lengths = np.fromiter((len(t) for t in tokens), dtype=np.int64, count=len(tokens))
-    ends = np.cumsum(lengths + 1) - 1
-    return joined, ends - lengths, ends
-
-
 def _describe(token: bytes) -> str:
     text = token.decode("ascii", "replace")
     if text.lower().lstrip("+-") in ("nan", "inf", "infinity"):
@@ -562,44 +575,91 @@ def _describe(token: bytes) -> str:
     return repr(text[:40])
 
 
+def _stripped(white: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> None:
+    """Move each token's start past its leading white space and its end before its
+    trailing white space, in place (a pass for each byte of the longest run: the few
+    tokens that have any)."""
+    todo = np.flatnonzero(starts < ends)
+    todo = todo[white[starts[todo]]]
+    while todo.size:
+        starts[todo] += 1
+        todo = todo[starts[todo] < ends[todo]]
+        todo = todo[white[starts[todo]]]
+    todo = np.flatnonzero(starts < ends)
+    todo = todo[white[ends[todo] - 1]]
+    while todo.size:
+        ends[todo] -= 1
+        todo = todo[starts[todo] < ends[todo]]
+        todo = todo[white[ends[todo] - 1]]
+
+
 def _parse_indices(line: bytes, no: int, file: str | Path | None) -> np.ndarray:
-    tokens = [t.strip() for t in line.split(b",")]
-    if tokens and tokens[-1] == b"":
-        tokens.pop()  # the comma after the last index
-    if not tokens:
+    buf = np.frombuffer(line, np.uint8)
+    commas = np.flatnonzero(buf == ord(","))
+    starts = np.concatenate([[0], commas + 1])
+    ends = np.concatenate([commas, [len(line)]])
+    _stripped(_WHITE[buf], starts, ends)
+    if starts[-1] == ends[-1]:  # the comma after the last index (or an empty line)
+        starts, ends = starts[:-1], ends[:-1]
+    if not len(starts):
         return np.zeros((0, 3), dtype=np.uint32)
-    buf, starts, ends = _tokens_buffer(tokens)
     values, bad, whole = parse_numbers(buf, starts, ends)
     wrong = ~whole | (values >= 2**32)
     if wrong.any():
         at = int(np.flatnonzero(wrong)[0])
-        what = "empty (two commas in a row)" if not tokens[at] else _describe(tokens[at])
+        token = line[int(starts[at]) : int(ends[at])]
+        what = "empty (two commas in a row)" if not token else _describe(token)
         raise _fail(
             f"index number {at + 1} is {what}: indices are whole numbers >= 0", file, no
         )
-    if len(tokens) % 3:
+    if len(starts) % 3:
         raise _fail(
-            f"{len(tokens)} indices is not a multiple of 3: each triangle takes three", file, no
+            f"{len(starts)} indices is not a multiple of 3: each triangle takes three", file, no
         )
     return values.astype(np.uint32).reshape(-1, 3)
 
 
 def _parse_block(
-    rows: list[tuple[int, bytes]], width: int, label: str, file: str | Path | None
+    lines: _Lines, rows: np.ndarray, width: int, label: str, shape: str, n: int, no: int,
+    file: str | Path | None,
 ) -> np.ndarray:
-    tokens = [t for _, row in rows for t in row.split()]
-    buf, starts, ends = _tokens_buffer(tokens)
-    values, bad, _ = parse_numbers(buf, starts, ends)
+    """The `n` rows of `width` numbers announced on line `no`: the non-blank lines `rows`
+    (fewer when the file ends before them)."""
+    if len(rows):
+        starts, ends = lines.tokens(int(rows[0]), int(rows[-1]))
+        # how many tokens each row has: those that start within it
+        found = (np.searchsorted(starts, lines.ends[rows])
+                 - np.searchsorted(starts, lines.starts[rows]))
+        off = np.flatnonzero(found != width)
+        if off.size:
+            k = int(off[0])
+            raise _fail(
+                f"expected {width} numbers \"{shape}\" ({label[:-1]} {k + 1} of the {n} "
+                f"announced on line {no}), found {int(found[k])}",
+                file,
+                int(rows[k]) + 1,
+            )
+    if len(rows) < n:
+        last = int(rows[-1]) + 1 if len(rows) else no
+        raise _fail(
+            f"file ends after {len(rows)} of the {n} {label} announced on line {no} "
+            "(truncated?)",
+            file,
+            last + 1,
+        )
+    if not n:
+        return np.zeros((0, width))
+    values, bad, _ = parse_numbers(lines.buf, starts, ends)
     with np.errstate(over="ignore", invalid="ignore"):
         wrong = bad | ~np.isfinite(values.astype(np.float32))
     if wrong.any():
         at = int(np.flatnonzero(wrong)[0])
-        token = tokens[at]
+        token = lines.data[int(starts[at]) : int(ends[at])]
         if bad[at]:
             what = f"is not a number: {_describe(token)}"
         else:
             what = f"{token.decode()!r} is too large for a float32 (or not finite)"
-        raise _fail(f"{label}: {what}", file, rows[at // width][0])
+        raise _fail(f"{label}: {what}", file, int(rows[at // width]) + 1)
     return values.reshape(-1, width)
 
 
