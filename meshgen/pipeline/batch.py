@@ -149,7 +149,9 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
     for source, base, found in _expanded(inputs, recursive):
         if found and source.suffix.lower() == ext and _within(source, resolved_outdir):
             continue
-        key = source.resolve() if source.exists() else source
+        # (one job for a file named twice; a symlink beside its target is a name of its
+        # own, with an output of its own, not a duplicate to drop without a word)
+        key = Path(os.path.abspath(source))
         if key in seen:
             continue
         seen.add(key)

@@ -799,3 +799,14 @@ def test_sigterm_stops_a_validate_or_render_batch_as_it_stops_convert(tmp_path, 
     assert proc.returncode == 143, err
     assert "interrupted after" in err and "no partial outputs were left" in err
     assert not [p for p in out.iterdir() if ".tmp" in p.name]
+
+
+def test_a_symlink_beside_its_target_gets_its_own_output_and_a_file_named_twice_one(tmp_path,
+                                                                                    capsys):
+    make_inputs(tmp_path / "d", count=1, bad=())
+    (tmp_path / "d" / "alias.obj").symlink_to("t0.obj")
+    again = f"{tmp_path}/d/./t0.obj"  # (the folder's t0.obj, named once more)
+    assert main(["convert", str(tmp_path / "d"), again, "-o", str(tmp_path / "o"), "--to",
+                 "ply"]) == 0
+    assert "2 converted" in capsys.readouterr().out
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["alias.ply", "t0.ply"]
