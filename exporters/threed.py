@@ -120,10 +120,11 @@ def read_threed(path: str | Path, *, allow_outside: bool = False) -> Mesh:
             if info.st_size > DEFAULT_MAX_BYTES:
                 raise MeshgenError(f"has {info.st_size:,} bytes, over the limit of "
                                    f"{DEFAULT_MAX_BYTES:,}", file=path)
-            # (one byte more than fstat said: a file that has grown is read on to its end)
-            data = os.pread(fd, info.st_size + 1, 0)
+            # (one byte more than fstat said: a file that has grown is read on to its end;
+            # read() goes on where one system call stops, at 2 GiB on Linux)
+            handle.seek(0)
+            data = handle.read(info.st_size + 1)
             if len(data) > info.st_size:
-                handle.seek(len(data))
                 data += handle.read(DEFAULT_MAX_BYTES + 1 - len(data))
     except OSError as exc:
         raise MeshgenError(f"cannot read: {exc.strerror}", file=path) from None

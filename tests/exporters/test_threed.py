@@ -635,3 +635,18 @@ def test_a_huge_sparse_file_is_refused_from_its_first_bytes(tmp_path):
     with pytest.raises(MeshgenError) as info:
         read_threed(path)
     assert info.value.line == 1 and "binary data (byte 0x00)" in info.value.message
+
+
+def test_a_file_is_read_whole_however_little_each_system_call_gives(monkeypatch, tmp_path):
+    # Linux's pread and read give at most about 2 GiB a call: a single pread for the
+    # careful path cut a bigger file short. Here a call gives at most 4 kB.
+    import os
+
+    mesh = sphere(1.0, 30, 20)
+    text = mesh_to_bytes(mesh)
+    path = tmp_path / "tabs.3d"
+    nl = text.index(b"\n")
+    path.write_bytes(text[: nl + 1] + text[nl + 1 :].replace(b" ", b"\t"))  # (careful)
+    real = os.pread
+    monkeypatch.setattr(os, "pread", lambda fd, n, at: real(fd, min(n, 4096), at))
+    assert_identical(read_threed(path), mesh)
