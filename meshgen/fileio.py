@@ -10,7 +10,7 @@ import tempfile
 import threading
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 from meshgen.confine import check_regular
 from meshgen.errors import MeshgenError
@@ -132,6 +132,33 @@ def signals_held(os_level: bool = True) -> Iterator[list[int]]:
             mask(signal.SIG_SETMASK, old_mask)  # a blocked signal is delivered now
         if caught:
             signal.raise_signal(caught[0])
+
+
+@contextlib.contextmanager
+def interrupts_noted() -> Iterator[list[int]]:
+    """Let SIGINT and SIGTERM interrupt the block as they would, and note each one: if the
+    block still returns (a library caught the KeyboardInterrupt in a broad `except` and
+    went on), the first one noted takes effect on the way out, so that it is not lost.
+    Yields the list of signals noted. Outside the main thread it does nothing."""
+    noted: list[int] = []
+    previous: dict[int, object] = {}
+    if threading.current_thread() is threading.main_thread():
+        for number in (signal.SIGINT, signal.SIGTERM):
+            handler = signal.getsignal(number)
+            if callable(handler):  # (a Python handler: the default one raises too)
+
+                def noting(signum: int, frame: object, handler: Any = handler) -> None:
+                    noted.append(signum)
+                    handler(signum, frame)
+
+                previous[number] = signal.signal(number, noting)
+    try:
+        yield noted
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)  # type: ignore[arg-type]
+    if noted:
+        signal.raise_signal(noted[0])
 
 
 def temporary_for(main: Path, directory: Path, pieces: Iterable[bytes | memoryview]) -> Path:

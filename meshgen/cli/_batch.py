@@ -76,6 +76,9 @@ def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = 
         raise ParameterError(f"{outdir} is not a folder")
     jobs = batch.plan(args.paths, outdir, task.extension, recursive=args.recursive)
     manifest = Path(args.manifest).resolve() if getattr(args, "manifest", None) else None
+    if manifest is not None and manifest in {(outdir / name).resolve() for name in reserved}:
+        raise ParameterError(f"--manifest {args.manifest} is a file this batch writes "
+                             f"({manifest.name}); keep it elsewhere")
     for job in jobs:
         if job.target.parent == outdir and job.target.name in reserved:
             raise ParameterError(f"{job.source} would be written to {job.target}, which the "

@@ -11,7 +11,7 @@ from typing import Any
 from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, load_subject
 from meshgen.errors import ParameterError
-from meshgen.fileio import require_file
+from meshgen.fileio import require_file, signals_held
 
 PICTURE_SUFFIXES = (".png",)
 MOVIE_SUFFIXES = (".gif", ".mp4")
@@ -150,8 +150,9 @@ def run_batch(args: argparse.Namespace) -> int:
     results = _batch.run_jobs(args, task, jobs, "rendering")
     if isinstance(results, int):
         return results
-    failures = _batch.failures_table(results, "meshgen render: failed")
-    if failures is not None:
-        _batch.console().print(failures)
-    print(_batch.counts_line(results, "rendered"))
+    with signals_held(os_level=False):  # (every thumbnail is in place: as in convert)
+        failures = _batch.failures_table(results, "meshgen render: failed")
+        if failures is not None:
+            _batch.console().print(failures)
+        print(_batch.counts_line(results, "rendered"))
     return 1 if any(r.status == "failed" for r in results) else 0

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, print_warnings
 from meshgen.errors import ParameterError
-from meshgen.fileio import atomic_output
+from meshgen.fileio import atomic_output, signals_held
 
 if TYPE_CHECKING:
     from meshgen.pipeline.validate import ValidateOptions
@@ -144,7 +144,7 @@ def is_folder(output: str) -> bool:
 def run_batch(args: argparse.Namespace, options: ValidateOptions) -> int:
     """One JSON report per input into OUTDIR, then the summary (JSON and HTML) over all."""
     from meshgen.cli import _batch
-    from meshgen.pipeline.summary import NAMES, write_summary
+    from meshgen.pipeline.summary import NAMES
     from meshgen.pipeline.tasks import ValidateTask
 
     if args.format not in (None, "json"):
@@ -156,6 +156,15 @@ def run_batch(args: argparse.Namespace, options: ValidateOptions) -> int:
     results = _batch.run_jobs(args, task, jobs, "validating")
     if isinstance(results, int):
         return results
+    # every report is in place: a signal now waits for the summary, as in convert
+    with signals_held(os_level=False):
+        return _write_batch_summary(args, results)
+
+
+def _write_batch_summary(args: argparse.Namespace, results: list) -> int:
+    from meshgen.cli import _batch
+    from meshgen.pipeline.summary import write_summary
+
     summary, written = write_summary(results, args.output_dir)
     failures = _batch.failures_table(results, "meshgen validate: not validated")
     if failures is not None:

@@ -35,7 +35,7 @@ from typing import Protocol
 from meshgen import threads
 from meshgen.confine import check_regular
 from meshgen.errors import MeshgenError, ParameterError
-from meshgen.fileio import signals_held
+from meshgen.fileio import interrupts_noted, signals_held
 from meshgen.memory import reuse_freed_memory
 from meshgen.pipeline import manifest as _manifest
 from meshgen.pipeline.convert import Options, Outcome
@@ -146,8 +146,10 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
     jobs: list[Job] = []
     claimed: dict[Path, Path] = {}
     seen: set[Path] = set()
+    outputs_found = 0
     for source, base, found in _expanded(inputs, recursive):
         if found and source.suffix.lower() == ext and _within(source, resolved_outdir):
+            outputs_found += 1
             continue
         # (one job for a file named twice; a symlink beside its target is a name of its
         # own, with an output of its own, not a duplicate to drop without a word)
@@ -166,6 +168,10 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
         claimed[target] = source
         jobs.append(Job(source, target))
     if not jobs:
+        if outputs_found:
+            raise ParameterError(
+                f"no input files: the {outputs_found} {ext} file(s) found in {outdir} are "
+                "taken for this batch's own outputs (name a file to convert it anyway)")
         raise ParameterError("no input files")
     return jobs
 
@@ -408,14 +414,16 @@ class LocalEngine:
         if self.workers <= 1 or len(todo) <= 1:
             # (for the whole batch, as a worker process does; not for a batch with nothing
             # to do, which then leaves the caller's allocator as it was)
-            # A signal is acted on between two jobs, as the pool's parent does between its
-            # waits (its workers it kills): raised inside a job, a library may catch the
-            # KeyboardInterrupt in a broad `except` and go on (trimesh's OBJ export does),
-            # which failed that job and let the batch run on to its end.
+            # A signal interrupts the job at once, but a library may catch the
+            # KeyboardInterrupt in a broad `except` and go on (trimesh's OBJ export does):
+            # that job then failed for it, and the batch ran on to its end. A signal noted
+            # during a job that still returned stops the batch there; the job's result,
+            # whatever the interrupt did to it, is not reported (its input is not done).
             with reuse_freed_memory() if todo else contextlib.nullcontext():
                 for job in todo:
-                    with signals_held(os_level=False):
-                        finish(run_job(job, task, previous.get(job), digest))
+                    with interrupts_noted():
+                        result = run_job(job, task, previous.get(job), digest)
+                    finish(result)
         else:
             _run_parallel(todo, task, previous, digest, self.workers, finish)
 

@@ -763,8 +763,27 @@ def test_ctrl_c_in_a_job_that_swallows_it_stops_a_one_worker_batch(tmp_path, mon
     with pytest.raises(batch.Interrupted) as info:
         batch.run_batch(jobs, batch.Options(), workers=1, force=True)
     assert info.value.exit_code == 130 and info.value.leftovers == []
-    assert ran == jobs[:1]  # the job that was running ended whole; no other began
-    assert (tmp_path / "out" / "t0.ply").stat().st_size > 0
+    assert ran == jobs[:1]  # no other job began after the swallowed interrupt
+
+
+def test_ctrl_c_interrupts_a_one_worker_batch_within_its_job(tmp_path, monkeypatch):
+    # not held until the job ends: a long (or hung) job is stopped at once
+    from meshgen.pipeline import batch
+
+    make_inputs(tmp_path / "in", count=2, bad=())
+    jobs = batch.plan([str(tmp_path / "in")], tmp_path / "out", "ply")
+    slept = []
+
+    def long_job(job, *args, **kwargs):
+        os.kill(os.getpid(), signal.SIGINT)
+        for _ in range(100):
+            time.sleep(0.05)
+        slept.append(job)  # (reached only if the interrupt waited for the job)
+
+    monkeypatch.setattr(batch, "run_job", long_job)
+    with pytest.raises(batch.Interrupted):
+        batch.run_batch(jobs, batch.Options(), workers=1, force=True)
+    assert slept == []
 
 
 def test_a_manifest_that_is_an_output_or_an_input_of_the_batch_is_refused(tmp_path, capsys):
@@ -785,8 +804,8 @@ def test_sigterm_stops_a_validate_or_render_batch_as_it_stops_convert(tmp_path, 
     # killed outright, without the message or the sweep of their temporaries
     folder = tmp_path / "in"
     folder.mkdir()
-    for k in range(40):
-        write(sphere(1.0, 120, 120), folder / f"s{k}.3d")
+    for k in range(60):  # (the signal comes at the first output: 59 jobs of margin)
+        write(sphere(1.0, 160, 160), folder / f"s{k}.3d")
     out = tmp_path / "out"
     proc = subprocess.Popen([sys.executable, "-m", "meshgen", command, str(folder), "-o",
                              f"{out}/", "-j", "2"], stdout=subprocess.PIPE,
@@ -810,3 +829,19 @@ def test_a_symlink_beside_its_target_gets_its_own_output_and_a_file_named_twice_
                  "ply"]) == 0
     assert "2 converted" in capsys.readouterr().out
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["alias.ply", "t0.ply"]
+
+
+def test_a_manifest_where_validate_writes_its_summary_is_refused(tmp_path, capsys):
+    make_inputs(tmp_path / "in", count=1, bad=())
+    out = tmp_path / "out"
+    code = main(["validate", str(tmp_path / "in"), "-o", f"{out}/", "--manifest",
+                 str(out / "summary.json")])
+    assert code == 2 and "is a file this batch writes (summary.json)" in capsys.readouterr().err
+
+
+def test_a_folder_holding_only_the_batchs_own_outputs_says_so(tmp_path, capsys):
+    make_inputs(tmp_path / "ip", count=1, bad=())  # t0.obj, into its own folder as .obj
+    assert main(["convert", str(tmp_path / "ip"), "-o", str(tmp_path / "ip"), "--to",
+                 "obj"]) == 2
+    err = capsys.readouterr().err
+    assert "the 1 .obj file(s) found in" in err and "own outputs" in err
