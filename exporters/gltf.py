@@ -254,7 +254,8 @@ def _place(doc: Document, path: Path, names: _Names, document: bytes) -> None:
                         if tmp is None:  # the identical file went away: write one after all
                             tmp = temporary([data])
                         if claim(tmp, directory / name):
-                            placed.append(directory / name)
+                            # (not backed out below: once placed, another writer may
+                            # have found it and shared it rather than write its own)
                             break
                         if _same_bytes(directory / name, data):
                             break
@@ -276,7 +277,9 @@ def _place(doc: Document, path: Path, names: _Names, document: bytes) -> None:
                     main = temporary([doc.json_bytes(indent=1)])
                 os.replace(main, path)
             except BaseException:
-                for target in placed:  # back out: none of the set, rather than part of it
+                # back out the buffer (the images stay: a finished picture, perhaps
+                # another output's now, is no partial file)
+                for target in placed:
                     with contextlib.suppress(OSError):
                         target.unlink()
                 raise

@@ -181,7 +181,8 @@ def test_running_again_reuses_its_own_files(monkeypatch, two):
     _check(out / "two.gltf", blue)
 
 
-def test_one_output_that_fails_at_the_last_step_leaves_nothing(monkeypatch, two):
+def test_one_output_that_fails_at_the_last_step_leaves_only_its_finished_picture(
+        monkeypatch, two):
     red, _, out = two
     (out / "keep.png").write_bytes(b"x")
     real = os.replace
@@ -194,7 +195,33 @@ def test_one_output_that_fails_at_the_last_step_leaves_nothing(monkeypatch, two)
     monkeypatch.setattr(os, "replace", failing)
     with pytest.raises(OSError):
         gltf.write_scene(_scene(red), out / "one.gltf")
-    assert _files(out) == ["keep.png"]  # w.png and one.bin backed out, no temporaries
+    # one.bin backed out, no temporaries; w.png, once placed, may be another's already
+    assert _files(out) == ["keep.png", "w.png"]
+
+
+def test_a_failed_output_leaves_the_picture_another_one_shared_in_the_meantime(
+        monkeypatch, tmp_path):
+    # one claims w.png, then fails at its .gltf; two, run in between, found w.png with
+    # the same bytes and named it instead of writing its own: backing out one's w.png
+    # would leave two pointing at nothing
+    first = _texture(tmp_path / "a", (255, 0, 0))
+    second = _texture(tmp_path / "b", (255, 0, 0))
+    out = tmp_path / "out"
+    out.mkdir()
+    real = os.replace
+
+    def failing(src, dst):
+        if str(dst).endswith("one.gltf"):
+            monkeypatch.setattr(os, "replace", real)
+            gltf.write_scene(_scene(second), out / "two.gltf")
+            raise OSError(28, "No space left on device")
+        real(src, dst)
+
+    monkeypatch.setattr(os, "replace", failing)
+    with pytest.raises(OSError):
+        gltf.write_scene(_scene(first), out / "one.gltf")
+    assert _images(out / "two.gltf") == ["w.png"]
+    assert (out / "w.png").read_bytes() == second.read_bytes()
 
 
 def test_a_document_its_json_cannot_hold_writes_nothing(two):
