@@ -59,7 +59,7 @@ import tempfile
 from pathlib import Path
 
 from meshgen.exporters._finite import require_finite
-from meshgen.exporters._usd_read import read_stage_mesh
+from meshgen.exporters._usd_read import read_stage_mesh, usd_message
 from meshgen.exporters._usd_write import (
     MAX_TIME_SAMPLES,
     TIME_CODES_PER_SECOND,
@@ -93,11 +93,19 @@ def _check_suffix(path: Path, container: str | None = None) -> str:
 
 def _save_new_stage(path: Path, author: object) -> None:
     """Create a stage at `path`, let `author(stage)` fill it, save it."""
-    stage = Usd.Stage.CreateNew(str(path))
+    try:
+        stage = Usd.Stage.CreateNew(str(path))
+    except Exception as exc:  # pxr raises Tf.ErrorException, whose text spans many lines
+        raise MeshgenError(f"usd-core could not create the stage ({usd_message(exc)})",
+                           file=path) from None
     if stage is None:
         raise MeshgenError("usd-core could not create the stage", file=path)
     author(stage)
-    stage.GetRootLayer().Save()
+    try:
+        stage.GetRootLayer().Save()
+    except Exception as exc:  # (one that cannot make its own temporary file, say)
+        raise MeshgenError(f"usd-core could not save the stage ({usd_message(exc)})",
+                           file=path) from None
     del stage
 
 

@@ -4,6 +4,7 @@ files that belong together (a .gltf and its .bin and images) are placed all or n
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import os
 import signal
 import tempfile
@@ -48,6 +49,37 @@ def require_file(path: str | Path) -> Path:
     return path
 
 
+#: the longest file name most file systems take, in bytes
+NAME_MAX = 255
+#: bytes left free in the name of atomic_path's temporaries, for a library that writes
+#: through a temporary file of its own named after ours
+_LIBRARY_ROOM = 16
+
+
+def temporary_base(base: str, tail: int) -> str:
+    """The part of a temporary's name `.BASE.XXXXXXXX` + `tail` more bytes that names its
+    target: `base` itself (the target's name or stem), or, where the temporary's name
+    would pass NAME_MAX, its first bytes and "~" and 8 hex digits of a hash of all of it
+    (a target of a legal but long name then still has a temporary, and the sweep of
+    meshgen.pipeline.batch still knows it)."""
+    encoded = os.fsencode(base)
+    if 1 + len(encoded) + 1 + 8 + tail <= NAME_MAX:
+        return base
+    cut = encoded[: max(0, NAME_MAX - 10 - tail - 9)]
+    while cut and cut[-1] & 0xC0 == 0x80:  # (not in the middle of a UTF-8 character)
+        cut = cut[:-1]
+    if cut and cut[-1] >= 0xC0:
+        cut = cut[:-1]
+    return f"{os.fsdecode(cut)}~{hashlib.sha1(encoded).hexdigest()[:8]}"
+
+
+def atomic_path_base(target: Path, suffix: str | None = None) -> str:
+    """The BASE of atomic_path's temporaries for `target`: `.BASE.XXXXXXXX.tmpSUFFIX`, with
+    room left for the library's own temporary beside it (usd-core's adds 7 bytes)."""
+    tail = len(os.fsencode(f".tmp{suffix or target.suffix}")) + _LIBRARY_ROOM
+    return temporary_base(target.stem, tail)
+
+
 @contextlib.contextmanager
 def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterator[IO]:
     """Open a temporary file next to `path`; on success it replaces `path`, on error it is removed.
@@ -58,7 +90,8 @@ def atomic_output(path: str | Path, mode: str = "w", **kwargs: object) -> Iterat
     directory = target.parent if str(target.parent) else Path(".")
     if not directory.is_dir():
         raise MeshgenError(f"cannot write {target}: folder {directory} does not exist")
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{temporary_base(target.name, 4)}.",
+                                    suffix=".tmp", dir=directory)
     tmp = Path(tmp_name)
     try:
         _usual_mode(tmp)
@@ -86,9 +119,9 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     directory = target.parent if str(target.parent) else Path(".")
     if not directory.is_dir():
         raise MeshgenError(f"cannot write {target}: folder {directory} does not exist")
-    fd, tmp_name = tempfile.mkstemp(
-        prefix=f".{target.stem}.", suffix=f".tmp{suffix or target.suffix}", dir=directory
-    )
+    tail = f".tmp{suffix or target.suffix}"
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{atomic_path_base(target, suffix)}.",
+                                    suffix=tail, dir=directory)
     os.close(fd)
     tmp = Path(tmp_name)
     try:
@@ -165,7 +198,8 @@ def temporary_for(main: Path, directory: Path, pieces: Iterable[bytes | memoryvi
     """A new temporary file in `directory` holding `pieces`, written in full and synced,
     named `.MAIN.XXXX.tmp` after `main` (the output it belongs to), which is the pattern
     meshgen.pipeline.batch sweeps. The caller renames or removes it."""
-    fd, name = tempfile.mkstemp(prefix=f".{main.name}.", suffix=".tmp", dir=directory)
+    fd, name = tempfile.mkstemp(prefix=f".{temporary_base(main.name, 4)}.", suffix=".tmp",
+                                dir=directory)
     tmp = Path(name)
     try:
         _usual_mode(tmp)

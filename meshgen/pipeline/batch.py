@@ -35,7 +35,7 @@ from typing import Protocol
 from meshgen import threads
 from meshgen.confine import check_regular
 from meshgen.errors import MeshgenError, ParameterError
-from meshgen.fileio import interrupts_noted, signals_held
+from meshgen.fileio import atomic_path_base, interrupts_noted, signals_held, temporary_base
 from meshgen.memory import reuse_freed_memory
 from meshgen.pipeline import manifest as _manifest
 from meshgen.pipeline.convert import Options, Outcome
@@ -198,8 +198,9 @@ class Temporaries:
 
     def __init__(self, targets: Iterable[Path]) -> None:
         targets = list(targets)
-        self._names = {t.name for t in targets}
-        self._stems = {(t.stem, t.suffix) for t in targets}
+        # (as fileio names them: a long name's temporary has a cut name and a hash)
+        self._names = {temporary_base(t.name, 4) for t in targets}
+        self._stems = {(atomic_path_base(t), t.suffix) for t in targets}
 
     def match(self, name: str) -> bool:
         """True for .NAME.XXXX.tmp and .STEM.XXXX.tmpSUFFIX of one of the targets."""

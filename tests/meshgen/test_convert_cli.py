@@ -845,3 +845,45 @@ def test_a_folder_holding_only_the_batchs_own_outputs_says_so(tmp_path, capsys):
                  "obj"]) == 2
     err = capsys.readouterr().err
     assert "the 1 .obj file(s) found in" in err and "own outputs" in err
+
+
+@pytest.mark.parametrize("stem", [245, 251], ids=["long", "longest"])
+def test_temporaries_of_long_names_fit_and_are_known_to_the_sweep(tmp_path, monkeypatch,
+                                                                   stem):
+    # a legal output name of up to 255 bytes: its temporary (14 bytes more, and a
+    # library's own beside that) used to pass the limit, and the write failed
+    from meshgen.fileio import NAME_MAX, atomic_path, write_together
+
+    target = tmp_path / ("é" * (stem // 2) + "L" * (stem % 2) + ".ply")
+    assert len(os.fsencode(target.name)) <= NAME_MAX
+    pattern = temporary_names(target)
+    # (atomic_path leaves 16 bytes for a library's own temporary named after its own)
+    for make, room in ((lambda: atomic_output(target, "wb"), 0),
+                       (lambda: atomic_path(target), 16)):
+        with pytest.raises(RuntimeError):
+            with make():
+                (made,) = [p for p in tmp_path.iterdir() if p != target]
+                assert len(os.fsencode(made.name)) <= NAME_MAX - room
+                assert pattern.match(made.name), made.name
+                raise RuntimeError
+    original, seen = os.replace, []
+
+    def spy(src, dst):
+        seen.append(Path(src).name)
+        original(src, dst)
+
+    monkeypatch.setattr(os, "replace", spy)
+    write_together([(target, [b"x"])])
+    monkeypatch.undo()
+    assert len(seen) == 1 and pattern.match(seen[0]) and target.read_bytes() == b"x"
+
+
+@pytest.mark.parametrize("to", ["obj", "gltf", "usdc"])
+def test_a_batch_writes_outputs_of_long_names(tmp_path, capsys, to):
+    name = "L" * 245
+    (tmp_path / "in").mkdir()
+    write(box(1.0), tmp_path / "in" / f"{name}.obj")
+    assert main(["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), "--to",
+                 to]) == 0, capsys.readouterr().out
+    assert (tmp_path / "out" / f"{name}.{to}").stat().st_size > 0
+    assert not [p for p in (tmp_path / "out").iterdir() if ".tmp" in p.name]
