@@ -463,35 +463,61 @@ _WHITE[list(b" \t\n\r\x0b\x0c")] = True
 
 
 class _Lines:
-    """A file's lines as offsets into it (line k is data[starts[k]:ends[k]], without its
-    LF) and the non-blank ones among them: NumPy arrays of a few bytes a line, not a
-    Python object for each line and each number (which took 50 times the file's size)."""
+    """A file's lines as offsets into it (line k is data[starts[k]:end(k)], without its
+    LF) and the non-blank ones among them: NumPy arrays of 4 bytes a line (8 beyond 2
+    GiB), not a Python object for each line and each number (which took 50 times the
+    file's size)."""
+
+    #: bytes of the file looked at a time when its line ends are found
+    _PIECE = 1 << 24
 
     def __init__(self, data: bytes) -> None:
         self.data = data
         self.buf = np.frombuffer(data, np.uint8)
-        line_ends = np.flatnonzero(self.buf == ord("\n"))
-        self.starts = np.concatenate([[0], line_ends + 1])
-        self.ends = np.concatenate([line_ends, [len(data)]])
+        self.index = np.int32 if len(data) < 2**31 - 1 else np.int64
+        # where each line starts, found a piece at a time (no array of 8 bytes a line)
+        self.starts = np.empty(data.count(b"\n") + 1, self.index)
+        self.starts[0] = 0
+        filled = 1
+        for at in range(0, len(data), self._PIECE):
+            found = np.flatnonzero(self.buf[at : at + self._PIECE] == ord("\n"))
+            self.starts[filled : filled + len(found)] = found + (at + 1)
+            filled += len(found)
         #: bytes that are not white space
         self.ink = ~_WHITE[self.buf]
         # a line is blank when its bytes (with its LF) hold no ink; the last line, after
-        # the final LF, may have none at all
-        real = self.starts < len(data)
+        # a final LF, has none at all
+        real = len(self.starts) - int(self.starts[-1] >= len(data))
         inked = np.zeros(len(self.starts), dtype=bool)
-        if real.any():
-            inked[real] = np.logical_or.reduceat(self.ink, self.starts[real])
+        step = self._PIECE // 16  # (lines at a time: reduceat copies its indices as int64)
+        for first in range(0, real, step):
+            last = min(first + step, real)
+            lo = int(self.starts[first])
+            hi = int(self.starts[last]) if last < len(self.starts) else len(data)
+            inked[first:last] = np.logical_or.reduceat(self.ink[lo:hi],
+                                                       self.starts[first:last] - lo)
         #: the indices of the non-blank lines (line number = index + 1)
-        self.numbered = np.flatnonzero(inked)
+        self.numbered = np.flatnonzero(inked).astype(self.index)
+
+    def ends(self, lines: np.ndarray) -> np.ndarray:
+        """Where each of `lines` ends (its LF, or the end of the file)."""
+        after = lines.astype(np.int64) + 1
+        ends = np.full(len(lines), len(self.data), dtype=np.int64)
+        inside = after < len(self.starts)
+        ends[inside] = self.starts[after[inside]] - 1
+        return ends
 
     def text(self, k: int) -> bytes:
-        return self.data[int(self.starts[k]) : int(self.ends[k])]
+        end = int(self.starts[k + 1]) - 1 if k + 1 < len(self.starts) else len(self.data)
+        return self.data[int(self.starts[k]) : end]
 
     def tokens(self, first: int, last: int) -> tuple[np.ndarray, np.ndarray]:
         """The starts and ends of the white-space separated tokens of lines first..last."""
-        lo, hi = int(self.starts[first]), int(self.ends[last])
+        lo, hi = int(self.starts[first]), int(self.ends(np.array([last]))[0])
         edges = np.diff(self.ink[lo:hi].view(np.int8), prepend=np.int8(0), append=np.int8(0))
-        return np.flatnonzero(edges == 1) + lo, np.flatnonzero(edges == -1) + lo
+        starts = np.flatnonzero(edges == 1).astype(self.index)
+        ends = np.flatnonzero(edges == -1).astype(self.index)
+        return starts + self.index(lo), ends + self.index(lo)
 
 
 def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ...]:
@@ -561,12 +587,7 @@ def _parse_careful(data: bytes, file: str | Path | None) -> tuple[np.ndarray, ..
             file,
             index_no,
         )
-    return (
-        blocks[0].astype(np.float32),
-        triangles,
-        blocks[1].astype(np.float32),
-        blocks[2].astype(np.float32),
-    )
+    return blocks[0], triangles, blocks[1], blocks[2]
 
 
 def _describe(token: bytes) -> str:
@@ -578,20 +599,33 @@ def _describe(token: bytes) -> str:
 
 def _stripped(white: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> None:
     """Move each token's start past its leading white space and its end before its
-    trailing white space, in place (a pass for each byte of the longest run: the few
-    tokens that have any)."""
-    todo = np.flatnonzero(starts < ends)
-    todo = todo[white[starts[todo]]]
-    while todo.size:
-        starts[todo] += 1
-        todo = todo[starts[todo] < ends[todo]]
-        todo = todo[white[starts[todo]]]
-    todo = np.flatnonzero(starts < ends)
-    todo = todo[white[ends[todo] - 1]]
-    while todo.size:
-        ends[todo] -= 1
-        todo = todo[starts[todo] < ends[todo]]
-        todo = todo[white[ends[todo] - 1]]
+    trailing white space, in place: a pass for each byte of a short run (the few tokens
+    that have any), then one search for the tokens with longer runs."""
+    for leading in (True, False):
+        todo = np.flatnonzero(starts < ends)
+        for _ in range(8):
+            todo = todo[white[starts[todo] if leading else ends[todo] - 1]]
+            if not todo.size:
+                break
+            if leading:
+                starts[todo] += 1
+            else:
+                ends[todo] -= 1
+            todo = todo[starts[todo] < ends[todo]]
+        else:
+            todo = todo[white[starts[todo] if leading else ends[todo] - 1]]
+            if todo.size:  # runs of more than 8: where the first (last) ink is
+                ink = np.flatnonzero(~white)
+                if leading:
+                    at = np.searchsorted(ink, starts[todo])
+                    first = ink[np.minimum(at, len(ink) - 1)] if len(ink) else ends[todo]
+                    starts[todo] = np.where(at < len(ink), np.minimum(first, ends[todo]),
+                                            ends[todo])
+                else:
+                    at = np.searchsorted(ink, ends[todo]) - 1
+                    last = ink[np.maximum(at, 0)] + 1 if len(ink) else starts[todo]
+                    ends[todo] = np.where(at >= 0, np.maximum(last, starts[todo]),
+                                          starts[todo])
 
 
 def _parse_indices(line: bytes, no: int, file: str | Path | None) -> np.ndarray:
@@ -629,7 +663,7 @@ def _parse_block(
     if len(rows):
         starts, ends = lines.tokens(int(rows[0]), int(rows[-1]))
         # how many tokens each row has: those that start within it
-        found = (np.searchsorted(starts, lines.ends[rows])
+        found = (np.searchsorted(starts, lines.ends(rows))
                  - np.searchsorted(starts, lines.starts[rows]))
         off = np.flatnonzero(found != width)
         if off.size:
@@ -649,7 +683,7 @@ def _parse_block(
             last + 1,
         )
     if not n:
-        return np.zeros((0, width))
+        return np.zeros((0, width), np.float32)
     values, bad, _ = parse_numbers(lines.buf, starts, ends)
     with np.errstate(over="ignore", invalid="ignore"):
         wrong = bad | ~np.isfinite(values.astype(np.float32))
@@ -659,9 +693,9 @@ def _parse_block(
         if bad[at]:
             what = f"is not a number: {_describe(token)}"
         else:
-            what = f"{token.decode()!r} is too large for a float32 (or not finite)"
+            what = f"{token.decode()[:40]!r} is too large for a float32 (or not finite)"
         raise _fail(f"{label}: {what}", file, int(rows[at // width]) + 1)
-    return values.reshape(-1, width)
+    return values.reshape(-1, width).astype(np.float32)  # (float32 at once: half the memory)
 
 
 FORMATS = (
