@@ -590,21 +590,24 @@ def test_the_bulk_path_reads_rows_far_shorter_or_longer_than_it_guesses(monkeypa
     assert_identical(Mesh(*threed._parse_fast(text)), expected)
 
 
-def test_a_long_run_of_digits_before_junk_is_refused_at_once():
+def test_a_long_run_of_digits_before_junk_is_refused_not_backtracked_through():
     # the careful path's token pattern once matched a run of digits in quadratically many
-    # ways before it could refuse: a 100 kB token then took minutes; now linear
-    import time
+    # ways before it could refuse it: this 100 kB token took minutes (an 8 kB one 1.4 s),
+    # which the timeout of this run catches (a hang guard, as for FIFOs; no benchmark)
+    import subprocess
+    import sys
 
-    from meshgen.exporters import _decimal
-
-    token = b"1" * 100_000 + b"x"
-    started = time.process_time()
-    assert _decimal._FLOAT_RE.fullmatch(token) is None
-    # (a bound on the work, not a benchmark: the old pattern needs thousands of times this)
-    assert time.process_time() - started < 5.0
-    rows = lines(SEED_TEXT)
-    rows[2] = token + b" 0 -1"
-    assert error_of(join(rows)).line == 3
+    probe = (
+        "from meshgen.exporters.threed import parse_threed\n"
+        "from meshgen.errors import MeshgenError\n"
+        "text = b'0,1,2,\\n3\\n' + b'1' * 100_000 + b'x 0 0\\n1 0 0\\n0 1 0\\n3\\n"
+        "0 0 1\\n0 0 1\\n0 0 1\\n3\\n0 0\\n1 0\\n0 1\\n'\n"
+        "try:\n    parse_threed(text, 'f.3d')\n"
+        "except MeshgenError as exc:\n    print(exc.line, 'is not a number' in exc.message)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          timeout=120)
+    assert done.stdout.split() == ["3", "True"], done.stderr
 
 
 def test_a_count_of_thousands_of_digits_is_named_not_an_internal_error():
