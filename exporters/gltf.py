@@ -4,7 +4,6 @@ read any .glb/.gltf back as one Mesh. The mapping is docs/export.md's."""
 from __future__ import annotations
 
 import contextlib
-import os
 from collections.abc import Iterable
 from pathlib import Path
 from urllib.parse import quote
@@ -23,7 +22,7 @@ from meshgen.scenes.keys import ANIMATION_TOLERANCE
 from meshgen.scenes.model import Scene
 
 from meshgen.errors import MeshgenError
-from meshgen.fileio import atomic_output, claim, signals_held, temporary_for
+from meshgen.fileio import Placing, atomic_output, claim, signals_held, temporary_for
 from meshgen.mesh import Mesh
 
 __all__ = ["ANIMATIONS", "DracoOptions", "read_mesh", "write_mesh", "write_scene"]
@@ -244,7 +243,7 @@ def _place(doc: Document, path: Path, names: _Names, document: bytes) -> None:
                    for name, data in images.items()}
         buffer = temporary(doc.pieces) if doc.length else None
         main = temporary([document])
-        placed: list[Path] = []
+        placing = Placing(path)
         with signals_held():
             try:
                 renamed = False
@@ -263,26 +262,24 @@ def _place(doc: Document, path: Path, names: _Names, document: bytes) -> None:
                         renamed = True
                 if buffer is not None:
                     if claim(buffer, directory / names.bin):
-                        placed.append(directory / names.bin)
+                        placing.added(directory / names.bin)
                     elif names.bin in names.own:  # the one the .gltf there names: replaced
-                        os.replace(buffer, directory / names.bin)
-                        placed.append(directory / names.bin)
+                        placing.replace(buffer, directory / names.bin)
                     else:
                         while not claim(buffer, directory / names.refuse_bin(path)):
                             pass
-                        placed.append(directory / names.bin)
+                        placing.added(directory / names.bin)
                         doc.finish(buffer_uri=names.bin)
                         renamed = True
                 if renamed:
                     main = temporary([doc.json_bytes(indent=1)])
-                os.replace(main, path)
+                placing.replace(main, path)
             except BaseException:
-                # back out the buffer (the images stay: a finished picture, perhaps
-                # another output's now, is no partial file)
-                for target in placed:
-                    with contextlib.suppress(OSError):
-                        target.unlink()
+                # back out the buffer, and give a replaced one its bytes back (the images
+                # stay: a finished picture, perhaps another output's now, is no partial file)
+                placing.back_out()
                 raise
+            placing.finish()
     finally:
         for tmp in temporaries:
             with contextlib.suppress(FileNotFoundError):

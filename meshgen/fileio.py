@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import random
 import signal
 import tempfile
 import threading
@@ -240,6 +241,70 @@ def claim(tmp: Path, target: Path) -> bool:
     return True
 
 
+class Placing:
+    """Files put in place one by one that are to be backed out together: one that was
+    new is removed again, one that replaced a file gets that file's contents back (kept
+    meanwhile as a hard link under a temporary name of `main`'s, the pattern batches
+    sweep). Without hard links a replaced file cannot be given back."""
+
+    def __init__(self, main: Path) -> None:
+        self.main = main
+        self._new: list[Path] = []
+        self._kept: list[tuple[Path, Path]] = []  # (target, its previous contents)
+
+    def replace(self, tmp: Path, target: Path) -> None:
+        """os.replace(tmp, target), keeping what `target` held."""
+        previous = self._linked_aside(target)
+        try:
+            os.replace(tmp, target)
+        except BaseException:
+            if previous is not None:
+                with contextlib.suppress(OSError):
+                    previous.unlink()
+            raise
+        if previous is None:
+            self._new.append(target)
+        else:
+            self._kept.append((target, previous))
+
+    def added(self, target: Path) -> None:
+        """`target` was put in place where there was no file (by claim, say)."""
+        self._new.append(target)
+
+    def back_out(self) -> None:
+        for target in self._new:
+            with contextlib.suppress(OSError):
+                target.unlink()
+        for target, previous in self._kept:
+            with contextlib.suppress(OSError):
+                os.replace(previous, target)
+
+    def finish(self) -> None:
+        """Everything is in place: what the replaced files held goes."""
+        for _, previous in self._kept:
+            with contextlib.suppress(OSError):
+                previous.unlink()
+
+    def _linked_aside(self, target: Path) -> Path | None:
+        base = temporary_base(self.main.name, 4)
+        for _ in range(100):
+            token = "".join(_RANDOM.choice(_NAME_CHARS) for _ in range(8))
+            aside = target.parent / f".{base}.{token}.tmp"
+            try:
+                os.link(target, aside)
+                return aside
+            except FileExistsError:
+                continue
+            except OSError:  # no file there yet, or no hard links
+                return None
+        return None
+
+
+#: the characters and length of a temporary's random part, as tempfile.mkstemp makes them
+_NAME_CHARS = "abcdefghijklmnopqrstuvwxyz0123456789_"
+_RANDOM = random.SystemRandom()
+
+
 def write_together(files: Sequence[tuple[Path, Iterable[bytes]]]) -> None:
     """Write files that only make sense together (a `.gltf`, its `.bin`, its images): after
     this returns all of them are in place; if it raises, none of them was put in place.
@@ -249,7 +314,8 @@ def write_together(files: Sequence[tuple[Path, Iterable[bytes]]]) -> None:
     naming pattern finds every leftover (meshgen.pipeline.batch sweeps it); only when all
     are written and flushed are they renamed into place, the others before the main file,
     with SIGINT and SIGTERM held off until the last rename is done. Existing files are
-    replaced: the caller chooses names that belong to this output.
+    replaced (the caller chooses names that belong to this output), and given their
+    contents back if a later rename fails.
     """
     if not files:
         return
@@ -262,17 +328,15 @@ def write_together(files: Sequence[tuple[Path, Iterable[bytes]]]) -> None:
             if not directory.is_dir():
                 raise MeshgenError(f"cannot write {target}: folder {directory} does not exist")
             temporaries.append((temporary_for(main, directory, pieces), target))
-        placed: list[Path] = []
+        placing = Placing(main)
         with signals_held():
             try:
                 for tmp, target in temporaries:
-                    os.replace(tmp, target)
-                    placed.append(target)
+                    placing.replace(tmp, target)
             except BaseException:
-                for target in placed:  # back out: none of the set, rather than part of it
-                    with contextlib.suppress(OSError):
-                        target.unlink()
+                placing.back_out()  # none of the set, rather than part of it
                 raise
+            placing.finish()
     finally:
         for tmp, _ in temporaries:
             with contextlib.suppress(FileNotFoundError):

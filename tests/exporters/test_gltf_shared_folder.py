@@ -181,10 +181,8 @@ def test_running_again_reuses_its_own_files(monkeypatch, two):
     _check(out / "two.gltf", blue)
 
 
-def test_one_output_that_fails_at_the_last_step_leaves_only_its_finished_picture(
-        monkeypatch, two):
-    red, _, out = two
-    (out / "keep.png").write_bytes(b"x")
+def _no_space_for_the_gltf(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Make putting a .gltf in place fail (the last step of a write), as a full disk would."""
     real = os.replace
 
     def failing(src, dst):
@@ -193,6 +191,13 @@ def test_one_output_that_fails_at_the_last_step_leaves_only_its_finished_picture
         real(src, dst)
 
     monkeypatch.setattr(os, "replace", failing)
+
+
+def test_one_output_that_fails_at_the_last_step_leaves_only_its_finished_picture(
+        monkeypatch, two):
+    red, _, out = two
+    (out / "keep.png").write_bytes(b"x")
+    _no_space_for_the_gltf(monkeypatch)
     with pytest.raises(OSError):
         gltf.write_scene(_scene(red), out / "one.gltf")
     # one.bin backed out, no temporaries; w.png, once placed, may be another's already
@@ -301,3 +306,18 @@ def test_processes_writing_into_one_folder_keep_their_own_pictures(tmp_path):
         for r in range(rounds):
             _check(tmp_path / "out" / f"p{i}_{r}.gltf", tmp_path / f"p{i}" / str(r) / "w.png")
     assert len(list((tmp_path / "out").glob("*.png"))) == count * rounds
+
+
+def test_a_failed_export_over_an_old_one_gives_the_old_buffer_its_bytes_back(monkeypatch,
+                                                                            tmp_path):
+    # the buffer the old .gltf names is replaced in place; when the new .gltf then could
+    # not be put in place, the backing out removed that buffer and left the old .gltf
+    # naming nothing
+    gltf.write_mesh(box(1.0), tmp_path / "one.gltf")
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    _no_space_for_the_gltf(monkeypatch)
+    with pytest.raises(OSError):
+        gltf.write_mesh(box(2.0), tmp_path / "one.gltf")
+    monkeypatch.undo()
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+    assert gltf.read_mesh(tmp_path / "one.gltf") == box(1.0)

@@ -324,3 +324,24 @@ def test_a_sigterm_during_the_batch_summary_is_not_lost_in_a_callback(tmp_path):
     assert proc.returncode == 128 + signal.SIGTERM, proc.stderr
     assert proc.stderr.startswith("meshgen: interrupted")
     assert sorted(p.name for p in out.iterdir()) == [f"t{i:02d}.glb" for i in range(3)]
+
+
+def test_write_together_gives_files_it_replaced_their_bytes_back_when_it_fails(tmp_path,
+                                                                               monkeypatch):
+    from meshgen.fileio import write_together
+
+    (tmp_path / "a.json").write_bytes(b"old a")
+    (tmp_path / "a.html").write_bytes(b"old html")
+    real = os.replace
+
+    def failing(src, dst):
+        if str(dst).endswith(".html"):
+            raise OSError(28, "No space left on device")
+        real(src, dst)
+
+    monkeypatch.setattr(os, "replace", failing)
+    with pytest.raises(OSError):
+        write_together([(tmp_path / "a.json", [b"new a"]), (tmp_path / "a.html", [b"new"])])
+    monkeypatch.undo()
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == {
+        "a.json": b"old a", "a.html": b"old html"}  # (and no temporary left)
