@@ -17,7 +17,7 @@ import numpy as np
 import pygltflib
 import pytest
 import trimesh
-from hypothesis import given, settings
+from hypothesis import given, reject, settings
 from hypothesis import strategies as st
 from meshgen.exporters import gltf
 from meshgen.scenes import (
@@ -274,7 +274,13 @@ def test_ordered_transforms_become_nodes_with_the_same_matrix(tmp_path_factory, 
     top = Node("top", transforms=[Spin(4.0, (0, 1, 0))], children=[node])
     scene = Scene(root=Node("scene", children=[top]))
     path = tmp_path_factory.mktemp("chain") / "chain.glb"
-    gltf.write_scene(scene, path, animation=animation)
+    try:
+        gltf.write_scene(scene, path, animation=animation)
+    except MeshgenError as exc:
+        # a chain of several aligned paths may need more keys than the cap (docs/export.md):
+        # refused by design, and only that refusal is an example to set aside
+        assert "the animation needs over" in exc.message, exc.message
+        reject()
     out = Loaded(path)
     index = out.node("thing")
     expected = world_matrices(scene, t)[scene.nodes().index(node)]
