@@ -474,9 +474,11 @@ def run_batch(
             finish(JobResult(job, "skipped", outputs=[job.target]))
         else:
             todo.append(job)
-    sweep_temporaries(jobs)
+    # (the sweeps inside: a signal in the middle of one is an interrupt of the batch too)
     try:
+        sweep_temporaries(jobs)
         engine.run(todo, task, previous, manifest is not None, finish)
+        sweep_temporaries(jobs)  # (a worker killed on a cluster leaves its temporary behind)
     except KeyboardInterrupt as exc:
         sweep_temporaries(jobs)
         raise Interrupted(partial_outputs(jobs, started),
@@ -484,7 +486,6 @@ def run_batch(
     except BaseException:
         sweep_temporaries(jobs)
         raise
-    sweep_temporaries(jobs)  # (a worker killed on a cluster leaves its temporary behind)
     return [results[job] for job in jobs]
 
 
