@@ -245,7 +245,8 @@ class Placing:
     """Files put in place one by one that are to be backed out together: one that was
     new is removed again, one that replaced a file gets that file's contents back (kept
     meanwhile as a hard link under a temporary name of `main`'s, the pattern batches
-    sweep). Without hard links a replaced file cannot be given back."""
+    sweep). Without hard links a replaced file cannot be given back: backing out then
+    leaves the new one in its place."""
 
     def __init__(self, main: Path) -> None:
         self.main = main
@@ -254,7 +255,8 @@ class Placing:
 
     def replace(self, tmp: Path, target: Path) -> None:
         """os.replace(tmp, target), keeping what `target` held."""
-        previous = self._linked_aside(target)
+        existed = os.path.lexists(target)
+        previous = self._linked_aside(target) if existed else None
         try:
             os.replace(tmp, target)
         except BaseException:
@@ -262,10 +264,12 @@ class Placing:
                 with contextlib.suppress(OSError):
                     previous.unlink()
             raise
-        if previous is None:
-            self._new.append(target)
-        else:
+        if previous is not None:
             self._kept.append((target, previous))
+        elif not existed:
+            self._new.append(target)
+        # (else a file was there that could not be kept aside, no hard links there say:
+        # backing out leaves the new one, rather than no file at all)
 
     def added(self, target: Path) -> None:
         """`target` was put in place where there was no file (by claim, say)."""
@@ -291,11 +295,11 @@ class Placing:
             token = "".join(_RANDOM.choice(_NAME_CHARS) for _ in range(8))
             aside = target.parent / f".{base}.{token}.tmp"
             try:
-                os.link(target, aside)
+                os.link(target, aside, follow_symlinks=False)  # (a symlink: itself)
                 return aside
             except FileExistsError:
                 continue
-            except OSError:  # no file there yet, or no hard links
+            except OSError:  # (gone since, or no hard links on this file system)
                 return None
         return None
 

@@ -345,3 +345,28 @@ def test_write_together_gives_files_it_replaced_their_bytes_back_when_it_fails(t
     monkeypatch.undo()
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == {
         "a.json": b"old a", "a.html": b"old html"}  # (and no temporary left)
+
+
+def test_write_together_without_hard_links_leaves_a_replaced_file_rather_than_none(
+        tmp_path, monkeypatch):
+    # where the old bytes cannot be kept aside (no hard links: vfat, some SMB mounts),
+    # backing out must not remove the file it replaced: the new bytes stay in its place
+    from meshgen.fileio import write_together
+
+    (tmp_path / "a.json").write_bytes(b"old a")
+    real = os.replace
+
+    def failing(src, dst):
+        if str(dst).endswith(".html"):
+            raise OSError(28, "No space left on device")
+        real(src, dst)
+
+    def no_links(*args, **kwargs):
+        raise OSError(1, "Operation not permitted")
+
+    monkeypatch.setattr(os, "replace", failing)
+    monkeypatch.setattr(os, "link", no_links)
+    with pytest.raises(OSError):
+        write_together([(tmp_path / "a.json", [b"new a"]), (tmp_path / "a.html", [b"new"])])
+    monkeypatch.undo()
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == {"a.json": b"new a"}
