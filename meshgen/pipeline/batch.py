@@ -91,19 +91,15 @@ Progress = Callable[[JobResult], None]
 # -- planning -----------------------------------------------------------------------------------
 
 
-def expand_inputs(inputs: Iterable[str], recursive: bool = False) -> list[tuple[Path, Path]]:
-    """Each input file with the folder its output path is relative to.
+def expand_inputs(inputs: Iterable[str],
+                  recursive: bool = False) -> list[tuple[Path, Path, bool]]:
+    """Each input file with the folder its output path is relative to, and whether it was
+    found in a folder or by a pattern (True) rather than named.
 
     An input is a file, a folder (its readable files; with `recursive` also those of its
     sub-folders, keeping the sub-folder layout) or a glob pattern (`**` needs `recursive`).
     A name that matches nothing is kept, so that it is reported as a failure.
     """
-    return [(source, base) for source, base, _ in _expanded(inputs, recursive)]
-
-
-def _expanded(inputs: Iterable[str], recursive: bool) -> list[tuple[Path, Path, bool]]:
-    """expand_inputs, and whether each file was found in a folder or by a pattern (True)
-    rather than named."""
     from meshgen.exporters import registry
 
     out: list[tuple[Path, Path, bool]] = []
@@ -147,7 +143,7 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
     claimed: dict[Path, Path] = {}
     seen: set[Path] = set()
     outputs_found = 0
-    for source, base, found in _expanded(inputs, recursive):
+    for source, base, found in expand_inputs(inputs, recursive):
         if found and source.suffix.lower() == ext and _within(source, resolved_outdir):
             outputs_found += 1
             continue

@@ -326,12 +326,8 @@ def test_a_sigterm_during_the_batch_summary_is_not_lost_in_a_callback(tmp_path):
     assert sorted(p.name for p in out.iterdir()) == [f"t{i:02d}.glb" for i in range(3)]
 
 
-def test_write_together_gives_files_it_replaced_their_bytes_back_when_it_fails(tmp_path,
-                                                                               monkeypatch):
-    from meshgen.fileio import write_together
-
-    (tmp_path / "a.json").write_bytes(b"old a")
-    (tmp_path / "a.html").write_bytes(b"old html")
+def _no_space_for_html(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Make putting an .html file in place fail (the last of a set), as a full disk would."""
     real = os.replace
 
     def failing(src, dst):
@@ -340,6 +336,15 @@ def test_write_together_gives_files_it_replaced_their_bytes_back_when_it_fails(t
         real(src, dst)
 
     monkeypatch.setattr(os, "replace", failing)
+
+
+def test_write_together_gives_files_it_replaced_their_bytes_back_when_it_fails(tmp_path,
+                                                                               monkeypatch):
+    from meshgen.fileio import write_together
+
+    (tmp_path / "a.json").write_bytes(b"old a")
+    (tmp_path / "a.html").write_bytes(b"old html")
+    _no_space_for_html(monkeypatch)
     with pytest.raises(OSError):
         write_together([(tmp_path / "a.json", [b"new a"]), (tmp_path / "a.html", [b"new"])])
     monkeypatch.undo()
@@ -354,17 +359,10 @@ def test_write_together_without_hard_links_leaves_a_replaced_file_rather_than_no
     from meshgen.fileio import write_together
 
     (tmp_path / "a.json").write_bytes(b"old a")
-    real = os.replace
-
-    def failing(src, dst):
-        if str(dst).endswith(".html"):
-            raise OSError(28, "No space left on device")
-        real(src, dst)
-
     def no_links(*args, **kwargs):
         raise OSError(1, "Operation not permitted")
 
-    monkeypatch.setattr(os, "replace", failing)
+    _no_space_for_html(monkeypatch)
     monkeypatch.setattr(os, "link", no_links)
     with pytest.raises(OSError):
         write_together([(tmp_path / "a.json", [b"new a"]), (tmp_path / "a.html", [b"new"])])
