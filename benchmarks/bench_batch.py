@@ -12,12 +12,21 @@ would slow the local engine's runs and flatter the cluster. Each time it is star
 is warmed by a small batch first (the workers' imports), as the local engine is warmed
 by a first run; the command timed is the one that finds it running, as a user's does.
 The shell loop runs over the first LOOP_FILES meshes only, as in bench_convert.
+
+A last row says what the machine itself allowed during the run: a CPU-bound Python loop
+in two processes, half of it each, against the whole loop in one, timed in the same
+rounds. No batch of two workers can gain more than that over one; on a shared VM it
+moves with the neighbours' load (from 1.9x down to 1.3x within a minute on the 2-CPU VM
+where these rows were written), and the -j 2 row moves with it.
 """
 
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 import tempfile
+import time
 from pathlib import Path
 
 from benchmarks.bench_convert import LOOP_FILES, _generate, _loop, _timed
@@ -26,6 +35,19 @@ from benchmarks.harness import SMOKE, Result, Timing, kept_environment, scaled
 
 FILES = scaled(400, 4)
 ROUNDS = 5
+#: iterations of the machine's loop: about 1.3 s in one process on the 2-CPU VM
+LOOP = scaled(12_000_000, 20_000)
+_SPIN = "import sys\ns = 0\nfor i in range(int(sys.argv[1])):\n    s += i * i\n"
+
+
+def _spin(processes: int) -> float:
+    """Wall time of LOOP iterations of _SPIN split over `processes` fresh interpreters."""
+    start = time.perf_counter()
+    running = [subprocess.Popen([sys.executable, "-c", _SPIN, str(LOOP // processes)])
+               for _ in range(processes)]
+    if any(process.wait() != 0 for process in running):
+        raise RuntimeError("the machine's loop failed")
+    return time.perf_counter() - start
 
 
 def _command(meshgen: str, src: Path, out: Path, *engine: str) -> list[str]:
@@ -71,15 +93,17 @@ def run() -> list[Result]:
         # interleaved, five runs each: the machine's other load shifts between runs (on
         # the 2-CPU VM the same -j 1 batch took 5.2 to 7.8 s within 8 rounds, so three
         # runs left the best of each side to chance)
-        times: dict[str, list[float]] = {k: [] for k in [*commands, "dask"]}
+        times: dict[str, list[float]] = {k: [] for k in [*commands, "dask", "one", "two"]}
         for round_ in range(1 if SMOKE else ROUNDS):
             order = list(commands.items())  # (j1 and j2 take turns going first)
             for key, command in order[round_ % 2 :] + order[: round_ % 2]:
                 times[key].append(_timed(command))
             times["dask"].append(_cluster_run(dask, root, src))
+            times["one"].append(_spin(1))
+            times["two"].append(_spin(2))
         per_file = {k: Timing(tuple(t / FILES for t in v)) for k, v in times.items()}
         loop = _loop(meshgen, src, root / "loop", count) / count
-        for key in times:
+        for key in [*commands, "dask"]:
             written = len(list((root / key).glob("*.glb")))
             if written != FILES:
                 raise AssertionError(f"the {key} batch wrote {written} of {FILES} files")
@@ -92,4 +116,7 @@ def run() -> list[Result]:
                "local engine, 2 workers, per file", per_file["j2"], target=0.8),
         Result("batch", "Dask cluster, 2 workers, per file", per_file["dask"], loop_name, loop,
                target=10.0),
+        Result("batch", "the machine: a CPU-bound Python loop, half in each of 2 processes",
+               Timing(tuple(times["two"])), "the whole loop in 1 process",
+               Timing(tuple(times["one"]))),
     ]
