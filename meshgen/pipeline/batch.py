@@ -68,6 +68,8 @@ class JobResult:
     seconds: float = 0.0
     #: the files written (or, when skipped, the ones already there)
     outputs: list[Path] = field(default_factory=list)
+    #: [size, mtime_ns] of each output as the job left it (manifest.stamp)
+    stamps: list[list[int]] | None = None
     #: the input's size and SHA-256 (hashed only when a manifest is kept)
     size: int | None = None
     sha256: str | None = None
@@ -338,14 +340,17 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
                                   task.settings()):
                 result.status = "skipped"
                 result.outputs = [Path(p) for p in previous["outputs"]]
+                result.stamps = previous["stamps"]
                 result.validation = previous.get("validation")
                 return result
         job.target.parent.mkdir(parents=True, exist_ok=True)
         with reuse_freed_memory():  # (a Dask worker's allocator returns memory at once)
             performed = task.perform(job.source, job.target)
+        # (taken before anything is set: an output gone already fails the job)
+        stamps = [_manifest.stamp(p) for p in performed.outputs] if digest else None
         result.status = task.done
         result.outcome, result.outputs = performed.outcome, performed.outputs
-        result.validation = performed.validation
+        result.validation, result.stamps = performed.validation, stamps
     except (MeshgenError, OSError) as exc:
         message = str(exc)
         if isinstance(exc, MeshgenError) and exc.file == str(job.source) and exc.line is None:
@@ -382,6 +387,7 @@ def manifest_entry(result: JobResult, task: Task) -> dict:
         "task": task.kind,
         "settings": task.settings(),
         "outputs": [os.path.abspath(p) for p in result.outputs],
+        "stamps": result.stamps,
         "status": status,
         "error": result.error,
         "seconds": round(result.seconds, 4),

@@ -73,6 +73,21 @@ def _is_paths(value: object) -> bool:
     return isinstance(value, list) and all(isinstance(p, str) and p for p in value)
 
 
+def _is_stamps(value: object) -> bool:
+    # (a modification time may be before 1970: negative)
+    return isinstance(value, list) and all(
+        isinstance(s, list) and len(s) == 2 and _is_int(s[0]) and s[0] >= 0 and _is_int(s[1])
+        for s in value)
+
+
+def stamp(path: str | Path) -> list[int]:
+    """[size in bytes, modification time in ns] of an output as a job left it: an output
+    replaced since (by a run whose line never came, say a cluster's chunk cut short by
+    Ctrl-C, or by hand) no longer matches."""
+    info = os.stat(path)
+    return [info.st_size, info.st_mtime_ns]
+
+
 def validation_counts(value: object) -> bool:
     """Whether `value` is a line's "validation" when not null: {"errors": n, "warnings": n,
     "codes": {"CODE": count}} with whole numbers."""
@@ -89,6 +104,7 @@ FIELDS: dict[str, tuple[Callable[[object], bool], str]] = {
     "task": (lambda v: isinstance(v, str), "a task's name"),
     "settings": (lambda v: isinstance(v, str), "a digest of settings"),
     "outputs": (_is_paths, "a list of paths"),
+    "stamps": (_is_stamps, "a list of [size, mtime_ns]"),
     "error": (lambda v: isinstance(v, str), "a message"),
     "seconds": (_is_number, "a number"),
     "peak_memory": (_is_int, "a number of bytes"),
@@ -166,7 +182,9 @@ def latest(entries: list[dict]) -> dict[str, dict]:
 
 def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: str) -> bool:
     """True when `entry` says this input was done (ok, or skipped because an ok still held)
-    with the same contents and the same task settings, and its outputs are all there."""
+    with the same contents and the same task settings, and its outputs are all there as
+    that job left them (the same size and modification time: a line without stamps, or
+    an output written or touched since, is done again)."""
     if entry is None or entry.get("status") not in ("ok", "skipped"):
         return False
     if (entry.get("sha256"), entry.get("size")) != (sha256, size):
@@ -174,7 +192,14 @@ def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: st
     if (entry.get("task"), entry.get("settings")) != (task, settings):
         return False
     outputs = entry.get("outputs")  # (read_entries refuses a line whose outputs are not paths)
-    return _is_paths(outputs) and bool(outputs) and all(Path(p).is_file() for p in outputs)
+    stamps = entry.get("stamps")
+    if not (_is_paths(outputs) and outputs and _is_stamps(stamps)
+            and len(stamps) == len(outputs)):
+        return False
+    try:
+        return all(Path(p).is_file() and stamp(p) == s for p, s in zip(outputs, stamps))
+    except OSError:
+        return False
 
 
 class Manifest:

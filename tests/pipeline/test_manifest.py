@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -77,6 +78,50 @@ def test_settings_decide_whether_an_entry_is_reused(tmp_path):
             results = run_batch(jobs, task, manifest=manifest)
         assert [r.status for r in results] == [expected] * 2, task
     assert len(read_entries(path)) == 8
+
+
+def test_an_output_replaced_since_its_line_is_done_again(tmp_path):
+    # (a cluster's chunk cut short by Ctrl-C writes outputs whose lines never come: the
+    # line before them, with the old settings' output, must not be taken for them)
+    (tmp_path / "in").mkdir()
+    for i in range(3):
+        exporters.write_mesh(torus(2, 0.5, 6 + i, 4), tmp_path / "in" / f"t{i}.obj")
+    path = tmp_path / "m.jsonl"
+    task = RenderTask(size=(16, 16))
+    jobs = plan([str(tmp_path / "in")], tmp_path / "png", task.extension)
+
+    def run():
+        with Manifest(path) as manifest:
+            return [r.status for r in run_batch(jobs, task, manifest=manifest)]
+
+    assert run() == ["rendered"] * 3
+    (first,) = [e for e in read_entries(path) if e["input"].endswith("t0.obj")]
+    assert first["stamps"] == [[jobs[0].target.stat().st_size,
+                                jobs[0].target.stat().st_mtime_ns]]
+    assert run() == ["skipped"] * 3
+    # t0's output rewritten by another run (its own size), t1's touched, t2's dated
+    # before 1970
+    run_batch(jobs[:1], RenderTask(size=(24, 16)), force=True)
+    jobs[1].target.touch()
+    os.utime(jobs[2].target, ns=(-10**18, -10**18))
+    assert run() == ["rendered", "rendered", "rendered"]
+    assert run() == ["skipped"] * 3
+
+
+def test_a_line_without_stamps_is_done_again(tmp_path):
+    # (as written by meshgen before lines had them: what its outputs were is not known)
+    (tmp_path / "in").mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
+    path = tmp_path / "m.jsonl"
+    jobs = plan([str(tmp_path / "in")], tmp_path / "v", ".json")
+    with Manifest(path) as manifest:
+        assert [r.status for r in run_batch(jobs, ValidateTask(), manifest=manifest)] == [
+            "validated"]
+    (entry,) = read_entries(path)
+    path.write_text(json.dumps({k: v for k, v in entry.items() if k != "stamps"}) + "\n")
+    with Manifest(path) as manifest:
+        assert [r.status for r in run_batch(jobs, ValidateTask(), manifest=manifest)] == [
+            "validated"]
 
 
 def test_an_interrupted_batch_leaves_whole_lines_and_a_rerun_finishes(tmp_path, monkeypatch):

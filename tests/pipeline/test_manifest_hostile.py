@@ -47,7 +47,17 @@ BAD_FIELDS = [
     {"status": "skipped", "validation": {"errors": 0, "warnings": 0, "codes": {"X": "y"}}},
     {"status": "skipped", "validation": [1, 2]},
     {"error": {"why": 1}},
+    {"stamps": "12 34"},
+    {"stamps": [[12]]},
+    {"stamps": [[-1, 12]]},
+    {"stamps": [[12, 3.5]]},
 ]
+
+
+def test_a_stamp_before_1970_is_taken(validated):
+    folder, path, entry = validated
+    path.write_text(json.dumps({**entry, "stamps": [[12, -10**18]]}) + "\n")
+    assert read_entries(path)[0]["stamps"] == [[12, -10**18]]
 
 
 @pytest.mark.parametrize("fields", BAD_FIELDS, ids=lambda f: json.dumps(f)[:40])
