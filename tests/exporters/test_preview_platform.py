@@ -189,3 +189,31 @@ def test_other_pyrender_renderers_can_come_and_go():
     assert np.array_equal(first.color, again.color)
     preview.close()  # and a closed shared renderer is made anew on the next render
     assert np.array_equal(preview.render(sphere(1.0, 16, 8), size=(32, 32)).color, first.color)
+
+
+THREAD_RENDER = """
+import sys, threading
+from pathlib import Path
+from meshgen import exporters
+from meshgen.pipeline.tasks import RenderTask
+from meshgen.shapes import sphere
+exporters.write_mesh(sphere(1.0, 8, 8), sys.argv[1] + "/s.3d")
+# (as a Dask worker runs a task: in a thread of its pool, not the main thread)
+work = threading.Thread(target=RenderTask(size=(32, 32)).perform,
+                        args=(Path(sys.argv[1]) / "s.3d", Path(sys.argv[1]) / "s.png"))
+work.start()
+work.join()
+print(Path(sys.argv[1], "s.png").stat().st_size)
+"""
+
+
+@pytest.mark.parametrize("platform", ["egl", "osmesa"])
+def test_a_context_made_in_another_thread_ends_with_the_process_quietly(tmp_path, platform):
+    # the shared renderer was freed at exit from the main thread, where EGL refuses a
+    # context that another thread made current: a traceback in every Dask worker's log
+    done = subprocess.run([sys.executable, "-c", THREAD_RENDER, str(tmp_path)],
+                          env=clean_env(PYOPENGL_PLATFORM=platform), cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert int(done.stdout) > 0
+    assert done.stderr == ""
