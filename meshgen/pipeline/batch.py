@@ -337,7 +337,7 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
             check_regular(job.source)  # (hashing a FIFO would wait for a writer for ever)
             result.size, result.sha256 = _manifest.file_digest(job.source)
             if _manifest.reusable(previous, result.size, result.sha256, task.kind,
-                                  task.settings()):
+                                  task.settings(), job.target):
                 result.status = "skipped"
                 result.outputs = [Path(p) for p in previous["outputs"]]
                 result.stamps = previous["stamps"]

@@ -3,8 +3,10 @@ each input finishes (the format is in docs/batch.md).
 
 A line is written whole: one `write` of the encoded line under an exclusive lock on the
 file, then flush and fsync, so an interrupted run leaves complete lines only. A process
-killed in the middle of that write (or a full disk) can still leave a torn last line:
-readers ignore it, and the next writer cuts it off (under the lock) before it appends.
+killed in the middle of that write (or a full disk) can still leave a torn last line (the
+start of a line as this module writes them): readers ignore it, and the next writer cuts
+it off (under the lock) before it appends. A last line without a newline that is not
+such a start is read as a line, so that a file that is no manifest is refused, never cut.
 
 Readers take a manifest line by line (never the whole file at once, and no line over
 MAX_LINE bytes), from a regular file only: a FIFO or a device is refused before it is
@@ -115,14 +117,36 @@ FIELDS: dict[str, tuple[Callable[[object], bool], str]] = {
 }
 
 
+#: how every line this module writes begins
+_START = b'{"input":'
+
+
+def _torn(tail: bytes) -> bool:
+    """Whether `tail`, a last line without its newline, is the start of a line as this
+    module writes them, cut short (a writer killed in the middle of it)."""
+    return tail[: len(_START)] == _START[: len(tail)]
+
+
+def _whole(tail: bytes) -> bool:
+    """Whether `tail`, a last line without its newline, is a whole JSON object with an
+    "input" (a line edited by hand and saved without a newline at its end)."""
+    try:
+        entry = json.loads(tail)
+    except (ValueError, RecursionError):
+        return False
+    return isinstance(entry, dict) and "input" in entry
+
+
 def _lines(data: Iterable[bytes], path: Path) -> Iterator[tuple[int, dict]]:
-    """(line number, entry) of each whole line of `data` (its lines, each with its newline);
-    a torn last line (no newline) is left out."""
+    """(line number, entry) of each line of `data` (its lines, each with its newline but
+    perhaps the last); a torn last line (the start of a line as this module writes them,
+    cut short) is left out. Any other last line without a newline is read as a line:
+    a file of one line of text, or a minified JSON file, is not a manifest."""
     for number, raw in enumerate(data, start=1):
         if len(raw) > MAX_LINE:
             raise MeshgenError(f"not a manifest line: longer than {MAX_LINE:,} bytes",
                                file=path, line=number)
-        if not raw.endswith(b"\n"):
+        if not raw.endswith(b"\n") and _torn(raw) and not _whole(raw):
             break  # torn: the last line, cut short by a writer that was killed
         if not raw.strip():
             continue
@@ -180,11 +204,13 @@ def latest(entries: list[dict]) -> dict[str, dict]:
     return last
 
 
-def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: str) -> bool:
+def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: str,
+             target: str | Path | None = None) -> bool:
     """True when `entry` says this input was done (ok, or skipped because an ok still held)
     with the same contents and the same task settings, and its outputs are all there as
     that job left them (the same size and modification time: a line without stamps, or
-    an output written or touched since, is done again)."""
+    an output written or touched since, is done again), and, given the job's `target`,
+    among them (the same manifest used with another OUTDIR names other outputs)."""
     if entry is None or entry.get("status") not in ("ok", "skipped"):
         return False
     if (entry.get("sha256"), entry.get("size")) != (sha256, size):
@@ -195,6 +221,8 @@ def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: st
     stamps = entry.get("stamps")
     if not (_is_paths(outputs) and outputs and _is_stamps(stamps)
             and len(stamps) == len(outputs)):
+        return False
+    if target is not None and os.path.abspath(target) not in outputs:
         return False
     try:
         return all(Path(p).is_file() and stamp(p) == s for p, s in zip(outputs, stamps))
@@ -242,13 +270,17 @@ class Manifest:
             fcntl.flock(self._fd, fcntl.LOCK_UN)
 
     def _cut_torn_line(self) -> None:
-        """Cut a torn last line (no newline: a writer killed mid-line) off the file."""
+        """Cut a torn last line (the start of a line as append writes them, without its
+        newline: a writer killed mid-line) off the file; end a whole last line without a
+        newline (edited by hand) with one. Any other last line is not cut: the file is
+        refused, whatever else it holds (a file named by mistake is never shortened)."""
         assert self._fd is not None
         end = os.lseek(self._fd, 0, os.SEEK_END)
         if end == 0:
             return
         tail = 4096
         position = end
+        kept = 0  # where the last line begins
         while position > 0:
             start = max(0, position - tail)
             piece = os.pread(self._fd, position - start, start)
@@ -256,10 +288,20 @@ class Manifest:
                 return
             newline = piece.rfind(b"\n")
             if newline >= 0:
-                os.ftruncate(self._fd, start + newline + 1)
-                return
+                kept = start + newline + 1
+                break
+            if end - start > MAX_LINE:  # (no line is that long)
+                raise MeshgenError(f"not a manifest: its last line is longer than "
+                                   f"{MAX_LINE:,} bytes", file=self.path)
             position = start
-        os.ftruncate(self._fd, 0)
+        last = os.pread(self._fd, min(end - kept, MAX_LINE + 1), kept)
+        if _whole(last):
+            os.write(self._fd, b"\n")
+        elif _torn(last):
+            os.ftruncate(self._fd, kept)
+        else:
+            raise MeshgenError("not a manifest: its last line is neither a manifest line "
+                               "nor the start of one cut short", file=self.path)
 
     def append(self, entry: dict) -> None:
         """Add one line, whole: one write under the lock, then fsync."""

@@ -37,6 +37,48 @@ def test_a_torn_last_line_is_ignored_by_readers_and_cut_off_by_the_next_writer(t
     assert [json.loads(x)["input"] for x in text.splitlines()] == ["/a", "/b", "/c"]
 
 
+@pytest.mark.parametrize("text", ["my notes", '{"asset":{"version":"2.0"}}',
+                                  '{"input": 5, "status": "ok"}'])
+def test_a_file_that_is_no_manifest_is_refused_and_left_as_it_was(tmp_path, text, capsys):
+    # (one line without a newline was taken for a torn line, and cut off: the file named
+    # by mistake was emptied)
+    path = tmp_path / "notes.txt"
+    path.write_text(text)
+    source = tmp_path / "t.obj"
+    exporters.write_mesh(torus(2, 0.5, 6, 4), source)
+    assert main(["convert", str(source), "-o", str(tmp_path / "out"), "--to", "ply",
+                 "--manifest", str(path)]) != 0
+    assert "notes.txt:1: not a manifest line" in capsys.readouterr().err
+    assert path.read_text() == text
+    assert main(["batch", "status", str(path)]) != 0
+    with pytest.raises(MeshgenError, match=r"notes\.txt:1: not a manifest line"):
+        read_entries(path)
+
+
+def test_a_whole_last_line_without_its_newline_is_kept(tmp_path):
+    # (a line edited by hand, saved without the newline at the end)
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("/a") + line("/b", "failed", error="bad").rstrip("\n"))
+    assert [e["input"] for e in read_entries(path)] == ["/a", "/b"]
+    with Manifest(path) as manifest:
+        manifest.append({"input": "/c", "status": "ok"})
+    assert [json.loads(x)["input"] for x in path.read_text().splitlines()] == ["/a", "/b", "/c"]
+
+
+def test_a_line_is_reused_only_for_its_own_outdir(tmp_path):
+    # (the same manifest with another -o: the outputs it names are the other folder's)
+    (tmp_path / "in").mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
+    path = tmp_path / "m.jsonl"
+    task = ConvertTask(Options())
+    for outdir, expected in [("o1", "converted"), ("o1", "skipped"), ("o2", "converted"),
+                             ("o2", "skipped")]:
+        jobs = plan([str(tmp_path / "in")], tmp_path / outdir, ".ply")
+        with Manifest(path) as manifest:
+            assert [r.status for r in run_batch(jobs, task, manifest=manifest)] == [expected]
+        assert (tmp_path / outdir / "t.ply").is_file()
+
+
 def test_a_bad_line_in_the_middle_is_an_error_naming_the_line(tmp_path):
     path = tmp_path / "m.jsonl"
     path.write_text(line("/a") + "not json\n" + line("/b"))

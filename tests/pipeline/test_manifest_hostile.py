@@ -149,5 +149,9 @@ def test_a_line_over_the_limit_is_refused_not_read_whole(tmp_path, monkeypatch):
                     + json.dumps({"input": "/b" * 100, "status": "ok"}) + "\n")
     with pytest.raises(MeshgenError, match=r"m\.jsonl:2: not a manifest line: longer than 100"):
         read_entries(path)
-    path.write_text(json.dumps({"input": "/a", "status": "ok"}) + "\n" + "x" * 60)  # torn
+    path.write_text(json.dumps({"input": "/a", "status": "ok"}) + "\n"
+                    + '{"input": "/' + "x" * 60)  # torn
     assert [e["input"] for e in read_entries(path)] == ["/a"]
+    path.write_text(json.dumps({"input": "/a", "status": "ok"}) + "\n" + "x" * 60)  # not ours
+    with pytest.raises(MeshgenError, match=r"m\.jsonl:2: not a manifest line"):
+        read_entries(path)
