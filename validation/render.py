@@ -136,7 +136,12 @@ def _checked(report: Report) -> str:
 
 
 def markdown(report: Report) -> str:
-    """The report as Markdown: an overall summary, then a section per mesh."""
+    """The report as Markdown: an overall summary, then a section per mesh (any lone
+    surrogate in names as "?", utf8_only)."""
+    return utf8_only(_markdown(report))
+
+
+def _markdown(report: Report) -> str:
     lines = ["# Mesh validation report", ""]
     verdict = "passed" if report.passed() else "failed"
     lines += [
@@ -229,6 +234,22 @@ p.clean { color: var(--ok); font-weight: 600; padding: 0 20px 16px; margin: 0; }
 
 def _e(text: object) -> str:
     return html.escape(str(text), quote=True)
+
+
+def utf8_only(text: str) -> str:
+    """`text` with each lone surrogate shown as "?": the bytes of a file name that are not
+    UTF-8, as Python decodes them, cannot be written to a UTF-8 report."""
+    return text.encode("utf-8", "replace").decode("utf-8")
+
+
+def href(path: str) -> str:
+    """A relative link to a file, for an href attribute: every byte of its name that is
+    not a letter, a digit or one of "/-._~" percent-encoded (a name that is not UTF-8 too),
+    behind "./" (so that a name such as "javascript:x" is a file, never a scheme)."""
+    import os
+    from urllib.parse import quote
+
+    return _e("./" + quote(os.fsencode(path), safe="/"))
 
 
 def _png(data: bytes, alt: str) -> str:
@@ -360,8 +381,9 @@ def card_row(cards: list[tuple[str, object, str]]) -> str:
 
 def page(title: str, subtitle: str, body: str, *, css: str = "") -> str:
     """A self-contained HTML page in the reports' style: a header (`subtitle` is HTML),
-    then `body` (HTML); `css` is added to the reports' style sheet."""
-    return f"""<!DOCTYPE html>
+    then `body` (HTML); `css` is added to the reports' style sheet. Any lone surrogate
+    (a file name that is not UTF-8) is shown as "?" (utf8_only)."""
+    return utf8_only(f"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
@@ -377,4 +399,4 @@ def page(title: str, subtitle: str, body: str, *, css: str = "") -> str:
 </main>
 </body>
 </html>
-"""
+""")

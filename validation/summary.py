@@ -12,7 +12,7 @@ import json
 from dataclasses import dataclass, field
 
 from meshgen.validation.findings import CODES, Severity
-from meshgen.validation.render import _e, card_row, page
+from meshgen.validation.render import _e, card_row, href, page
 
 from meshgen import __version__
 
@@ -56,8 +56,18 @@ class Summary:
 
     @property
     def unreadable(self) -> int:
-        """Files that could not be validated."""
-        return sum(1 for f in self.files if f.failure)
+        """Files that could not be read (each one UNREADABLE error)."""
+        return sum(1 for f in self.files if f.failure and "UNREADABLE" in f.codes)
+
+    @property
+    def failed(self) -> int:
+        """Files not validated for another reason (their report could not be written...)."""
+        return sum(1 for f in self.files if f.failure and "UNREADABLE" not in f.codes)
+
+    @property
+    def with_warnings(self) -> int:
+        """Validated files with at least one warning."""
+        return sum(1 for f in self.files if not f.failure and f.warnings)
 
     @property
     def with_errors(self) -> int:
@@ -91,7 +101,8 @@ class Summary:
             "files": len(self.files),
             "unreadable": self.unreadable,
             "withErrors": self.with_errors,
-            "withWarnings": sum(1 for f in self.files if not f.failure and f.warnings),
+            "withWarnings": self.with_warnings,
+            "failed": self.failed,
             "codes": self.codes(),
             "worst": [
                 {"input": f.input, "report": f.report, "errors": f.errors,
@@ -113,7 +124,10 @@ class Summary:
             ("info", total, "files"),
             ("err" if self.unreadable else "ok", self.unreadable, "unreadable"),
             ("err" if self.with_errors else "ok", self.with_errors, "with errors"),
+            ("warn" if self.with_warnings else "ok", self.with_warnings, "with warnings"),
         ]
+        if self.failed:
+            cards.append(("err", self.failed, "not validated"))
         card_html = card_row(cards)
         code_rows = "".join(
             f"<tr><td>{_e(r['code'])}</td><td>{_e(r['severity'])}</td>"
@@ -121,7 +135,7 @@ class Summary:
             for r in self.codes())
         file_rows = []
         for f in self.files[:HTML_ROWS]:
-            name = (f'<a href="{_e(f.report)}">{_e(f.input)}</a>' if f.report
+            name = (f'<a href="{href(f.report)}">{_e(f.input)}</a>' if f.report
                     else _e(f.input))
             found = _e(f.failure) if f.failure else _e(", ".join(
                 f"{code} {count:,}" for code, count in sorted(f.codes.items())

@@ -39,7 +39,7 @@ from meshgen.fileio import atomic_path_base, interrupts_noted, signals_held, tem
 from meshgen.memory import reuse_freed_memory
 from meshgen.pipeline import manifest as _manifest
 from meshgen.pipeline.convert import Options, Outcome
-from meshgen.pipeline.tasks import ConvertTask, Task
+from meshgen.pipeline.tasks import ConvertTask, Task, UnreadableInputError
 
 GLOB_CHARS = re.compile(r"[*?\[]")
 #: how often a running pool looks for a held Ctrl-C or SIGTERM
@@ -352,6 +352,8 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
         result.outcome, result.outputs = performed.outcome, performed.outputs
         result.validation, result.stamps = performed.validation, stamps
     except (MeshgenError, OSError) as exc:
+        if isinstance(exc, UnreadableInputError):
+            result.validation = exc.validation
         message = str(exc)
         if isinstance(exc, MeshgenError) and exc.file == str(job.source) and exc.line is None:
             message = exc.message if exc.element is None else f"<{exc.element}>: {exc.message}"

@@ -34,7 +34,11 @@ def file_row(result: JobResult, folder: Path) -> FileRow:
     if found is None and result.status == "skipped" and result.outputs:
         found = counts_of(result.outputs[0])  # up to date: what its report says
     if result.status == "failed" or found is None:
-        return FileRow(str(result.job.source), failure=result.error or "not validated")
+        # (an input that could not be read is one UNREADABLE error, as in a report of it;
+        # a job that failed otherwise, say its report could not be written, has no counts)
+        unread = result.status == "failed" and found is not None and "UNREADABLE" in found["codes"]
+        return FileRow(str(result.job.source), failure=result.error or "not validated",
+                       errors=1 if unread else 0, codes={"UNREADABLE": 1} if unread else {})
     report = os.path.relpath(result.outputs[0], folder) if result.outputs else None
     return FileRow(str(result.job.source), report=report, errors=int(found["errors"]),
                    warnings=int(found["warnings"]), codes=dict(found["codes"]))

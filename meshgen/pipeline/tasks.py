@@ -156,6 +156,16 @@ class RenderTask:
 # -- validate --------------------------------------------------------------------------------
 
 
+class UnreadableInputError(MeshgenError):
+    """A validated input that could not be read: its job fails with the reader's message,
+    and counts as the one UNREADABLE error a report of it would hold."""
+
+    @property
+    def validation(self) -> dict:
+        """The counts of the job ({"errors", "warnings", "codes"}), as a report's."""
+        return {"errors": 1, "warnings": 0, "codes": {"UNREADABLE": 1}}
+
+
 @dataclass(frozen=True)
 class ValidateTask:
     """`meshgen validate -o OUTDIR`: one JSON report per input (meshgen.pipeline.validate)."""
@@ -184,7 +194,7 @@ class ValidateTask:
         report = validate_files([source], self.options)
         for section in report.meshes:
             if not section.readable:
-                raise MeshgenError(section.findings[0].message)
+                raise UnreadableInputError(section.findings[0].message)
         with atomic_output(target, "w", encoding="utf-8") as handle:
             handle.write(report.to_json())
         codes: dict[str, int] = {}

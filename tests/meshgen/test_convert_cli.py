@@ -2,6 +2,7 @@
 up-to-date skips), loss warnings, and the measured format-preservation table."""
 
 import dataclasses
+import json
 import os
 import re
 import signal
@@ -887,3 +888,60 @@ def test_a_batch_writes_outputs_of_long_names(tmp_path, capsys, to):
                  to]) == 0, capsys.readouterr().out
     assert (tmp_path / "out" / f"{name}.{to}").stat().st_size > 0
     assert not [p for p in (tmp_path / "out").iterdir() if ".tmp" in p.name]
+
+
+def test_the_summary_of_hostile_names_links_each_report_and_nothing_else(tmp_path, capsys):
+    # a name was put into href escaped for HTML only: "javascript:..." was a link that
+    # ran script, "#" and "?" cut the link short; and a name that is not UTF-8 failed
+    # the summary with an internal error
+    import os
+    from html.parser import HTMLParser
+
+    src = tmp_path / "in"
+    src.mkdir()
+    names = ["javascript:alert(1).obj", "a#b?c%41.obj", "plain.obj"]
+    for name in names:
+        exporters.write_mesh(sphere(1, 6, 4), src / name)
+    odd = os.fsdecode(b"bad\xff.obj")
+    exporters.write_mesh(sphere(1, 6, 4), src / odd)
+    out = tmp_path / "v"
+    main(["validate", str(src), "-o", f"{out}/"])
+    assert "internal error" not in capsys.readouterr().err
+
+    links = []
+
+    class Links(HTMLParser):
+        def handle_starttag(self, tag, attrs):
+            if tag == "a":
+                links.append(dict(attrs)["href"])
+
+    page = (out / "summary.html").read_bytes().decode("utf-8")  # (UTF-8, whole)
+    Links().feed(page)
+    assert "bad?.obj" in page
+    from urllib.parse import unquote_to_bytes, urlsplit
+    assert len(links) == 4 and all(link.startswith("./") for link in links)
+    for link in links:
+        assert urlsplit(link).scheme == "" and not urlsplit(link).fragment
+        target = out / os.fsdecode(unquote_to_bytes(link[2:]))
+        assert target.is_file() and target.suffix == ".json", link
+
+
+def test_the_summary_counts_warnings_and_jobs_that_failed_for_another_reason(tmp_path):
+    src = tmp_path / "in"
+    src.mkdir()
+    exporters.write_mesh(sphere(1, 6, 4), src / "good.obj")
+    with open(src / "good.obj", "a") as handle:
+        handle.write("v 9 9 9\n")  # (a vertex no face uses: a warning)
+    exporters.write_mesh(sphere(1, 6, 4), src / "blocked.obj")
+    (src / "bad.obj").write_text("v 1 2\nf 1 2 3\n")
+    out = tmp_path / "v"
+    (out / "blocked.json").mkdir(parents=True)  # (its report cannot be written)
+    main(["validate", str(src), "-o", f"{out}/"])
+    data = json.loads((out / "summary.json").read_text())
+    assert (data["files"], data["unreadable"], data["failed"]) == (3, 1, 1)
+    rows = {Path(r["input"]).name: r for r in data["worst"]}
+    assert rows["bad.obj"]["codes"] == {"UNREADABLE": 1} and rows["bad.obj"]["errors"] == 1
+    assert rows["blocked.obj"]["codes"] == {} and rows["blocked.obj"]["failure"]
+    assert data["withWarnings"] == 1 and rows["good.obj"]["warnings"] >= 1
+    page = (out / "summary.html").read_text()
+    assert "with warnings" in page and "not validated" in page

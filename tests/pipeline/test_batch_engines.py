@@ -268,6 +268,15 @@ def test_validate_a_library_per_file_and_in_summary(engine, library, tmp_path):
     assert data["files"] == len(jobs) and data["unreadable"] == len(CORRUPT)
     worst = [Path(row["input"]).name for row in data["worst"]]
     assert sorted(worst[:len(CORRUPT)]) == sorted(CORRUPT)  # unreadable files first
+    # each one UNREADABLE error, as `meshgen validate FILE` counts it, in the manifest too
+    assert all(row["errors"] == 1 and row["codes"] == {"UNREADABLE": 1}
+               for row in data["worst"][:len(CORRUPT)])
+    assert {"code": "UNREADABLE", "severity": "error", "files": len(CORRUPT),
+            "count": len(CORRUPT)} in data["codes"]
+    assert data["failed"] == 0
+    for name in CORRUPT:
+        assert lines[name]["validation"] == {"errors": 1, "warnings": 0,
+                                             "codes": {"UNREADABLE": 1}}
     errors = [row["errors"] for row in data["worst"][len(CORRUPT):]]
     assert errors == sorted(errors, reverse=True)
     # STL cannot hold normals, so every STL input has the NO_NORMALS note
