@@ -186,6 +186,28 @@ def _buffers_of(path: Path) -> set[str]:
         return set()
 
 
+def local_files(path: str | Path) -> list[Path]:
+    """The files beside the .gltf at `path` that it names (its buffers and images, not
+    data: URIs), as they are there; none for a .glb. What a conversion to .gltf wrote
+    besides the .gltf itself."""
+    import json
+    from urllib.parse import unquote
+
+    path = Path(path)
+    try:
+        if path.stat().st_size > _OWN_JSON_LIMIT:
+            return []
+        document = json.loads(path.read_bytes())
+        uris = [entry["uri"] for key in ("buffers", "images")
+                for entry in document.get(key, [])
+                if isinstance(entry, dict) and isinstance(entry.get("uri"), str)]
+    except (OSError, ValueError, AttributeError, TypeError, RecursionError):
+        return []
+    files = dict.fromkeys(path.parent / unquote(uri) for uri in uris
+                          if not uri.startswith("data:"))
+    return [f for f in files if f.is_file()]
+
+
 #: the largest existing .gltf read to learn which buffer file it owns (bigger: owns none)
 _OWN_JSON_LIMIT = 64 << 20
 

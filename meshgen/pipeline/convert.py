@@ -526,6 +526,10 @@ def convert_file(source: str | Path, target: str | Path, options: Options | None
         outcome.vertices, outcome.triangles, outcome.meshes = (
             mesh.vertex_count, mesh.triangle_count, 1)
     outcome.written.append(target)
+    if fmt.name == "gltf":  # (a .gltf's buffers and images are outputs too)
+        from meshgen.exporters.gltf import local_files
+
+        outcome.written.extend(local_files(target))
     outcome.seconds = time.perf_counter() - start
     return outcome
 

@@ -195,3 +195,23 @@ def test_an_interrupted_batch_leaves_whole_lines_and_a_rerun_finishes(tmp_path, 
     with Manifest(path) as manifest:
         again = run_batch(jobs, task, manifest=manifest)
     assert [r.status for r in again] == ["skipped", "skipped", "converted", "converted"]
+
+
+def test_a_gltf_output_is_its_files_and_a_missing_buffer_is_done_again(tmp_path):
+    # (only the .gltf was an output: with its .bin deleted, the broken .gltf was kept)
+    (tmp_path / "in").mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
+    path = tmp_path / "m.jsonl"
+    jobs = plan([str(tmp_path / "in")], tmp_path / "g", ".gltf")
+
+    def run():
+        with Manifest(path) as manifest:
+            return [r.status for r in run_batch(jobs, ConvertTask(Options()), manifest=manifest)]
+
+    assert run() == ["converted"]
+    outputs = read_entries(path)[-1]["outputs"]
+    assert [Path(p).name for p in outputs] == ["t.gltf", "t.bin"]
+    assert run() == ["skipped"]
+    (tmp_path / "g" / "t.bin").unlink()
+    assert run() == ["converted"]
+    assert (tmp_path / "g" / "t.bin").is_file()
