@@ -29,7 +29,8 @@ from meshgen.mesh import Mesh
 
 __all__ = [
     "ATTRIBUTES", "BUILT_IN", "MESH_ATTRIBUTES", "Format", "MeshReader", "MeshWriter",
-    "SceneWriter", "WRITE_ONLY", "check_format", "format_for", "formats", "modules_for",
+    "SceneWriter", "WRITE_ONLY", "check_format", "format_for", "formats", "input_limit",
+    "modules_for",
     "read_mesh",
     "readable_extensions", "register", "write_mesh", "write_scene",
 ]
@@ -125,6 +126,15 @@ def modules_for(path: str | Path) -> list[str]:
         return []
     module = importlib.import_module(BUILT_IN[name][0])
     return [module.__name__, *getattr(module, "LIBRARIES", ())]
+
+
+def input_limit(path: str | Path) -> int | None:
+    """The most bytes the reader of `path`'s format takes (confine.DEFAULT_MAX_BYTES), or
+    None for USD, which usd-core reads itself. Known without importing the format, so that
+    a batch can refuse an input over it before hashing it for the manifest."""
+    from meshgen.confine import DEFAULT_MAX_BYTES
+
+    return None if _BUILT_IN_BY_EXTENSION.get(_suffix(Path(path))) == "usd" else DEFAULT_MAX_BYTES
 
 
 def format_for(path: str | Path, name: str | None = None) -> Format:

@@ -247,6 +247,10 @@ def _main(parser: _Parser, argv: Sequence[str] | None) -> int:
     except OSError as exc:
         print(f"meshgen: error: {cut_long_words(str(exc))}", file=sys.stderr)
         return 1
+    except MemoryError:  # (a mesh too big for this machine, or for a ulimit: not a bug)
+        print("meshgen: error: out of memory: the input is too big for the memory this "
+              "command may use", file=sys.stderr)
+        return 1
     except Exception as exc:  # a bug of ours: still one line, the traceback on request
         if os.environ.get("MESHGEN_DEBUG"):
             raise

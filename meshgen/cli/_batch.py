@@ -139,7 +139,9 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
     except KeyboardInterrupt as exc:
         if progress is not None:
             progress.stop()
-        finished = sum(1 for r in done if r.status != "failed")
+        # (every input that ended counts, failed ones too: each has its manifest line)
+        failed = sum(1 for r in done if r.status == "failed")
+        failures = f" ({failed} failed)" if failed else ""
         leftovers = exc.leftovers if isinstance(exc, batch.Interrupted) else None
         if leftovers == []:
             state = "no partial outputs were left"
@@ -149,8 +151,8 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
             state = f"partial outputs were left ({shown}{more}); remove them"
         else:
             state = "check the output folder for partial outputs"
-        print(f"meshgen: interrupted after {finished} of {len(jobs)} files; {state}, run the "
-              "same command again to finish", file=sys.stderr)
+        print(f"meshgen: interrupted after {len(done)} of {len(jobs)} files{failures}; "
+              f"{state}, run the same command again to finish", file=sys.stderr)
         return getattr(exc, "exit_code", 130)
     finally:
         if progress is not None:

@@ -334,7 +334,11 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
     result = JobResult(job, "failed", worker=worker_name())
     try:
         if digest:
-            check_regular(job.source)  # (hashing a FIFO would wait for a writer for ever)
+            # (hashing a FIFO would wait for a writer for ever; and an input over what its
+            # reader takes, a sparse file of a terabyte say, is refused before it is hashed)
+            from meshgen.exporters import registry
+
+            check_regular(job.source, max_bytes=registry.input_limit(job.source))
             result.size, result.sha256 = _manifest.file_digest(job.source)
             if _manifest.reusable(previous, result.size, result.sha256, task.kind,
                                   task.settings(), job.target):
@@ -362,6 +366,8 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
             name = exc.filename2 or exc.filename
             message = f"{exc.strerror or exc}" + (f": {name}" if name else "")
         result.error = _one_line(message)
+    except MemoryError:  # (this input is too big for the worker's memory: not a bug)
+        result.error = "out of memory: the input is too big for the memory a worker may use"
     except Exception as exc:  # a bug or a library's surprise: still one line, still skipped
         result.error = _internal_error(exc)
     finally:
@@ -462,10 +468,12 @@ def run_batch(
     todo: list[Job] = []
 
     def finish(result: JobResult) -> None:
-        results[result.job] = result
-        if manifest is not None:
-            manifest.append(manifest_entry(result, task))
-        report(result)
+        # (a signal waits until the line is written and the caller told: the two agree)
+        with signals_held(os_level=False):
+            results[result.job] = result
+            if manifest is not None:
+                manifest.append(manifest_entry(result, task))
+            report(result)
 
     for job in jobs:
         if manifest is not None:

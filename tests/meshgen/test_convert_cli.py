@@ -21,7 +21,9 @@ from meshgen.exporters import registry
 from meshgen import Mesh, box, cylinder, exporters, sphere, torus
 from meshgen.cli import main
 from meshgen.fileio import atomic_output
-from meshgen.pipeline.batch import temporary_names
+from meshgen.pipeline.batch import plan, run_batch, temporary_names
+from meshgen.pipeline.convert import Options
+from meshgen.pipeline.manifest import Manifest
 
 # -- independent helpers ---------------------------------------------------------------------
 
@@ -945,3 +947,66 @@ def test_the_summary_counts_warnings_and_jobs_that_failed_for_another_reason(tmp
     assert data["withWarnings"] == 1 and rows["good.obj"]["warnings"] >= 1
     page = (out / "summary.html").read_text()
     assert "with warnings" in page and "not validated" in page
+
+
+def test_an_interrupt_counts_every_input_that_ended_failed_ones_too(tmp_path, capsys,
+                                                                     monkeypatch):
+    # (the message counted only the inputs that did not fail: "after 0 of 6 files" with
+    # the failed one's line already in the manifest)
+    from meshgen.pipeline import batch
+
+    make_inputs(tmp_path / "in", count=5)  # bad.obj sorts first
+    ran = []
+    real = batch.run_job
+
+    def run_job(*args, **kwargs):
+        if len(ran) == 3:
+            raise KeyboardInterrupt
+        ran.append(args[0])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(batch, "run_job", run_job)
+    manifest = tmp_path / "m.jsonl"
+    code = main(["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), "--to", "ply",
+                 "-j", "1", "--manifest", str(manifest)])
+    assert code == 130
+    assert "interrupted after 3 of 6 files (1 failed);" in capsys.readouterr().err
+    assert len(manifest.read_text().splitlines()) == 3
+
+
+def test_an_input_over_its_readers_limit_is_refused_before_it_is_hashed(tmp_path,
+                                                                       monkeypatch):
+    # (a sparse file of terabytes was hashed whole for the manifest, then refused)
+    from meshgen.confine import DEFAULT_MAX_BYTES
+    from meshgen.pipeline import manifest as manifest_module
+
+    folder = tmp_path / "in"
+    folder.mkdir()
+    with open(folder / "huge.stl", "wb") as handle:
+        handle.truncate(DEFAULT_MAX_BYTES + 1)  # (sparse: no disk used)
+    hashed = []
+    real = manifest_module.file_digest
+    monkeypatch.setattr(manifest_module, "file_digest",
+                        lambda path: hashed.append(path) or real(path))
+    jobs = plan([str(folder)], tmp_path / "out", ".obj")
+    with Manifest(tmp_path / "m.jsonl") as manifest:
+        (result,) = run_batch(jobs, Options(), manifest=manifest)
+    assert result.status == "failed" and "over the limit" in result.error
+    assert hashed == []
+
+
+def test_running_out_of_memory_is_said_so_not_an_internal_error(tmp_path, capsys,
+                                                                 monkeypatch):
+    from meshgen.pipeline import convert as convert_module
+
+    make_inputs(tmp_path / "in", count=1, bad=())
+
+    def exhausted(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr(convert_module, "process_mesh", exhausted)
+    assert main(["convert", str(tmp_path / "in" / "t0.obj"), str(tmp_path / "t0.ply")]) == 1
+    err = capsys.readouterr().err
+    assert "out of memory" in err and "internal error" not in err
+    (result,) = run_batch(plan([str(tmp_path / "in")], tmp_path / "out", ".ply"), Options())
+    assert result.error.startswith("out of memory") and "internal" not in result.error
