@@ -120,6 +120,7 @@ class _Names:
 
     def image(self, wanted: str, data: bytes) -> str:
         """A file name beside the .gltf for an image: never one holding other bytes."""
+        wanted = _utf8_name(wanted)
         stem, suffix = Path(wanted).stem, Path(wanted).suffix
         candidate, k = wanted, 0
         while True:
@@ -161,13 +162,30 @@ def _bin_name(path: Path, own: set[str], refused: set[str]) -> str:
     """The buffer file of the .gltf `path`: NAME.bin, unless a file of that name beside it
     is not this output's (not in `own`, the buffers the .gltf already there names), or the
     name is `refused`; then NAME_1.bin, ..."""
-    candidate, k = f"{path.stem}.bin", 0
+    stem = _utf8_name(path.stem)
+    candidate, k = f"{stem}.bin", 0
     while candidate in refused or (
         (path.parent / candidate).exists() and candidate not in own
     ):
         k += 1
-        candidate = f"{path.stem}_{k}.bin"
+        candidate = f"{stem}_{k}.bin"
     return candidate
+
+
+def _utf8_name(name: str) -> str:
+    """`name` with the bytes that are not UTF-8 (lone surrogates, as Python decodes such a
+    file name) as U+FFFD: a glTF names its files by URIs of UTF-8 text, so a buffer or an
+    image beside a .gltf of such a name gets a name it can hold."""
+    return name.encode("utf-8", "surrogateescape").decode("utf-8", "replace") \
+        if _not_utf8(name) else name
+
+
+def _not_utf8(name: str) -> bool:
+    try:
+        name.encode("utf-8")
+        return False
+    except UnicodeEncodeError:
+        return True
 
 
 def _buffers_of(path: Path) -> set[str]:

@@ -162,11 +162,23 @@ def _package(stage_file: Path, target: Path) -> None:
             raise MeshgenError("usd-core could not write the .usdz package", file=target)
 
 
+def _check_utf8(path: Path) -> None:
+    """usd-core takes a layer's path as UTF-8 text only: a path with bytes that are not
+    UTF-8 (lone surrogates, as Python decodes such a name) is refused here, by its name,
+    rather than by usd-core about the temporary file."""
+    try:
+        str(path.absolute()).encode("utf-8")
+    except UnicodeEncodeError:
+        raise MeshgenError("usd-core cannot write a file whose path is not UTF-8 text; "
+                           "give the output another name", file=path) from None
+
+
 def write_mesh(mesh: Mesh, path: str | Path, *, container: str | None = None) -> None:
     """Write one mesh as a stage: an Xform (the defaultPrim) holding one Mesh (as the
     `container` kind of USD file, else the one the extension names)."""
     path = Path(path)
     suffix = _check_suffix(path, container)
+    _check_utf8(path)
     require_finite(mesh, path, f"a {suffix}")
     name = mesh.name or path.stem
 
@@ -202,6 +214,7 @@ def write_scene(
     """
     path = Path(path)
     suffix = _check_suffix(path, container)
+    _check_utf8(path)
     for mesh in getattr(scene, "meshes", list)():
         require_finite(mesh, path, f"a {suffix}")
     if not tolerance > 0:

@@ -18,6 +18,7 @@ with source paths) are logged, shown only with `meshgen --verbose`.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import os
 import re
@@ -187,11 +188,24 @@ def main(argv: Sequence[str] | None = None) -> int:
         # what the parser's --version action prints, without importing every command
         print(f"meshgen {__version__}")
         return 0
+    _printable_streams()
     parser = build_parser()
     words = list(sys.argv[1:] if argv is None else argv)
     # (known before parsing, so that warnings while parsing are handled the same way)
     with _Warnings(verbose=words[:1] in (["-v"], ["--verbose"])):
         return _main(parser, words)
+
+
+def _printable_streams() -> None:
+    """Let stdout (and stderr, where it is not so already) print any file name: one whose
+    bytes are not UTF-8 (lone surrogates, as Python decodes it) is printed with backslash
+    escapes, as Python's own stderr does, instead of failing the command with
+    UnicodeEncodeError after its work is done."""
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None and getattr(stream, "errors", None) == "strict":
+            with contextlib.suppress(Exception):  # (a stream that cannot change: left alone)
+                reconfigure(errors="backslashreplace")
 
 
 def command() -> int:

@@ -1010,3 +1010,22 @@ def test_running_out_of_memory_is_said_so_not_an_internal_error(tmp_path, capsys
     assert "out of memory" in err and "internal error" not in err
     (result,) = run_batch(plan([str(tmp_path / "in")], tmp_path / "out", ".ply"), Options())
     assert result.error.startswith("out of memory") and "internal" not in result.error
+
+
+def test_output_names_that_are_not_utf8(tmp_path, capsys):
+    # (a .gltf of such a name failed with an internal error, its buffer's URI cannot hold
+    # the name's bytes; a .usda failed naming its temporary)
+    import os
+
+    source = tmp_path / "t.obj"
+    exporters.write_mesh(torus(2, 0.5, 6, 4), source)
+    gltf = tmp_path / os.fsdecode(b"bad\xff.gltf")
+    assert main(["convert", str(source), str(gltf)]) == 0
+    assert (tmp_path / "bad\ufffd.bin").is_file()
+    assert exporters.read_mesh(gltf).triangle_count == exporters.read_mesh(source).triangle_count
+    usda = tmp_path / os.fsdecode(b"bad\xff.usda")
+    capsys.readouterr()
+    assert main(["convert", str(source), str(usda)]) == 1
+    err = capsys.readouterr().err
+    assert "path is not UTF-8" in err and ".tmp" not in err and "internal" not in err
+    assert not usda.exists() and not [p for p in tmp_path.iterdir() if ".tmp" in p.name]
