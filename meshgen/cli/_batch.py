@@ -112,6 +112,8 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
         from rich.markup import escape
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
+        from meshgen.words import printable
+
         progress = Progress("[progress.description]{task.description}", BarColumn(),
                             MofNCompleteColumn(), TimeElapsedColumn(), console=console(),
                             transient=True)
@@ -128,7 +130,7 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
             task_id = progress.add_task(verb, total=len(jobs))
         # (the description column reads markup: a name's brackets are escaped)
         progress.update(task_id, completed=len(done),
-                        description=escape(result.job.source.name))
+                        description=escape(printable(result.job.source.name)))
 
     try:
         if manifest is not None:
@@ -174,10 +176,13 @@ def console() -> Any:
 def plain_text(text: str) -> Any:
     """`text` for a rich table cell or description, shown as it is: rich would read file
     names and error messages ("in[/x].3d", a token quoted from a hostile file) as markup,
-    drop what looks like a style, and refuse a closing tag that opens nothing."""
+    drop what looks like a style, and refuse a closing tag that opens nothing; and its
+    control characters escaped (meshgen.words.printable)."""
     from rich.text import Text
 
-    return Text(text)
+    from meshgen.words import printable
+
+    return Text(printable(text))
 
 
 def failures_table(results: list[JobResult], title: str) -> Any:

@@ -27,12 +27,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run_status(args: argparse.Namespace) -> int:
     """Print the totals and the failures; 1 when some input failed."""
     from meshgen.pipeline.manifest import read_entries, summary
+    from meshgen.words import printable
 
     found = summary(read_entries(args.manifest))
     totals = found["totals"]
     skipped = f" ({totals['skipped']} found done before)" if totals["skipped"] else ""
-    print(f"{args.manifest}: {found['inputs']} inputs ({found['lines']} lines): "
+    print(f"{printable(args.manifest)}: {found['inputs']} inputs ({found['lines']} lines): "
           f"{totals['ok']} ok{skipped}, {totals['failed']} failed")
-    for name, error in found["failures"]:
-        print(f"failed: {name}: {error}")
+    for name, error in found["failures"]:  # (what a line says is anybody's text: escaped)
+        print(f"failed: {printable(name)}: {printable(error)}")
     return 1 if found["failures"] else 0

@@ -247,6 +247,7 @@ def summary_table(results: list[JobResult]) -> Table:
     from rich.text import Text
 
     from meshgen.cli._batch import plain_text
+    from meshgen.words import printable
 
     table = Table(title="meshgen convert", title_justify="left")
     table.add_column("file", overflow="fold")
@@ -259,7 +260,7 @@ def summary_table(results: list[JobResult]) -> Table:
         table.add_column("notes", overflow="fold")
     for r in results:
         if r.status == "failed":
-            result = Text.assemble(("failed", "red"), f": {r.error}")
+            result = Text.assemble(("failed", "red"), f": {printable(r.error or '')}")
         elif r.status == "skipped":
             result = Text("up to date")
         else:

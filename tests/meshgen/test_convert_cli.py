@@ -1029,3 +1029,15 @@ def test_output_names_that_are_not_utf8(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "path is not UTF-8" in err and ".tmp" not in err and "internal" not in err
     assert not usda.exists() and not [p for p in tmp_path.iterdir() if ".tmp" in p.name]
+
+
+def test_names_and_messages_reach_the_terminal_with_their_controls_escaped(tmp_path, capsys):
+    folder = tmp_path / "in"
+    folder.mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), folder / "e\x1b[2J.obj")
+    (folder / "bad\x1b]0;x\x07.obj").write_text("v 1 2\nf 1 2 3\n")
+    assert main(["convert", str(folder), "-o", str(tmp_path / "out"), "--to", "ply"]) == 1
+    assert main(["convert", str(tmp_path / "no\x1b[2J.obj"), str(tmp_path / "x.ply")]) == 1
+    out, err = capsys.readouterr()
+    assert "\x1b" not in out + err and "\x07" not in out + err
+    assert "e\\x1b[2J.obj" in out and "no\\x1b[2J.obj: no such file" in err

@@ -215,3 +215,15 @@ def test_a_gltf_output_is_its_files_and_a_missing_buffer_is_done_again(tmp_path)
     (tmp_path / "g" / "t.bin").unlink()
     assert run() == ["converted"]
     assert (tmp_path / "g" / "t.bin").is_file()
+
+
+def test_batch_status_prints_a_lines_text_escaped(tmp_path, capsys):
+    # (a line's input or error is anybody's text: an escape sequence reached the
+    # terminal, and a newline forged a "failed:" line of its own)
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("x\x1b]0;pwned\x07\nfailed: fake", "failed", error="e\x1b[2J"))
+    assert main(["batch", "status", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and "\x07" not in out
+    assert out.splitlines()[1] == "failed: x\\x1b]0;pwned\\x07\\nfailed: fake: e\\x1b[2J"
+    assert len(out.splitlines()) == 2
