@@ -142,6 +142,14 @@ def run_batch(args: argparse.Namespace) -> int:
     if args.frames is not None or args.duration is not None or args.time:
         raise ParameterError("a batch (-o OUTDIR) makes one PNG per input at t = 0; "
                              "--time, --frames and --duration are for one IN OUT")
+    # (taken and then ignored, they gave thumbnails of the framing camera without a word)
+    ignored = [name for name, given in (("--camera", args.camera), ("--orbits", args.orbits),
+                                        ("--sky", args.sky), ("--speed", args.speed))
+               if given not in (None, False)]
+    if ignored:
+        raise ParameterError(f"a batch (-o OUTDIR) frames each input with its own camera; "
+                             f"{', '.join(ignored)} {'is' if len(ignored) == 1 else 'are'} "
+                             "for one IN OUT")
     task = RenderTask(size=preview.parse_size(args.size or "256x256"),
                       background=args.background, wireframe=args.wireframe,
                       axes=args.axes, platform=args.gl, allow_outside=args.allow_outside,

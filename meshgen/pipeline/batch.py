@@ -99,7 +99,8 @@ def expand_inputs(inputs: Iterable[str],
     found in a folder or by a pattern (True) rather than named.
 
     An input is a file, a folder (its readable files; with `recursive` also those of its
-    sub-folders, keeping the sub-folder layout) or a glob pattern (`**` needs `recursive`).
+    sub-folders, keeping the sub-folder layout) or a glob pattern (its readable files; `**`
+    needs `recursive`).
     A name that matches nothing is kept, so that it is reported as a failure.
     """
     from meshgen.exporters import registry
@@ -116,7 +117,14 @@ def expand_inputs(inputs: Iterable[str],
             matches = sorted(glob.glob(item, recursive=recursive))
             if not matches:
                 raise ParameterError(f"no files match {item!r}")
-            out.extend((Path(m), Path(m).parent, True) for m in matches if Path(m).is_file())
+            # (as in a folder: the files of the formats meshgen reads, so that 'in/*' over
+            # a .gltf and its .bin takes the .gltf alone)
+            files = [Path(m) for m in matches if Path(m).is_file()]
+            readable = [p for p in files if p.suffix.lower() in extensions]
+            if files and not readable:
+                raise ParameterError(f"{item!r} matches no file of a format meshgen reads "
+                                     f"({len(files)} other file{'s' if len(files) != 1 else ''})")
+            out.extend((p, p.parent, True) for p in readable)
         else:
             out.append((path, path.parent, False))
     return out

@@ -49,8 +49,18 @@ class ConvertTask:
     done = "converted"
 
     def check(self) -> ConvertTask:
-        """Refuse impossible options before any file is read (ParameterError)."""
+        """Refuse impossible options before any file is read (ParameterError), a --to
+        that names a picture among them (each job would fail alike)."""
         self.options.check()
+        if self.options.to_format:
+            from meshgen.exporters import registry  # (the table only: no format imported)
+
+            for name in sorted(registry.WRITE_ONLY):
+                if self.extension in registry.BUILT_IN[name][1]:
+                    raise ParameterError(
+                        f"--to {self.options.to_format}: {name.upper()} is a picture, not a "
+                        "mesh or scene format; `meshgen render IN... -o OUTDIR` draws "
+                        "thumbnails")
         return self
 
     @property

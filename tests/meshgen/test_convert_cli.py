@@ -1041,3 +1041,31 @@ def test_names_and_messages_reach_the_terminal_with_their_controls_escaped(tmp_p
     out, err = capsys.readouterr()
     assert "\x1b" not in out + err and "\x07" not in out + err
     assert "e\\x1b[2J.obj" in out and "no\\x1b[2J.obj: no such file" in err
+
+
+def test_a_pattern_takes_the_files_meshgen_reads_as_a_folder_does(tmp_path, capsys):
+    # ('in/*' over a .gltf and its .bin: "f.bin and f.gltf would both be written")
+    folder = tmp_path / "in"
+    folder.mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), folder / "f.gltf")
+    (folder / "notes.txt").write_text("hello")
+    assert main(["convert", f"{folder}/*", "-o", str(tmp_path / "out"), "--to", "ply"]) == 0
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["f.ply"]
+    assert main(["convert", f"{folder}/*.txt", "-o", str(tmp_path / "o2"), "--to", "ply"]) == 2
+    assert "matches no file of a format meshgen reads (1 other file)" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("extra", [["--to", "png"], ["--to", "GIF"]])
+def test_a_batch_to_a_picture_format_is_one_usage_error(tmp_path, capsys, extra):
+    make_inputs(tmp_path / "in", count=2, bad=())
+    assert main(["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), *extra]) == 2
+    assert "is a picture, not a mesh or scene format" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("extra", [["--camera", "1,2,3"], ["--orbits"], ["--speed", "2"],
+                                   ["--sky", "sky.png"]])
+def test_render_batch_refuses_the_options_it_would_ignore(tmp_path, capsys, extra):
+    make_inputs(tmp_path / "in", count=1, bad=())
+    assert main(["render", str(tmp_path / "in"), "-o", str(tmp_path / "out"), *extra]) == 2
+    assert f"{extra[0]} is for one IN OUT" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
