@@ -52,8 +52,9 @@ def add_batch_options(parser: argparse.ArgumentParser, noun: str) -> None:
     group = parser.add_argument_group("batches (-o OUTDIR)")
     group.add_argument("-r", "--recursive", action="store_true",
                        help="descend into sub-folders of folder inputs (and ** in globs)")
-    group.add_argument("-j", "--jobs", type=int, default=min(os.cpu_count() or 1, 4),
-                       metavar="N", help="worker processes (default: min(CPUs, 4))")
+    group.add_argument("-j", "--jobs", type=int, default=None, metavar="N",
+                       help="local worker processes (default: min(CPUs, 4); not with "
+                       "--scheduler, whose workers are the cluster's)")
     group.add_argument("--force", action="store_true",
                        help=f"{noun} again what is up to date (or done, by the manifest)")
     group.add_argument("--manifest", metavar="FILE",
@@ -67,9 +68,16 @@ def add_batch_options(parser: argparse.ArgumentParser, noun: str) -> None:
 def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = ()) -> list[Job]:
     """The jobs of a batch into args.output_dir (made), with the options checked first."""
     from meshgen.pipeline import batch
+    from meshgen.pipeline.cluster import ENV_VAR, scheduler_address
 
-    if args.jobs < 1:
+    if args.jobs is not None and args.jobs < 1:
         raise ParameterError(f"--jobs must be at least 1, got {args.jobs}")
+    address = scheduler_address(getattr(args, "scheduler", None))
+    if args.jobs is not None and address:
+        # (taken and ignored before: the cluster's workers are what it has)
+        raise ParameterError(f"-j sets local worker processes, but this batch runs on the "
+                             f"Dask scheduler at {address} (--scheduler or ${ENV_VAR}); leave "
+                             f"-j out, or run without a scheduler")
     task.check()
     outdir = Path(args.output_dir)
     if outdir.exists() and not outdir.is_dir():
@@ -136,7 +144,8 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
         if manifest is not None:
             manifest.__enter__()
         with sigterm_as_interrupt():  # (SIGTERM stops a batch as Ctrl-C does, 143)
-            return batch.run_batch(jobs, task, workers=args.jobs, force=args.force,
+            workers = args.jobs if args.jobs is not None else min(os.cpu_count() or 1, 4)
+            return batch.run_batch(jobs, task, workers=workers, force=args.force,
                                    progress=step, manifest=manifest, engine=engine)
     except KeyboardInterrupt as exc:
         if progress is not None:

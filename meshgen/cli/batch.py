@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from meshgen.errors import MeshgenError, ParameterError
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `batch` command and its `status` sub-command."""
@@ -18,7 +20,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "status", help="the totals of a manifest and its failures",
         description="Print how many inputs of MANIFEST are ok and how many failed (by each "
         "input's last line), and each failure with its error. Exit status: 0 when none "
-        "failed, 1 when some did.")
+        "failed, 1 when some did, 2 when MANIFEST is missing or not a manifest.")
     status.add_argument("manifest", metavar="MANIFEST", help="a --manifest file (JSON Lines)")
     status.set_defaults(func=run_status)
     p.set_defaults(func=lambda args: p.error("give an action: status"))
@@ -29,7 +31,10 @@ def run_status(args: argparse.Namespace) -> int:
     from meshgen.pipeline.manifest import read_entries, summary
     from meshgen.words import printable
 
-    found = summary(read_entries(args.manifest))
+    try:
+        found = summary(read_entries(args.manifest))
+    except MeshgenError as exc:  # (2, not 1: a script can tell it from "some failed")
+        raise ParameterError(exc.message, file=exc.file, line=exc.line) from None
     totals = found["totals"]
     skipped = f" ({totals['skipped']} found done before)" if totals["skipped"] else ""
     print(f"{printable(args.manifest)}: {found['inputs']} inputs ({found['lines']} lines): "

@@ -164,6 +164,7 @@ def run_batch(args: argparse.Namespace, options: ValidateOptions) -> int:
 def _write_batch_summary(args: argparse.Namespace, results: list) -> int:
     from meshgen.cli import _batch
     from meshgen.pipeline.summary import write_summary
+    from meshgen.words import plural
 
     summary, written = write_summary(results, args.output_dir)
     failures = _batch.failures_table(results, "meshgen validate: not validated")
@@ -171,7 +172,7 @@ def _write_batch_summary(args: argparse.Namespace, results: list) -> int:
         _batch.console().print(failures)
     for row in summary.codes():
         if row["severity"] in ("error", "warning"):
-            print(f"{row['code']} ({row['severity']}): {row['files']:,} files")
+            print(f"{row['code']} ({row['severity']}): {plural(row['files'], 'file')}")
     print(f"{_batch.counts_line(results, 'validated')}; {summary.with_errors} with errors "
           f"-> {written[1]}")
     return 0 if summary.passed(args.strict) else 1

@@ -154,6 +154,9 @@ def _lines(data: Iterable[bytes], path: Path) -> Iterator[tuple[int, dict]]:
             entry = json.loads(raw)
         except (ValueError, RecursionError) as exc:  # (not UTF-8, not JSON, nested too deep)
             raise MeshgenError(f"not a manifest line: {exc}", file=path, line=number) from None
+        if isinstance(entry, dict) and "input" in entry and not isinstance(entry["input"], str):
+            raise MeshgenError(f"not a manifest line: \"input\" is {_shown(entry['input'])}, "
+                               "not a path", file=path, line=number)
         if not isinstance(entry, dict) or not isinstance(entry.get("input"), str) \
                 or entry.get("status") not in STATUSES:
             raise MeshgenError("not a manifest line: needs an \"input\" and a \"status\" of "

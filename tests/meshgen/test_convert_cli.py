@@ -1069,3 +1069,17 @@ def test_render_batch_refuses_the_options_it_would_ignore(tmp_path, capsys, extr
     assert main(["render", str(tmp_path / "in"), "-o", str(tmp_path / "out"), *extra]) == 2
     assert f"{extra[0]} is for one IN OUT" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+def test_jobs_with_a_scheduler_is_a_usage_error_not_ignored(tmp_path, capsys, monkeypatch):
+    make_inputs(tmp_path / "in", count=1, bad=())
+    argv = ["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), "--to", "ply",
+            "-j", "3"]
+    assert main([*argv, "--scheduler", "tcp://127.0.0.1:9"]) == 2
+    assert "-j sets local worker processes" in capsys.readouterr().err
+    monkeypatch.setenv("MESHGEN_SCHEDULER", "tcp://127.0.0.1:9")
+    assert main(argv) == 2
+    assert "$MESHGEN_SCHEDULER" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+    monkeypatch.delenv("MESHGEN_SCHEDULER")
+    assert main(argv) == 0

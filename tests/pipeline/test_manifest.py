@@ -50,7 +50,7 @@ def test_a_file_that_is_no_manifest_is_refused_and_left_as_it_was(tmp_path, text
                  "--manifest", str(path)]) != 0
     assert "notes.txt:1: not a manifest line" in capsys.readouterr().err
     assert path.read_text() == text
-    assert main(["batch", "status", str(path)]) != 0
+    assert main(["batch", "status", str(path)]) == 2
     with pytest.raises(MeshgenError, match=r"notes\.txt:1: not a manifest line"):
         read_entries(path)
 
@@ -102,7 +102,7 @@ def test_the_status_of_the_last_line_of_each_input_counts(tmp_path, capsys):
                    "failed: /c: cannot read it"]
     path.write_text(line("/a"))
     assert main(["batch", "status", str(path)]) == 0
-    assert main(["batch", "status", str(tmp_path / "none.jsonl")]) == 1
+    assert main(["batch", "status", str(tmp_path / "none.jsonl")]) == 2
     assert "no such manifest" in capsys.readouterr().err
 
 
@@ -227,3 +227,11 @@ def test_batch_status_prints_a_lines_text_escaped(tmp_path, capsys):
     assert "\x1b" not in out and "\x07" not in out
     assert out.splitlines()[1] == "failed: x\\x1b]0;pwned\\x07\\nfailed: fake: e\\x1b[2J"
     assert len(out.splitlines()) == 2
+
+
+def test_an_input_of_the_wrong_type_is_named_as_such(tmp_path):
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("/a") + json.dumps({"input": 5, "status": "ok"}) + "\n")
+    with pytest.raises(MeshgenError, match=r'm\.jsonl:2: not a manifest line: "input" is 5, '
+                                           r"not a path"):
+        read_entries(path)

@@ -120,14 +120,14 @@ def _meshgen(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
 def test_a_fifo_is_refused_without_waiting_for_a_writer(tmp_path):
     os.mkfifo(tmp_path / "mf")
     done = _meshgen("batch", "status", "mf", cwd=tmp_path)
-    assert done.returncode == 1
+    assert done.returncode == 2  # (not 1, "some input failed")
     assert done.stderr.strip() == "meshgen: error: mf: is a FIFO (named pipe), not a regular file"
 
 
 @pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
 def test_a_device_is_refused_without_reading_it(tmp_path):
     done = _meshgen("batch", "status", "/dev/zero", cwd=tmp_path)
-    assert done.returncode == 1
+    assert done.returncode == 2
     assert "internal error" not in done.stderr
     assert "/dev/zero: is a device, not a regular file" in done.stderr
 
