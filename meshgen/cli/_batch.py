@@ -15,7 +15,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from meshgen.errors import ParameterError
+from meshgen.errors import MeshgenError, ParameterError
 
 if TYPE_CHECKING:
     from meshgen.pipeline.batch import Job, JobResult
@@ -66,7 +66,8 @@ def add_batch_options(parser: argparse.ArgumentParser, noun: str) -> None:
 
 
 def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = ()) -> list[Job]:
-    """The jobs of a batch into args.output_dir (made), with the options checked first."""
+    """The jobs of a batch into args.output_dir, with the options checked first (the
+    folder is made by run_jobs, once the manifest is found good)."""
     from meshgen.pipeline import batch
     from meshgen.pipeline.cluster import ENV_VAR, scheduler_address
 
@@ -97,7 +98,6 @@ def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = 
             role = "an output" if manifest == job.target.resolve() else "an input"
             raise ParameterError(f"--manifest {args.manifest} is {role} of this batch "
                                  f"({job.source} -> {job.target}); keep it elsewhere")
-    outdir.mkdir(parents=True, exist_ok=True)
     return jobs
 
 
@@ -143,6 +143,11 @@ def run_jobs(args: argparse.Namespace, task: Task, jobs: list[Job], verb: str) -
     try:
         if manifest is not None:
             manifest.__enter__()
+        try:
+            Path(args.output_dir).mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise MeshgenError(f"cannot make the output folder ({exc.strerror})",
+                               file=args.output_dir) from None
         with sigterm_as_interrupt():  # (SIGTERM stops a batch as Ctrl-C does, 143)
             workers = args.jobs if args.jobs is not None else min(os.cpu_count() or 1, 4)
             return batch.run_batch(jobs, task, workers=workers, force=args.force,

@@ -249,7 +249,11 @@ class Manifest:
         self._fd: int | None = None
 
     def __enter__(self) -> Manifest:
-        self._fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_APPEND, 0o666)
+        try:
+            self._fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_APPEND, 0o666)
+        except OSError as exc:  # (not writable; a symlink to a folder that is not there)
+            raise MeshgenError(f"cannot write the manifest ({exc.strerror})",
+                               file=self.path) from None
         with self._locked():
             self._cut_torn_line()
         return self

@@ -50,6 +50,7 @@ def test_a_file_that_is_no_manifest_is_refused_and_left_as_it_was(tmp_path, text
                  "--manifest", str(path)]) != 0
     assert "notes.txt:1: not a manifest line" in capsys.readouterr().err
     assert path.read_text() == text
+    assert not (tmp_path / "out").exists()  # (nothing made for a batch that never ran)
     assert main(["batch", "status", str(path)]) == 2
     with pytest.raises(MeshgenError, match=r"notes\.txt:1: not a manifest line"):
         read_entries(path)
@@ -235,3 +236,14 @@ def test_an_input_of_the_wrong_type_is_named_as_such(tmp_path):
     with pytest.raises(MeshgenError, match=r'm\.jsonl:2: not a manifest line: "input" is 5, '
                                            r"not a path"):
         read_entries(path)
+
+
+def test_a_manifest_that_cannot_be_written_is_one_error_naming_it(tmp_path, capsys):
+    (tmp_path / "in").mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
+    (tmp_path / "dangling.jsonl").symlink_to(tmp_path / "nowhere" / "m.jsonl")
+    assert main(["convert", str(tmp_path / "in"), "-o", str(tmp_path / "out"), "--to", "ply",
+                 "--manifest", str(tmp_path / "dangling.jsonl")]) == 1
+    err = capsys.readouterr().err
+    assert "dangling.jsonl: cannot write the manifest (No such file or directory)" in err
+    assert "Errno" not in err and not (tmp_path / "out").exists()
