@@ -254,6 +254,7 @@ class DaskEngine:
                 if isinstance(value, list):  # the results (whatever the future's state now)
                     for job, result in zip(jobs, value):
                         result.job = job
+                        _as_given(result)
                         finish(result)
                     suspects.extend(jobs[len(value):])  # (a chunk stopped as if cancelled)
                 else:  # (value is the exception's type, value and traceback)
@@ -275,6 +276,15 @@ class DaskEngine:
                     client.cancel(list(live.values()))
             finally:
                 client.close()
+
+
+def _as_given(result: JobResult) -> None:
+    """An error that begins with the input's absolute path (as the worker was given it)
+    begins with the path as the user gave it, as the local engine's errors do."""
+    given = str(result.job.source)
+    absolute = os.path.abspath(given)
+    if result.error and given != absolute and result.error.startswith(absolute):
+        result.error = given + result.error[len(absolute):]
 
 
 def _failure(exc: BaseException) -> str:

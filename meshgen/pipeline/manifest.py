@@ -21,6 +21,7 @@ import datetime as _dt
 import fcntl
 import hashlib
 import json
+import math
 import os
 import stat
 from collections.abc import Callable, Iterable, Iterator
@@ -68,7 +69,13 @@ def _is_int(value: object) -> bool:
 
 
 def _is_number(value: object) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+    """A finite number, not below 0 (JSON's reader takes NaN and Infinity; no line holds them)."""
+    return (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and math.isfinite(value) and value >= 0)
+
+
+def _is_count(value: object) -> bool:
+    return _is_int(value) and value >= 0
 
 
 def _is_paths(value: object) -> bool:
@@ -93,9 +100,9 @@ def stamp(path: str | Path) -> list[int]:
 def validation_counts(value: object) -> bool:
     """Whether `value` is a line's "validation" when not null: {"errors": n, "warnings": n,
     "codes": {"CODE": count}} with whole numbers."""
-    return (isinstance(value, dict) and _is_int(value.get("errors"))
-            and _is_int(value.get("warnings")) and isinstance(value.get("codes"), dict)
-            and all(isinstance(k, str) and _is_int(n) for k, n in value["codes"].items()))
+    return (isinstance(value, dict) and _is_count(value.get("errors"))
+            and _is_count(value.get("warnings")) and isinstance(value.get("codes"), dict)
+            and all(isinstance(k, str) and _is_count(n) for k, n in value["codes"].items()))
 
 
 #: the fields of a line besides "input" and "status" (docs/batch.md), each with what its
@@ -108,8 +115,8 @@ FIELDS: dict[str, tuple[Callable[[object], bool], str]] = {
     "outputs": (_is_paths, "a list of paths"),
     "stamps": (_is_stamps, "a list of [size, mtime_ns]"),
     "error": (lambda v: isinstance(v, str), "a message"),
-    "seconds": (_is_number, "a number"),
-    "peak_memory": (_is_int, "a number of bytes"),
+    "seconds": (_is_number, "a number of seconds"),
+    "peak_memory": (_is_count, "a number of bytes"),
     "validation": (validation_counts,
                    '{"errors": n, "warnings": n, "codes": {"CODE": count}}'),
     "worker": (lambda v: isinstance(v, str), "host:pid"),

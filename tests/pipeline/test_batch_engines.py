@@ -499,3 +499,19 @@ def test_a_job_keeps_freed_memory_for_reuse_while_it_runs(tmp_path, monkeypatch)
     assert sorted(calls[2:]) == sorted([(memory._M_TRIM_THRESHOLD, memory._TRIM_BEFORE),
                                        (memory._M_MMAP_THRESHOLD, memory._MMAP_BEFORE)])
     assert memory._depth == 0
+
+
+def test_a_cluster_error_names_the_input_as_it_was_given(tmp_path, monkeypatch):
+    # (workers are given absolute paths: their errors named the input so, the local
+    # engine's as the user wrote it, and the two summaries of one library differed)
+    from meshgen.pipeline.batch import Job, JobResult
+    from meshgen.pipeline.cluster import _as_given
+
+    monkeypatch.chdir(tmp_path)
+    job = Job(Path("lib/bad.3d"), Path("out/bad.glb"))
+    result = JobResult(job, "failed", error=f"{tmp_path}/lib/bad.3d:1: not a number")
+    _as_given(result)
+    assert result.error == "lib/bad.3d:1: not a number"
+    other = JobResult(job, "failed", error="the worker process crashed")
+    _as_given(other)
+    assert other.error == "the worker process crashed"
