@@ -215,7 +215,11 @@ def local_files(path: str | Path) -> list[Path]:
     try:
         if path.stat().st_size > _OWN_JSON_LIMIT:
             return []
-        document = json.loads(path.read_bytes())
+        with open(path, "rb") as handle:
+            if handle.read(4) == b"glTF":  # (a .glb holds its buffer: not read through)
+                return []
+            handle.seek(0)
+            document = json.loads(handle.read())
         uris = [entry["uri"] for key in ("buffers", "images")
                 for entry in document.get(key, [])
                 if isinstance(entry, dict) and isinstance(entry.get("uri"), str)]

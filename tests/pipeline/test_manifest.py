@@ -247,3 +247,13 @@ def test_a_manifest_that_cannot_be_written_is_one_error_naming_it(tmp_path, caps
     err = capsys.readouterr().err
     assert "dangling.jsonl: cannot write the manifest (No such file or directory)" in err
     assert "Errno" not in err and not (tmp_path / "out").exists()
+
+
+def test_a_glb_output_is_one_file(tmp_path):
+    (tmp_path / "in").mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
+    path = tmp_path / "m.jsonl"
+    jobs = plan([str(tmp_path / "in")], tmp_path / "g", ".glb")
+    with Manifest(path) as manifest:
+        run_batch(jobs, ConvertTask(Options()), manifest=manifest)
+    assert [Path(p).name for p in read_entries(path)[-1]["outputs"]] == ["t.glb"]
