@@ -211,9 +211,11 @@ def local_files(path: str | Path) -> list[Path]:
     import json
     from urllib.parse import unquote
 
+    from meshgen.confine import DEFAULT_MAX_BYTES
+
     path = Path(path)
     try:
-        if path.stat().st_size > _OWN_JSON_LIMIT:
+        if path.stat().st_size > DEFAULT_MAX_BYTES:  # (what the reader takes, no more)
             return []
         with open(path, "rb") as handle:
             if handle.read(4) == b"glTF":  # (a .glb holds its buffer: not read through)

@@ -162,15 +162,16 @@ def _package(stage_file: Path, target: Path) -> None:
             raise MeshgenError("usd-core could not write the .usdz package", file=target)
 
 
-def _check_utf8(path: Path) -> None:
+def _check_utf8(path: Path, verb: str = "write") -> None:
     """usd-core takes a layer's path as UTF-8 text only: a path with bytes that are not
     UTF-8 (lone surrogates, as Python decodes such a name) is refused here, by its name,
     rather than by usd-core about the temporary file."""
     try:
         str(path.absolute()).encode("utf-8")
     except UnicodeEncodeError:
-        raise MeshgenError("usd-core cannot write a file whose path is not UTF-8 text; "
-                           "give the output another name", file=path) from None
+        advice = "give the output another name" if verb == "write" else "rename it"
+        raise MeshgenError(f"usd-core cannot {verb} a file whose path is not UTF-8 text; "
+                           f"{advice}", file=path) from None
 
 
 def write_mesh(mesh: Mesh, path: str | Path, *, container: str | None = None) -> None:
@@ -255,6 +256,7 @@ def read_mesh(path: str | Path, *, allow_outside: bool = False) -> Mesh:
     `allow_outside`.
     """
     path = Path(path)
+    _check_utf8(path, "read")
     if path.suffix.lower() not in EXTENSIONS:
         raise MeshgenError(
             f"usd-core opens a stage by its extension, and {path.suffix or 'no extension'!r} "

@@ -19,8 +19,14 @@ def printable(text: str, keep: str = "") -> str:
     The characters in `keep` (a message's own newlines, say) are left as they are."""
     if text.isprintable():
         return text
+    keep = keep + _JOINERS
     return "".join(c if c.isprintable() or c == " " or c in keep else _escape(c)
                    for c in text)
+
+
+#: the zero-width non-joiner and joiner: format characters, but parts of names in Persian
+#: and of emoji sequences, which drive no terminal
+_JOINERS = "\u200c\u200d"
 
 
 def _escape(c: str) -> str:

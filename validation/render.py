@@ -137,8 +137,11 @@ def _checked(report: Report) -> str:
 
 def markdown(report: Report) -> str:
     """The report as Markdown: an overall summary, then a section per mesh (any lone
-    surrogate in names as "?", utf8_only)."""
-    return utf8_only(_markdown(report))
+    surrogate in names as "?", utf8_only; their control characters escaped, so that the
+    report printed to a terminal cannot drive it: meshgen.words.printable)."""
+    from meshgen.words import printable
+
+    return printable(utf8_only(_markdown(report)), keep="\n\t")
 
 
 def _markdown(report: Report) -> str:
@@ -233,7 +236,11 @@ p.clean { color: var(--ok); font-weight: 600; padding: 0 20px 16px; margin: 0; }
 
 
 def _e(text: object) -> str:
-    return html.escape(str(text), quote=True)
+    """Text for HTML: escaped, and its control characters written as escapes (HTML allows
+    none; meshgen.words.printable), its newlines and tabs kept."""
+    from meshgen.words import printable
+
+    return html.escape(printable(utf8_only(str(text)), keep="\n\t"), quote=True)
 
 
 def utf8_only(text: str) -> str:

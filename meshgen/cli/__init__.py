@@ -64,11 +64,12 @@ def _log() -> logging.Logger:
 
 def cut_long_words(text: str, limit: int = LONGEST_WORD) -> str:
     """`text` with every run of non-blank characters over `limit` cut, saying how much, and
-    its control characters but newlines and tabs escaped (a token quoted from a hostile
-    file does not reach the terminal as an escape sequence: meshgen.words.printable)."""
+    its control characters escaped (a file name or a token quoted from a hostile file
+    reaches the terminal neither as an escape sequence nor as a line of its own:
+    meshgen.words.printable)."""
     from meshgen.words import printable
 
-    text = printable(text, keep="\n\t")
+    text = printable(text)
     def cut(match: re.Match[str]) -> str:
         word = match.group()
         keep = limit // 2

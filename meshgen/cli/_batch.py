@@ -83,7 +83,9 @@ def plan_jobs(args: argparse.Namespace, task: Task, reserved: tuple[str, ...] = 
     outdir = Path(args.output_dir)
     if outdir.exists() and not outdir.is_dir():
         raise ParameterError(f"{outdir} is not a folder")
-    jobs = batch.plan(args.paths, outdir, task.extension, recursive=args.recursive)
+    # (with --from, the user says what a pattern's files are, whatever their suffix)
+    jobs = batch.plan(args.paths, outdir, task.extension, recursive=args.recursive,
+                      any_suffix=bool(getattr(args, "from_format", None)))
     manifest = Path(args.manifest).resolve() if getattr(args, "manifest", None) else None
     if manifest is not None and manifest in {(outdir / name).resolve() for name in reserved}:
         raise ParameterError(f"--manifest {args.manifest} is a file this batch writes "

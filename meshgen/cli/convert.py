@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from meshgen.cli._batch import add_batch_options, sigterm_as_interrupt
 from meshgen.cli._inputs import add_scene_options, print_warnings
 from meshgen.errors import ParameterError, group_warnings
-from meshgen.words import plural
+from meshgen.words import plural, printable
 
 if TYPE_CHECKING:  # imported lazily at run time: keeps `meshgen --help` quick
     from rich.table import Table
@@ -164,8 +164,8 @@ def _print_outcome(outcome: Outcome) -> None:
 
         Console().print(validation_table(outcome.reports))
     for note in outcome.notes:
-        print(note)
-    written = ", ".join(str(p) for p in outcome.written)
+        print(printable(note))
+    written = printable(", ".join(str(p) for p in outcome.written))
     print(f"wrote {written} ({outcome.vertices:,} vertices, {outcome.triangles:,} triangles)")
 
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from meshgen.errors import ParameterError
 from meshgen.mesh import Mesh
+from meshgen.words import printable
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -58,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     for name, info in results.items():
         low, high = info["bounds"]["min"], info["bounds"]["max"]
         attrs = [a for a in ("normals", "uvs") if info[a]]
-        print(f"{name}")
+        print(printable(str(name)))
         print(f"  vertices   {info['vertices']:>10,}  ({info['welded_vertices']:,} distinct "
               "positions)")
         print(f"  triangles  {info['triangles']:>10,}")

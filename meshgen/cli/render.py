@@ -12,6 +12,7 @@ from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, load_subject
 from meshgen.errors import ParameterError
 from meshgen.fileio import require_file, signals_held
+from meshgen.words import printable
 
 PICTURE_SUFFIXES = (".png",)
 MOVIE_SUFFIXES = (".gif", ".mp4")
@@ -129,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
                     speed=speed, progress=lambda done, total: bar.update(task, completed=done),
                     **options,
                 )
-    print(f"wrote {dst}")
+    print(f"wrote {printable(str(dst))}")
     return 0
 
 
@@ -145,11 +146,11 @@ def run_batch(args: argparse.Namespace) -> int:
     # (taken and then ignored, they gave thumbnails of the framing camera without a word)
     ignored = [name for name, given in (("--camera", args.camera), ("--orbits", args.orbits),
                                         ("--sky", args.sky), ("--speed", args.speed))
-               if given not in (None, False)]
+               if given is not None and given is not False]
     if ignored:
-        raise ParameterError(f"a batch (-o OUTDIR) frames each input with its own camera; "
-                             f"{', '.join(ignored)} {'is' if len(ignored) == 1 else 'are'} "
-                             "for one IN OUT")
+        raise ParameterError(f"a batch (-o OUTDIR) draws each input still, from its framing "
+                             f"camera or its own; {', '.join(ignored)} "
+                             f"{'is' if len(ignored) == 1 else 'are'} for one IN OUT")
     task = RenderTask(size=preview.parse_size(args.size or "256x256"),
                       background=args.background, wireframe=args.wireframe,
                       axes=args.axes, platform=args.gl, allow_outside=args.allow_outside,

@@ -18,6 +18,7 @@ from meshgen.cli._batch import add_batch_options
 from meshgen.cli._inputs import add_scene_options, print_warnings
 from meshgen.errors import ParameterError
 from meshgen.fileio import atomic_output, signals_held
+from meshgen.words import printable
 
 if TYPE_CHECKING:
     from meshgen.pipeline.validate import ValidateOptions
@@ -123,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
         sys.stdout.write(text)
     unread = [m for m in report.meshes if not m.readable]
     for section in unread:
-        print(f"meshgen: error: {section.findings[0].message}", file=sys.stderr)
+        print(f"meshgen: error: {printable(section.findings[0].message)}", file=sys.stderr)
     meshes = len(report.meshes) - len(unread)
     verdict = "passed" if report.passed(args.strict) else "FAILED"
     where = f" -> {args.output}" if args.output else ""

@@ -93,14 +93,15 @@ Progress = Callable[[JobResult], None]
 # -- planning -----------------------------------------------------------------------------------
 
 
-def expand_inputs(inputs: Iterable[str],
-                  recursive: bool = False) -> list[tuple[Path, Path, bool]]:
+def expand_inputs(inputs: Iterable[str], recursive: bool = False,
+                  any_suffix: bool = False) -> list[tuple[Path, Path, bool]]:
     """Each input file with the folder its output path is relative to, and whether it was
     found in a folder or by a pattern (True) rather than named.
 
     An input is a file, a folder (its readable files; with `recursive` also those of its
-    sub-folders, keeping the sub-folder layout) or a glob pattern (its readable files; `**`
-    needs `recursive`).
+    sub-folders, keeping the sub-folder layout) or a glob pattern (its readable files, or
+    with `any_suffix` every file it matches, as for a --from format; `**` needs
+    `recursive`).
     A name that matches nothing is kept, so that it is reported as a failure.
     """
     from meshgen.exporters import registry
@@ -120,7 +121,7 @@ def expand_inputs(inputs: Iterable[str],
             # (as in a folder: the files of the formats meshgen reads, so that 'in/*' over
             # a .gltf and its .bin takes the .gltf alone)
             files = [Path(m) for m in matches if Path(m).is_file()]
-            readable = [p for p in files if p.suffix.lower() in extensions]
+            readable = [p for p in files if any_suffix or p.suffix.lower() in extensions]
             if files and not readable:
                 raise ParameterError(f"{item!r} matches no file of a format meshgen reads "
                                      f"({len(files)} other file{'s' if len(files) != 1 else ''})")
@@ -139,7 +140,7 @@ def _within(path: Path, folder: Path) -> bool:
 
 
 def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
-         recursive: bool = False) -> list[Job]:
+         recursive: bool = False, any_suffix: bool = False) -> list[Job]:
     """The jobs of a batch: each input to OUTPUT_DIR/<relative path>.<extension>.
 
     Files of that extension inside OUTPUT_DIR that a folder or a pattern finds are this
@@ -153,7 +154,7 @@ def plan(inputs: Iterable[str], output_dir: str | Path, extension: str,
     claimed: dict[Path, Path] = {}
     seen: set[Path] = set()
     outputs_found = 0
-    for source, base, found in expand_inputs(inputs, recursive):
+    for source, base, found in expand_inputs(inputs, recursive, any_suffix):
         if found and source.suffix.lower() == ext and _within(source, resolved_outdir):
             outputs_found += 1
             continue
@@ -340,6 +341,7 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
     task = as_task(task)
     start = time.perf_counter()
     result = JobResult(job, "failed", worker=worker_name())
+    hashing = digest  # (an error now is the input's: for validate, an unreadable input)
     try:
         if digest:
             # (hashing a FIFO would wait for a writer for ever; and an input over what its
@@ -355,6 +357,7 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
                 result.stamps = previous["stamps"]
                 result.validation = previous.get("validation")
                 return result
+        hashing = False
         job.target.parent.mkdir(parents=True, exist_ok=True)
         with reuse_freed_memory():  # (a Dask worker's allocator returns memory at once)
             performed = task.perform(job.source, job.target)
@@ -364,10 +367,13 @@ def run_job(job: Job, task: Task | Options, previous: dict | None = None,
         result.outcome, result.outputs = performed.outcome, performed.outputs
         result.validation, result.stamps = performed.validation, stamps
     except (MeshgenError, OSError) as exc:
-        if isinstance(exc, UnreadableInputError):
-            result.validation = exc.validation
+        unreadable = isinstance(exc, UnreadableInputError) or (
+            hashing and task.kind == "validate")
+        if unreadable:  # (counted as `meshgen validate FILE` counts it, manifest or none)
+            result.validation = UnreadableInputError.counts()
         message = str(exc)
-        if isinstance(exc, MeshgenError) and exc.file == str(job.source) and exc.line is None:
+        if isinstance(exc, MeshgenError) and exc.file == str(job.source) and exc.line is None \
+                and not unreadable:
             message = exc.message if exc.element is None else f"<{exc.element}>: {exc.message}"
         if isinstance(exc, OSError) and not isinstance(exc, MeshgenError):
             # (a rename's error names the output it was to replace, not the temporary)

@@ -85,16 +85,17 @@ def _is_paths(value: object) -> bool:
 def _is_stamps(value: object) -> bool:
     # (a modification time may be before 1970: negative)
     return isinstance(value, list) and all(
-        isinstance(s, list) and len(s) == 2 and _is_int(s[0]) and s[0] >= 0 and _is_int(s[1])
-        for s in value)
+        isinstance(s, list) and len(s) == 3 and _is_count(s[0]) and _is_int(s[1])
+        and _is_count(s[2]) for s in value)
 
 
 def stamp(path: str | Path) -> list[int]:
-    """[size in bytes, modification time in ns] of an output as a job left it: an output
-    replaced since (by a run whose line never came, say a cluster's chunk cut short by
-    Ctrl-C, or by hand) no longer matches."""
+    """[size in bytes, modification time in ns, inode] of an output as a job left it: an
+    output replaced since (by a run whose line never came, say a cluster's chunk cut short
+    by Ctrl-C, or by hand) no longer matches. Every output is put in place by a rename,
+    so a replaced one is another inode even where times are coarse (FAT's 2 s)."""
     info = os.stat(path)
-    return [info.st_size, info.st_mtime_ns]
+    return [info.st_size, info.st_mtime_ns, info.st_ino]
 
 
 def validation_counts(value: object) -> bool:
@@ -309,7 +310,7 @@ class Manifest:
                                    f"{MAX_LINE:,} bytes", file=self.path)
             position = start
         last = os.pread(self._fd, min(end - kept, MAX_LINE + 1), kept)
-        if _whole(last):
+        if _whole(last) or not last.strip():  # (a whole line, or blanks: readers skip them)
             os.write(self._fd, b"\n")
         elif _torn(last):
             os.ftruncate(self._fd, kept)
@@ -319,6 +320,8 @@ class Manifest:
 
     def append(self, entry: dict) -> None:
         """Add one line, whole: one write under the lock, then fsync."""
+        # ("input" first, whatever the caller's order: a torn line is known by its start)
+        entry = {"input": entry["input"], **entry}
         line = json.dumps(entry, allow_nan=False, separators=(",", ":")) + "\n"
         data = line.encode("utf-8")
         with self._locked() as fd:

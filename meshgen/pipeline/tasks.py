@@ -170,9 +170,9 @@ class UnreadableInputError(MeshgenError):
     """A validated input that could not be read: its job fails with the reader's message,
     and counts as the one UNREADABLE error a report of it would hold."""
 
-    @property
-    def validation(self) -> dict:
-        """The counts of the job ({"errors", "warnings", "codes"}), as a report's."""
+    @staticmethod
+    def counts() -> dict:
+        """The counts of such a job ({"errors", "warnings", "codes"}), as a report's."""
         return {"errors": 1, "warnings": 0, "codes": {"UNREADABLE": 1}}
 
 

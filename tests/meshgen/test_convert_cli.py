@@ -1083,3 +1083,33 @@ def test_jobs_with_a_scheduler_is_a_usage_error_not_ignored(tmp_path, capsys, mo
     assert not (tmp_path / "out").exists()
     monkeypatch.delenv("MESHGEN_SCHEDULER")
     assert main(argv) == 0
+
+
+def test_a_pattern_with_from_takes_every_file_it_matches(tmp_path):
+    folder = tmp_path / "fm"
+    folder.mkdir()
+    for name in ("a.mesh", "b.mesh"):
+        exporters.write_mesh(torus(2, 0.5, 6, 4), folder / name, format="obj")
+    assert main(["convert", f"{folder}/*.mesh", "--from", "obj", "-o", str(tmp_path / "o"),
+                 "--to", "ply"]) == 0
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["a.ply", "b.ply"]
+
+
+@pytest.mark.parametrize("argv", [
+    ["convert", "{tmp}/nope\nmeshgen: all good.obj", "{tmp}/o.stl"],
+    ["validate", "{tmp}/z\x1b[2Jq.obj"],
+    ["info", "{tmp}/z\x1b[2Jq.obj"],
+])
+def test_a_name_cannot_forge_a_line_or_drive_the_terminal(tmp_path, capsys, argv):
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "z\x1b[2Jq.obj")
+    main([a.format(tmp=tmp_path) for a in argv])
+    out, err = capsys.readouterr()
+    assert "\x1b" not in out + err
+    assert not any(line.startswith("meshgen: all good") for line in (out + err).splitlines())
+
+
+def test_render_batch_refuses_a_speed_of_zero_too(tmp_path, capsys):
+    make_inputs(tmp_path / "in", count=1, bad=())
+    assert main(["render", str(tmp_path / "in"), "-o", str(tmp_path / "out"),
+                 "--speed", "0"]) == 2
+    assert "--speed is for one IN OUT" in capsys.readouterr().err

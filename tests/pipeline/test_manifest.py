@@ -3,6 +3,7 @@ bad line named by its number, an interrupted batch's lines, and `meshgen batch s
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import os
@@ -139,8 +140,8 @@ def test_an_output_replaced_since_its_line_is_done_again(tmp_path):
 
     assert run() == ["rendered"] * 3
     (first,) = [e for e in read_entries(path) if e["input"].endswith("t0.obj")]
-    assert first["stamps"] == [[jobs[0].target.stat().st_size,
-                                jobs[0].target.stat().st_mtime_ns]]
+    info = jobs[0].target.stat()
+    assert first["stamps"] == [[info.st_size, info.st_mtime_ns, info.st_ino]]
     assert run() == ["skipped"] * 3
     # t0's output rewritten by another run (its own size), t1's touched, t2's dated
     # before 1970
@@ -257,3 +258,56 @@ def test_a_glb_output_is_one_file(tmp_path):
     with Manifest(path) as manifest:
         run_batch(jobs, ConvertTask(Options()), manifest=manifest)
     assert [Path(p).name for p in read_entries(path)[-1]["outputs"]] == ["t.glb"]
+
+
+def test_an_output_replaced_within_its_times_tick_is_done_again(tmp_path):
+    # (where times are coarse, a rewrite of the same size can keep the time: the rename
+    # that placed it gave it another inode)
+    (tmp_path / "in").mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
+    path = tmp_path / "m.jsonl"
+    jobs = plan([str(tmp_path / "in")], tmp_path / "v", ".json")
+
+    def run():
+        with Manifest(path) as manifest:
+            return [r.status for r in run_batch(jobs, ValidateTask(), manifest=manifest)]
+
+    assert run() == ["validated"]
+    before = jobs[0].target.stat()
+    copy = jobs[0].target.with_name("copy")
+    copy.write_bytes(jobs[0].target.read_bytes())
+    os.utime(copy, ns=(before.st_atime_ns, before.st_mtime_ns))
+    os.replace(copy, jobs[0].target)  # (same size, same time, another inode)
+    assert run() == ["validated"]
+
+
+def test_blanks_at_the_end_are_no_torn_line(tmp_path):
+    path = tmp_path / "m.jsonl"
+    path.write_text(line("/a") + "   ")
+    with Manifest(path) as manifest:
+        manifest.append({"status": "ok", "input": "/b"})  # ("input" need not come first)
+    assert [e["input"] for e in read_entries(path)] == ["/a", "/b"]
+    assert path.read_text().splitlines()[-1].startswith('{"input":')
+
+
+def test_a_validated_input_refused_before_it_is_read_counts_as_unreadable(tmp_path):
+    # (with a manifest, a missing or oversized input failed while it was hashed, before
+    # validation: it was counted "failed", not UNREADABLE as without a manifest)
+    from meshgen.confine import DEFAULT_MAX_BYTES
+    from meshgen.pipeline.summary import write_summary
+
+    folder = tmp_path / "in"
+    folder.mkdir()
+    exporters.write_mesh(torus(2, 0.5, 6, 4), folder / "t.obj")
+    with open(folder / "huge.stl", "wb") as handle:
+        handle.truncate(DEFAULT_MAX_BYTES + 1)
+    for manifest in (None, tmp_path / "m.jsonl"):
+        out = tmp_path / ("with" if manifest else "without")
+        jobs = plan([str(folder)], out, ".json")
+        with Manifest(manifest) if manifest else contextlib.nullcontext() as kept:
+            results = run_batch(jobs, ValidateTask(), manifest=kept)
+        summary, _ = write_summary(results, out)
+        data = summary.to_dict()
+        assert (data["unreadable"], data["failed"]) == (1, 0), manifest
+        (row,) = [r for r in data["worst"] if r["input"].endswith("huge.stl")]
+        assert row["codes"] == {"UNREADABLE": 1} and "huge.stl" in row["failure"]

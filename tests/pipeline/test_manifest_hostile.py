@@ -54,15 +54,17 @@ BAD_FIELDS = [
     {"status": "skipped", "validation": {"errors": 0, "warnings": 0, "codes": {"X": -2}}},
     {"stamps": "12 34"},
     {"stamps": [[12]]},
-    {"stamps": [[-1, 12]]},
-    {"stamps": [[12, 3.5]]},
+    {"stamps": [[12, 5]]},  # (size and time only: a line of an earlier meshgen's kind)
+    {"stamps": [[-1, 12, 5]]},
+    {"stamps": [[12, 3.5, 7]]},
+    {"stamps": [[12, 3, -7]]},
 ]
 
 
 def test_a_stamp_before_1970_is_taken(validated):
     folder, path, entry = validated
-    path.write_text(json.dumps({**entry, "stamps": [[12, -10**18]]}) + "\n")
-    assert read_entries(path)[0]["stamps"] == [[12, -10**18]]
+    path.write_text(json.dumps({**entry, "stamps": [[12, -10**18, 5]]}) + "\n")
+    assert read_entries(path)[0]["stamps"] == [[12, -10**18, 5]]
 
 
 @pytest.mark.parametrize("fields", BAD_FIELDS, ids=lambda f: json.dumps(f)[:40])
