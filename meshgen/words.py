@@ -12,18 +12,23 @@ def plural(count: int, noun: str, many: str | None = None) -> str:
 
 
 def printable(text: str, keep: str = "") -> str:
-    """`text` with every character Python does not call printable (controls such as a
-    newline or an escape, format characters such as a bidi override, separators other
-    than the space) written as an escape, \\n, \\x1b or \\u202e: a file name or an error
-    from a file, printed, can then neither drive the terminal nor forge lines of output.
-    The characters in `keep` (a message's own newlines, say) are left as they are."""
+    """`text` with the characters that can drive a terminal or hide what a line says
+    written as escapes: controls (a newline, an escape: \\n, \\x1b), format characters
+    (a bidi override: \\u202e; but the zero-width joiners of Persian names and emoji),
+    line and paragraph separators, and lone surrogates. A file name or an error from a
+    file, printed, can then neither drive the terminal nor forge lines of output; spaces
+    of every script are left as they are. The characters in `keep` are left too."""
     if text.isprintable():
         return text
-    keep = keep + _JOINERS
-    return "".join(c if c.isprintable() or c == " " or c in keep else _escape(c)
-                   for c in text)
+    import unicodedata
+
+    return "".join(_escape(c) if c not in keep and c not in _JOINERS
+                   and unicodedata.category(c) in _HIDDEN else c for c in text)
 
 
+#: the categories escaped: controls, format characters, line and paragraph separators,
+#: surrogates
+_HIDDEN = frozenset({"Cc", "Cf", "Zl", "Zp", "Cs"})
 #: the zero-width non-joiner and joiner: format characters, but parts of names in Persian
 #: and of emoji sequences, which drive no terminal
 _JOINERS = "\u200c\u200d"

@@ -119,8 +119,15 @@ def _size(stats: dict, key: str) -> str:
     return f"{stats[key]:,}" if key in stats else "—"
 
 
+def _md(text: object) -> str:
+    """Text from a file (a name, a message) for Markdown, control characters escaped."""
+    from meshgen.words import printable
+
+    return printable(str(text))
+
+
 def _md_cell(text: str) -> str:
-    return text.replace("|", "\\|").replace("\n", " ")
+    return _md(text.replace("|", "\\|").replace("\n", " "))
 
 
 def _count(n: int, noun: str) -> str:
@@ -137,11 +144,10 @@ def _checked(report: Report) -> str:
 
 def markdown(report: Report) -> str:
     """The report as Markdown: an overall summary, then a section per mesh (any lone
-    surrogate in names as "?", utf8_only; their control characters escaped, so that the
-    report printed to a terminal cannot drive it: meshgen.words.printable)."""
-    from meshgen.words import printable
-
-    return printable(utf8_only(_markdown(report)), keep="\n\t")
+    surrogate in names as "?", utf8_only; names, sources and messages with their control
+    characters escaped where they are put in (_md), so that the report printed to a
+    terminal can neither drive it nor take a line from a name)."""
+    return utf8_only(_markdown(report))
 
 
 def _markdown(report: Report) -> str:
@@ -162,9 +168,9 @@ def _markdown(report: Report) -> str:
             f"{m.count(Severity.INFO)} |"
         )
     for m in report.meshes:
-        lines += ["", f"## {m.name}", ""]
+        lines += ["", f"## {_md(m.name)}", ""]
         if m.source:
-            lines += [f"Source: `{m.source}`", ""]
+            lines += [f"Source: `{_md(m.source)}`", ""]
         if m.readable:
             lines += ["| statistic | value |", "|---|---|"]
             lines += [f"| {k} | {_md_cell(v)} |" for k, v in _stat_rows(m.statistics)]

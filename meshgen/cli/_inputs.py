@@ -22,9 +22,10 @@ def print_warnings(warnings: Iterable[str]) -> None:
     """Show warnings on stderr, one line each, a warning repeated on many lines of one file
     once with its count and lines (every command prints its warnings through here)."""
     from meshgen.errors import group_warnings
+    from meshgen.words import printable
 
-    for warning in group_warnings(warnings):
-        print(f"meshgen: warning: {warning}", file=sys.stderr)
+    for warning in group_warnings(warnings):  # (a path quoted from a file: escaped)
+        print(f"meshgen: warning: {printable(str(warning))}", file=sys.stderr)
 
 
 def load_scene(path: Path, args: argparse.Namespace, load: bool = True) -> Any:

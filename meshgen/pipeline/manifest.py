@@ -84,9 +84,10 @@ def _is_paths(value: object) -> bool:
 
 def _is_stamps(value: object) -> bool:
     # (a modification time may be before 1970: negative)
+    # (two numbers, without the inode, in lines of an earlier meshgen: read, not reused)
     return isinstance(value, list) and all(
-        isinstance(s, list) and len(s) == 3 and _is_count(s[0]) and _is_int(s[1])
-        and _is_count(s[2]) for s in value)
+        isinstance(s, list) and len(s) in (2, 3) and _is_count(s[0]) and _is_int(s[1])
+        and all(_is_count(n) for n in s[2:]) for s in value)
 
 
 def stamp(path: str | Path) -> list[int]:
@@ -114,7 +115,7 @@ FIELDS: dict[str, tuple[Callable[[object], bool], str]] = {
     "task": (lambda v: isinstance(v, str), "a task's name"),
     "settings": (lambda v: isinstance(v, str), "a digest of settings"),
     "outputs": (_is_paths, "a list of paths"),
-    "stamps": (_is_stamps, "a list of [size, mtime_ns]"),
+    "stamps": (_is_stamps, "a list of [size, mtime_ns, inode]"),
     "error": (lambda v: isinstance(v, str), "a message"),
     "seconds": (_is_number, "a number of seconds"),
     "peak_memory": (_is_count, "a number of bytes"),
@@ -219,8 +220,9 @@ def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: st
              target: str | Path | None = None) -> bool:
     """True when `entry` says this input was done (ok, or skipped because an ok still held)
     with the same contents and the same task settings, and its outputs are all there as
-    that job left them (the same size and modification time: a line without stamps, or
-    an output written or touched since, is done again), and, given the job's `target`,
+    that job left them (the same size, modification time and inode: a line without
+    stamps, or with those of an earlier meshgen, or an output written or touched since,
+    is done again), and, given the job's `target`,
     among them (the same manifest used with another OUTDIR names other outputs)."""
     if entry is None or entry.get("status") not in ("ok", "skipped"):
         return False
@@ -231,7 +233,7 @@ def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: st
     outputs = entry.get("outputs")  # (read_entries refuses a line whose outputs are not paths)
     stamps = entry.get("stamps")
     if not (_is_paths(outputs) and outputs and _is_stamps(stamps)
-            and len(stamps) == len(outputs)):
+            and len(stamps) == len(outputs) and all(len(s) == 3 for s in stamps)):
         return False
     if target is not None and os.path.abspath(target) not in outputs:
         return False

@@ -1113,3 +1113,20 @@ def test_render_batch_refuses_a_speed_of_zero_too(tmp_path, capsys):
     assert main(["render", str(tmp_path / "in"), "-o", str(tmp_path / "out"),
                  "--speed", "0"]) == 2
     assert "--speed is for one IN OUT" in capsys.readouterr().err
+
+
+def test_escapes_leave_the_spaces_of_every_script_and_the_joiners():
+    from meshgen.words import printable
+
+    for name in ["模型\u3000一.obj", "Screenshot at 10.00.00\u202fPM.obj", "a\u00a0b.obj",
+                 "\u0645\u06cc\u200c\u0634\u0648\u062f.obj", "\U0001f468\u200d\U0001f4bb.obj"]:
+        assert printable(name) == name
+    assert printable("a\u202eb\u2028c\x00") == "a\\u202eb\\u2028c\\x00"
+
+
+def test_a_name_cannot_take_a_line_of_a_markdown_report(tmp_path, capsys):
+    name = "a\n# forged heading\x1b[2J.obj"
+    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / name)
+    main(["validate", str(tmp_path / name), "--format", "md"])
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and not any(line.startswith("# forged") for line in out.splitlines())

@@ -54,11 +54,22 @@ BAD_FIELDS = [
     {"status": "skipped", "validation": {"errors": 0, "warnings": 0, "codes": {"X": -2}}},
     {"stamps": "12 34"},
     {"stamps": [[12]]},
-    {"stamps": [[12, 5]]},  # (size and time only: a line of an earlier meshgen's kind)
     {"stamps": [[-1, 12, 5]]},
     {"stamps": [[12, 3.5, 7]]},
     {"stamps": [[12, 3, -7]]},
 ]
+
+
+def test_a_line_with_stamps_of_an_earlier_meshgen_is_read_and_done_again(validated, capsys):
+    # (size and time, no inode: read, so that the manifest is not refused, but not reused)
+    folder, path, entry = validated
+    (output,) = entry["outputs"]
+    info = Path(output).stat()
+    path.write_text(json.dumps({**entry, "stamps": [[info.st_size, info.st_mtime_ns]]}) + "\n")
+    assert main(["batch", "status", str(path)]) == 0
+    assert main(["validate", str(folder), "-o", f"{Path(output).parent}/", "--manifest",
+                 str(path)]) == 0
+    assert "1 validated, 0 up to date" in capsys.readouterr().out
 
 
 def test_a_stamp_before_1970_is_taken(validated):
