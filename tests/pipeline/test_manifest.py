@@ -26,6 +26,21 @@ def line(name, status="ok", **fields):
     return json.dumps({"input": name, "status": status, **fields}) + "\n"
 
 
+def kept_batch(tmp_path, task, outdir, count=1):
+    """The jobs of `count` small meshes into tmp_path/outdir, and a function that runs
+    them with the manifest tmp_path/m.jsonl and returns their statuses."""
+    (tmp_path / "in").mkdir()
+    for i in range(count):
+        exporters.write_mesh(torus(2, 0.5, 6 + i, 4), tmp_path / "in" / f"t{i}.obj")
+    jobs = plan([str(tmp_path / "in")], tmp_path / outdir, task.extension)
+
+    def run():
+        with Manifest(tmp_path / "m.jsonl") as manifest:
+            return [r.status for r in run_batch(jobs, task, manifest=manifest)]
+
+    return jobs, run
+
+
 def test_a_torn_last_line_is_ignored_by_readers_and_cut_off_by_the_next_writer(tmp_path):
     path = tmp_path / "m.jsonl"
     path.write_text(line("/a") + line("/b", "failed", error="bad") + '{"input": "/c", "sta')
@@ -127,17 +142,8 @@ def test_settings_decide_whether_an_entry_is_reused(tmp_path):
 def test_an_output_replaced_since_its_line_is_done_again(tmp_path):
     # (a cluster's chunk cut short by Ctrl-C writes outputs whose lines never come: the
     # line before them, with the old settings' output, must not be taken for them)
-    (tmp_path / "in").mkdir()
-    for i in range(3):
-        exporters.write_mesh(torus(2, 0.5, 6 + i, 4), tmp_path / "in" / f"t{i}.obj")
     path = tmp_path / "m.jsonl"
-    task = RenderTask(size=(16, 16))
-    jobs = plan([str(tmp_path / "in")], tmp_path / "png", task.extension)
-
-    def run():
-        with Manifest(path) as manifest:
-            return [r.status for r in run_batch(jobs, task, manifest=manifest)]
-
+    jobs, run = kept_batch(tmp_path, RenderTask(size=(16, 16)), "png", count=3)
     assert run() == ["rendered"] * 3
     (first,) = [e for e in read_entries(path) if e["input"].endswith("t0.obj")]
     info = jobs[0].target.stat()
@@ -201,22 +207,14 @@ def test_an_interrupted_batch_leaves_whole_lines_and_a_rerun_finishes(tmp_path, 
 
 def test_a_gltf_output_is_its_files_and_a_missing_buffer_is_done_again(tmp_path):
     # (only the .gltf was an output: with its .bin deleted, the broken .gltf was kept)
-    (tmp_path / "in").mkdir()
-    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
-    path = tmp_path / "m.jsonl"
-    jobs = plan([str(tmp_path / "in")], tmp_path / "g", ".gltf")
-
-    def run():
-        with Manifest(path) as manifest:
-            return [r.status for r in run_batch(jobs, ConvertTask(Options()), manifest=manifest)]
-
+    jobs, run = kept_batch(tmp_path, ConvertTask(Options(to_format="gltf")), "g")
     assert run() == ["converted"]
-    outputs = read_entries(path)[-1]["outputs"]
-    assert [Path(p).name for p in outputs] == ["t.gltf", "t.bin"]
+    outputs = read_entries(tmp_path / "m.jsonl")[-1]["outputs"]
+    assert [Path(p).name for p in outputs] == ["t0.gltf", "t0.bin"]
     assert run() == ["skipped"]
-    (tmp_path / "g" / "t.bin").unlink()
+    (tmp_path / "g" / "t0.bin").unlink()
     assert run() == ["converted"]
-    assert (tmp_path / "g" / "t.bin").is_file()
+    assert (tmp_path / "g" / "t0.bin").is_file()
 
 
 def test_batch_status_prints_a_lines_text_escaped(tmp_path, capsys):
@@ -263,15 +261,7 @@ def test_a_glb_output_is_one_file(tmp_path):
 def test_an_output_replaced_within_its_times_tick_is_done_again(tmp_path):
     # (where times are coarse, a rewrite of the same size can keep the time: the rename
     # that placed it gave it another inode)
-    (tmp_path / "in").mkdir()
-    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
-    path = tmp_path / "m.jsonl"
-    jobs = plan([str(tmp_path / "in")], tmp_path / "v", ".json")
-
-    def run():
-        with Manifest(path) as manifest:
-            return [r.status for r in run_batch(jobs, ValidateTask(), manifest=manifest)]
-
+    jobs, run = kept_batch(tmp_path, ValidateTask(), "v")
     assert run() == ["validated"]
     before = jobs[0].target.stat()
     copy = jobs[0].target.with_name("copy")
