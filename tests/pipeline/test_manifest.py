@@ -160,18 +160,12 @@ def test_an_output_replaced_since_its_line_is_done_again(tmp_path):
 
 def test_a_line_without_stamps_is_done_again(tmp_path):
     # (as written by meshgen before lines had them: what its outputs were is not known)
-    (tmp_path / "in").mkdir()
-    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
     path = tmp_path / "m.jsonl"
-    jobs = plan([str(tmp_path / "in")], tmp_path / "v", ".json")
-    with Manifest(path) as manifest:
-        assert [r.status for r in run_batch(jobs, ValidateTask(), manifest=manifest)] == [
-            "validated"]
+    _, run = kept_batch(tmp_path, ValidateTask(), "v")
+    assert run() == ["validated"]
     (entry,) = read_entries(path)
     path.write_text(json.dumps({k: v for k, v in entry.items() if k != "stamps"}) + "\n")
-    with Manifest(path) as manifest:
-        assert [r.status for r in run_batch(jobs, ValidateTask(), manifest=manifest)] == [
-            "validated"]
+    assert run() == ["validated"]
 
 
 def test_an_interrupted_batch_leaves_whole_lines_and_a_rerun_finishes(tmp_path, monkeypatch):
@@ -249,13 +243,10 @@ def test_a_manifest_that_cannot_be_written_is_one_error_naming_it(tmp_path, caps
 
 
 def test_a_glb_output_is_one_file(tmp_path):
-    (tmp_path / "in").mkdir()
-    exporters.write_mesh(torus(2, 0.5, 6, 4), tmp_path / "in" / "t.obj")
-    path = tmp_path / "m.jsonl"
-    jobs = plan([str(tmp_path / "in")], tmp_path / "g", ".glb")
-    with Manifest(path) as manifest:
-        run_batch(jobs, ConvertTask(Options()), manifest=manifest)
-    assert [Path(p).name for p in read_entries(path)[-1]["outputs"]] == ["t.glb"]
+    _, run = kept_batch(tmp_path, ConvertTask(Options(to_format="glb")), "g")
+    assert run() == ["converted"]
+    assert [Path(p).name for p in read_entries(tmp_path / "m.jsonl")[-1]["outputs"]] == [
+        "t0.glb"]
 
 
 def test_an_output_replaced_within_its_times_tick_is_done_again(tmp_path):
