@@ -176,16 +176,10 @@ def _utf8_name(name: str) -> str:
     """`name` with the bytes that are not UTF-8 (lone surrogates, as Python decodes such a
     file name) as U+FFFD: a glTF names its files by URIs of UTF-8 text, so a buffer or an
     image beside a .gltf of such a name gets a name it can hold."""
-    return name.encode("utf-8", "surrogateescape").decode("utf-8", "replace") \
-        if _not_utf8(name) else name
+    from meshgen.words import is_utf8
 
-
-def _not_utf8(name: str) -> bool:
-    try:
-        name.encode("utf-8")
-        return False
-    except UnicodeEncodeError:
-        return True
+    return name if is_utf8(name) else \
+        name.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
 
 
 def _buffers_of(path: Path) -> set[str]:

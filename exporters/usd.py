@@ -166,12 +166,12 @@ def _check_utf8(path: Path, verb: str = "write") -> None:
     """usd-core takes a layer's path as UTF-8 text only: a path with bytes that are not
     UTF-8 (lone surrogates, as Python decodes such a name) is refused here, by its name,
     rather than by usd-core about the temporary file."""
-    try:
-        str(path.absolute()).encode("utf-8")
-    except UnicodeEncodeError:
+    from meshgen.words import is_utf8
+
+    if not is_utf8(str(path.absolute())):
         advice = "give the output another name" if verb == "write" else "rename it"
         raise MeshgenError(f"usd-core cannot {verb} a file whose path is not UTF-8 text; "
-                           f"{advice}", file=path) from None
+                           f"{advice}", file=path)
 
 
 def write_mesh(mesh: Mesh, path: str | Path, *, container: str | None = None) -> None:

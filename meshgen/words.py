@@ -39,3 +39,13 @@ def _escape(c: str) -> str:
     named = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}.get(c)
     return named or (f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000
                      else f"\\U{code:08x}")
+
+
+def is_utf8(text: str) -> bool:
+    """Whether `text` can be written as UTF-8: a file name whose bytes are not UTF-8 holds
+    lone surrogates, as Python decodes it, and cannot."""
+    try:
+        text.encode("utf-8")
+        return True
+    except UnicodeEncodeError:
+        return False
