@@ -185,45 +185,40 @@ def _utf8_name(name: str) -> str:
 def _buffers_of(path: Path) -> set[str]:
     """The buffer files an existing .gltf at `path` names (none if it is not a readable one):
     those a new output of the same name may replace."""
-    import json
-    from urllib.parse import unquote
-
-    try:
-        if path.stat().st_size > _OWN_JSON_LIMIT:
-            return set()
-        document = json.loads(path.read_bytes())
-        return {unquote(b["uri"]) for b in document.get("buffers", [])
-                if isinstance(b, dict) and isinstance(b.get("uri"), str)}
-    except (OSError, ValueError, AttributeError, TypeError, RecursionError):
-        return set()
+    return set(_named_uris(path, ("buffers",), _OWN_JSON_LIMIT))
 
 
 def local_files(path: str | Path) -> list[Path]:
     """The files beside the .gltf at `path` that it names (its buffers and images, not
     data: URIs), as they are there; none for a .glb. What a conversion to .gltf wrote
     besides the .gltf itself."""
-    import json
-    from urllib.parse import unquote
-
     from meshgen.confine import DEFAULT_MAX_BYTES
 
     path = Path(path)
+    uris = _named_uris(path, ("buffers", "images"), DEFAULT_MAX_BYTES)  # (the reader's limit)
+    files = dict.fromkeys(path.parent / uri for uri in uris if not uri.startswith("data:"))
+    return [f for f in files if f.is_file()]
+
+
+def _named_uris(path: Path, keys: tuple[str, ...], limit: int) -> list[str]:
+    """The URIs, unquoted, that the .gltf at `path` gives its `keys` entries ("buffers",
+    "images"); none if it is over `limit` bytes, a .glb (known by its magic: not read
+    through) or not a readable .gltf."""
+    import json
+    from urllib.parse import unquote
+
     try:
-        if path.stat().st_size > DEFAULT_MAX_BYTES:  # (what the reader takes, no more)
+        if path.stat().st_size > limit:
             return []
         with open(path, "rb") as handle:
-            if handle.read(4) == b"glTF":  # (a .glb holds its buffer: not read through)
+            if handle.read(4) == b"glTF":
                 return []
             handle.seek(0)
             document = json.loads(handle.read())
-        uris = [entry["uri"] for key in ("buffers", "images")
-                for entry in document.get(key, [])
+        return [unquote(entry["uri"]) for key in keys for entry in document.get(key, [])
                 if isinstance(entry, dict) and isinstance(entry.get("uri"), str)]
     except (OSError, ValueError, AttributeError, TypeError, RecursionError):
         return []
-    files = dict.fromkeys(path.parent / unquote(uri) for uri in uris
-                          if not uri.startswith("data:"))
-    return [f for f in files if f.is_file()]
 
 
 #: the largest existing .gltf read to learn which buffer file it owns (bigger: owns none)

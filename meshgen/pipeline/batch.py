@@ -40,6 +40,7 @@ from meshgen.memory import reuse_freed_memory
 from meshgen.pipeline import manifest as _manifest
 from meshgen.pipeline.convert import Options, Outcome
 from meshgen.pipeline.tasks import ConvertTask, Task, UnreadableInputError
+from meshgen.words import plural
 
 GLOB_CHARS = re.compile(r"[*?\[]")
 #: how often a running pool looks for a held Ctrl-C or SIGTERM
@@ -68,7 +69,7 @@ class JobResult:
     seconds: float = 0.0
     #: the files written (or, when skipped, the ones already there)
     outputs: list[Path] = field(default_factory=list)
-    #: [size, mtime_ns] of each output as the job left it (manifest.stamp)
+    #: [size, mtime_ns, inode] of each output as the job left it (manifest.stamp)
     stamps: list[list[int]] | None = None
     #: the input's size and SHA-256 (hashed only when a manifest is kept)
     size: int | None = None
@@ -124,7 +125,7 @@ def expand_inputs(inputs: Iterable[str], recursive: bool = False,
             readable = [p for p in files if any_suffix or p.suffix.lower() in extensions]
             if files and not readable:
                 raise ParameterError(f"{item!r} matches no file of a format meshgen reads "
-                                     f"({len(files)} other file{'s' if len(files) != 1 else ''})")
+                                     f"({plural(len(files), 'other file')})")
             out.extend((p, p.parent, True) for p in readable)
         else:
             out.append((path, path.parent, False))

@@ -219,11 +219,11 @@ def latest(entries: list[dict]) -> dict[str, dict]:
 def reusable(entry: dict | None, size: int, sha256: str, task: str, settings: str,
              target: str | Path | None = None) -> bool:
     """True when `entry` says this input was done (ok, or skipped because an ok still held)
-    with the same contents and the same task settings, and its outputs are all there as
-    that job left them (the same size, modification time and inode: a line without
-    stamps, or with those of an earlier meshgen, or an output written or touched since,
-    is done again), and, given the job's `target`,
-    among them (the same manifest used with another OUTDIR names other outputs)."""
+    with the same contents and the same task settings, its outputs are all there as that
+    job left them (the same size, modification time and inode: a line without stamps, or
+    with those of an earlier meshgen, or an output written or touched since, is done
+    again), and, given the job's `target`, it is among them (the same manifest used with
+    another OUTDIR names other outputs)."""
     if entry is None or entry.get("status") not in ("ok", "skipped"):
         return False
     if (entry.get("sha256"), entry.get("size")) != (sha256, size):

@@ -38,7 +38,8 @@ def file_row(result: JobResult, folder: Path) -> FileRow:
         # a job that failed otherwise, say its report could not be written, has no counts)
         unread = result.status == "failed" and found is not None and "UNREADABLE" in found["codes"]
         return FileRow(str(result.job.source), failure=result.error or "not validated",
-                       errors=1 if unread else 0, codes={"UNREADABLE": 1} if unread else {})
+                       errors=int(found["errors"]) if unread else 0,
+                       codes=dict(found["codes"]) if unread else {})
     report = os.path.relpath(result.outputs[0], folder) if result.outputs else None
     return FileRow(str(result.job.source), report=report, errors=int(found["errors"]),
                    warnings=int(found["warnings"]), codes=dict(found["codes"]))
